@@ -1,0 +1,74 @@
+cmake_minimum_required(VERSION 3.22)
+project(mdn VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(MDN_WITH_TORCH "Build the learned methods (needs LibTorch)" ON)
+option(MDN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MDN_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(MDN_BUILD_FUZZ "Build libFuzzer targets (clang only)" OFF)
+option(MDN_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+if(MDN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(CGIF REQUIRED IMPORTED_TARGET cgif)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# ---- libmdn: everything that needs no LibTorch -------------------------------------------------
+file(GLOB MDN_BASE_SOURCES CONFIGURE_DEPENDS
+  src/mdn/core/*.cpp src/mdn/io/*.cpp src/mdn/data/*.cpp src/mdn/noise/*.cpp
+  src/mdn/filters/*.cpp src/mdn/denoise/*.cpp src/mdn/eval/*.cpp src/mdn/viz/*.cpp
+  src/mdn/util/*.cpp)
+add_library(mdn_base STATIC ${MDN_BASE_SOURCES})
+target_include_directories(mdn_base PUBLIC src)
+target_link_libraries(mdn_base PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
+  PkgConfig::LIBZIP PkgConfig::CAIRO PkgConfig::CGIF Threads::Threads)
+target_compile_definitions(mdn_base PUBLIC MDN_VERSION="${PROJECT_VERSION}"
+  MDN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# ---- libmdn_torch: the prior, the neural denoisers, training ---------------------------------
+if(MDN_WITH_TORCH)
+  find_package(Torch REQUIRED)
+  file(GLOB MDN_TORCH_SOURCES CONFIGURE_DEPENDS src/mdn/nn/*.cpp src/mdn/train/*.cpp src/mdn/learned/*.cpp)
+  if(NOT MDN_TORCH_SOURCES)
+    set(MDN_TORCH_SOURCES ${CMAKE_SOURCE_DIR}/src/mdn/nn/torch_threads.cpp)
+  endif()
+  add_library(mdn_torch STATIC ${MDN_TORCH_SOURCES})
+  target_link_libraries(mdn_torch PUBLIC mdn_base ${TORCH_LIBRARIES})
+  target_compile_definitions(mdn_torch PUBLIC MDN_WITH_TORCH=1)
+  target_compile_options(mdn_torch PRIVATE -Wno-unused-variable -Wno-sign-compare)
+  target_precompile_headers(mdn_torch PRIVATE <torch/torch.h>)
+  set(MDN_LIBS mdn_torch)
+else()
+  set(MDN_LIBS mdn_base)
+endif()
+
+# ---- the mdn command ---------------------------------------------------------------------------
+file(GLOB MDN_APP_SOURCES CONFIGURE_DEPENDS apps/mdn/*.cpp)
+add_executable(mdn ${MDN_APP_SOURCES})
+target_link_libraries(mdn PRIVATE ${MDN_LIBS} CLI11::CLI11)
+
+if(MDN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MDN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(MDN_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()

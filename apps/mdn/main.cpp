@@ -1,0 +1,42 @@
+// mdn: motion denoising. One subcommand per cmd_<name>.cpp; exit codes 0 ok, 1 failure, 2 bad input.
+#include <cstdio>
+#include <exception>
+
+#include "commands.hpp"
+#include "mdn/io/input_error.hpp"
+
+namespace mdn::cli {
+Globals& globals() {
+  static Globals g;
+  return g;
+}
+}  // namespace mdn::cli
+
+int main(int argc, char** argv) {
+  CLI::App app{"mdn: remove noise and jitter from human motion (BVH, AMASS/SMPL npz)", "mdn"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(MDN_VERSION));
+  app.add_flag("-q,--quiet", mdn::cli::globals().quiet, "No progress display");
+  mdn::cli::add_info(app);
+  mdn::cli::add_convert(app);
+  mdn::cli::add_noise(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const mdn::InputError& e) {
+    std::fprintf(stderr, "mdn: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mdn: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs every Debian package mdn needs (idempotent; run as root or with sudo available),
+# then configures and builds the release preset. Usage: bash scripts/setup.sh [--no-build]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PKGS=(
+  build-essential cmake ninja-build pkg-config git
+  libtorch-dev libopenblas0-pthread
+  libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev
+  libzip-dev zipcmp zipmerge ziptool zlib1g-dev
+  libcairo2-dev libcgif-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  clang-14 libclang-rt-14-dev
+  python3-numpy python3-torch
+)
+
+missing=()
+for p in "${PKGS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  echo "setup: installing ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all packages present"
+fi
+
+if [ "${1:-}" != "--no-build" ]; then
+  cmake --preset release
+  cmake --build --preset release
+fi

@@ -1,0 +1,83 @@
+#include "mdn/core/motion.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace mdn {
+
+Motion::Motion(Skeleton skeleton, double fps, int num_frames)
+    : skeleton_(std::move(skeleton)), fps_(fps), num_frames_(num_frames) {
+  if (num_frames < 0) throw std::invalid_argument("negative frame count");
+  if (!(fps > 0) || !std::isfinite(fps)) throw std::invalid_argument("frame rate must be positive");
+  const size_t n = static_cast<size_t>(num_frames) * skeleton_.num_joints();
+  rotations_.assign(n, Quat::Identity());
+  translations_.resize(n);
+  for (int f = 0; f < num_frames; ++f)
+    for (int j = 0; j < num_joints(); ++j) translation(f, j) = skeleton_.joint(j).offset;
+}
+
+void Motion::set_source(std::shared_ptr<const MotionSource> src, std::vector<int> rows) {
+  if (src && static_cast<int>(rows.size()) != num_frames_) throw std::logic_error("source rows do not match frames");
+  source_row_ = src ? std::move(rows) : std::vector<int>{};
+  source_ = std::move(src);
+}
+
+void Motion::drop_source() {
+  source_.reset();
+  source_row_.clear();
+}
+
+Motion Motion::slice(int begin, int end) const {
+  if (begin < 0 || end > num_frames_ || begin > end) throw std::out_of_range("slice outside the motion");
+  Motion out(skeleton_, fps_, 0);
+  out.num_frames_ = end - begin;
+  const size_t J = num_joints();
+  out.rotations_.assign(rotations_.begin() + begin * J, rotations_.begin() + end * J);
+  out.translations_.assign(translations_.begin() + begin * J, translations_.begin() + end * J);
+  if (source_) {
+    out.source_ = source_;
+    out.source_row_.assign(source_row_.begin() + begin, source_row_.begin() + end);
+  }
+  return out;
+}
+
+Motion Motion::decimate(int begin, int step) const {
+  if (step < 1 || begin < 0) throw std::invalid_argument("bad decimation");
+  Motion out(skeleton_, fps_ / step, 0);
+  const size_t J = num_joints();
+  std::vector<int> rows;
+  for (int f = begin; f < num_frames_; f += step) {
+    out.rotations_.insert(out.rotations_.end(), rotations_.begin() + f * J, rotations_.begin() + (f + 1) * J);
+    out.translations_.insert(out.translations_.end(), translations_.begin() + f * J, translations_.begin() + (f + 1) * J);
+    if (source_) rows.push_back(source_row_[f]);
+    ++out.num_frames_;
+  }
+  if (source_) out.set_source(source_, std::move(rows));
+  return out;
+}
+
+Motion resample(const Motion& m, double fps) {
+  if (!(fps > 0)) throw std::invalid_argument("target frame rate must be positive");
+  const double ratio = m.fps() / fps;
+  const double rounded = std::round(ratio);
+  if (rounded >= 1 && std::abs(ratio - rounded) < 1e-6 * ratio) {
+    Motion out = m.decimate(0, static_cast<int>(rounded));
+    out.set_fps(fps);
+    return out;
+  }
+  const int n = m.num_frames() == 0 ? 0 : static_cast<int>(std::floor((m.num_frames() - 1) / ratio + 1e-9)) + 1;
+  Motion out(m.skeleton(), fps, n);
+  for (int i = 0; i < n; ++i) {
+    const double t = i * ratio;
+    const int f0 = std::min(static_cast<int>(std::floor(t)), m.num_frames() - 1);
+    const int f1 = std::min(f0 + 1, m.num_frames() - 1);
+    const double w = t - f0;
+    for (int j = 0; j < m.num_joints(); ++j) {
+      out.rotation(i, j) = slerp(m.rotation(f0, j), m.rotation(f1, j), w);
+      out.translation(i, j) = (1 - w) * m.translation(f0, j) + w * m.translation(f1, j);
+    }
+  }
+  return out;
+}
+
+}  // namespace mdn

@@ -1,0 +1,73 @@
+// Dataset: the clips of a folder, split by subject, prepared as the models see them.
+//
+// Contract. `scan_clips` finds .bvh and .npz files under a folder (recursively, sorted by path).
+// A clip's subject is the part of its file name before the first '_' (CMU: "02_01.bvh" -> "02"),
+// or its parent folder's name when the name has no '_'. The default split is PROTOCOL.md's
+// (train 01 05 06 13 14, validation 07, test 02 08); a folder whose subjects are all outside it
+// is split by subject, deterministically: the subjects sorted by name, every 10th to validation
+// and every 10th + 1 to test, or, with fewer than three subjects, by clip in the same pattern.
+// Prepared clips have cgspeed's reference T-pose frame dropped (core/motion_analysis.hpp) and are
+// resampled to `fps` (30: every 4th frame of a 120 fps clip, exactly).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "mdn/core/motion.hpp"
+#include "mdn/data/pose_vector.hpp"
+
+namespace mdn {
+
+enum class Split { Train, Validation, Test };
+std::string split_name(Split s);
+
+struct SplitSpec {
+  std::vector<std::string> train{"01", "05", "06", "13", "14"};
+  std::vector<std::string> validation{"07"};
+  std::vector<std::string> test{"02", "08"};
+};
+
+struct ClipRef {
+  std::string path;
+  std::string subject;
+  Split split = Split::Train;
+};
+
+std::string subject_of(const std::string& path);
+/// InputError when the folder is missing or holds no clips.
+std::vector<ClipRef> scan_clips(const std::string& folder, const SplitSpec& spec = {});
+
+struct Clip {
+  ClipRef ref;
+  Motion motion;  // prepared: T-pose dropped, resampled
+};
+
+struct DatasetOptions {
+  double fps = 30.0;
+  bool drop_tpose = true;
+  SplitSpec split;
+  std::string smpl_model;
+};
+
+/// Reads and prepares one clip.
+Motion prepare_motion(const Motion& raw, const DatasetOptions& options);
+
+/// Loads every clip of the given splits; `progress(done, total)` is called after each.
+std::vector<Clip> load_clips(const std::vector<ClipRef>& refs, const DatasetOptions& options,
+                             const std::function<void(int, int)>& progress = {});
+
+/// The joints that move anywhere in `clips` (non-root, three rotation channels), in skeleton order.
+std::vector<int> select_moving_joints(const std::vector<Clip>& clips, double tolerance_rad = 1e-3);
+
+/// A window of T frames of clip `clip` starting at `start`.
+struct WindowRef {
+  int clip = 0;
+  int start = 0;
+};
+/// Every window of length T with the given stride, in clip order.
+std::vector<WindowRef> sliding_windows(const std::vector<int>& clip_lengths, int T, int stride);
+/// `count` windows drawn uniformly (clip, then start) among clips of at least T frames; seeded.
+std::vector<WindowRef> draw_windows(const std::vector<int>& clip_lengths, int T, int count, unsigned long long seed);
+
+}  // namespace mdn

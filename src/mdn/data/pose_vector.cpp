@@ -1,0 +1,70 @@
+#include "mdn/data/pose_vector.hpp"
+
+#include "mdn/core/motion_analysis.hpp"
+#include "mdn/io/amass.hpp"
+
+namespace mdn {
+
+std::vector<int> default_body_joints(const Motion& m) {
+  std::vector<int> out;
+  if (is_smpl_skeleton(m.skeleton())) {
+    for (int j = 1; j <= 21; ++j) out.push_back(j);
+    return out;
+  }
+  for (int j : animated_joints(m, has_reference_tpose(m) ? 1 : 0))
+    if (j != 0 && m.skeleton().has_full_rotation(j)) out.push_back(j);
+  return out;
+}
+
+PoseMatrix body_pose(const Motion& m, const std::vector<int>& joints) { return body_pose(m, joints, 0, m.num_frames()); }
+
+PoseMatrix body_pose(const Motion& m, const std::vector<int>& joints, int begin, int end) {
+  const int K = static_cast<int>(joints.size());
+  PoseMatrix p(end - begin, 3 * K);
+  for (int k = 0; k < K; ++k) {
+    Vec3 prev = Vec3::Zero();
+    for (int f = begin; f < end; ++f) {
+      const Quat& q = m.rotation(f, joints[k]);
+      const Vec3 v = f == begin ? quat_to_axis_angle(q) : axis_angle_near(q, prev);
+      p.block<1, 3>(f - begin, 3 * k) = v.transpose();
+      prev = v;
+    }
+  }
+  return p;
+}
+
+void set_body_pose(Motion& m, const std::vector<int>& joints, const PoseMatrix& pose) {
+  for (int f = 0; f < m.num_frames(); ++f)
+    for (size_t k = 0; k < joints.size(); ++k)
+      m.rotation(f, joints[k]) = axis_angle_to_quat(pose.block<1, 3>(f, 3 * k).transpose());
+}
+
+void make_axis_angle_continuous(PoseMatrix& pose) {
+  for (int k = 0; k < pose.cols() / 3; ++k)
+    for (int f = 1; f < pose.rows(); ++f) {
+      const Vec3 prev = pose.block<1, 3>(f - 1, 3 * k).transpose();
+      const Vec3 v = axis_angle_near(axis_angle_to_quat(pose.block<1, 3>(f, 3 * k).transpose()), prev);
+      pose.block<1, 3>(f, 3 * k) = v.transpose();
+    }
+}
+
+std::vector<int> joints_by_name(const Skeleton& s, const std::vector<std::string>& names, std::string* missing) {
+  std::vector<int> out;
+  for (const auto& n : names) {
+    int j = s.find(n);
+    if (j < 0) {
+      if (missing) *missing = n;
+      return {};
+    }
+    out.push_back(j);
+  }
+  return out;
+}
+
+std::vector<std::string> joint_names(const Skeleton& s, const std::vector<int>& joints) {
+  std::vector<std::string> out;
+  for (int j : joints) out.push_back(s.joint(j).name);
+  return out;
+}
+
+}  // namespace mdn

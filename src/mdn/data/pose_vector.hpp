@@ -1,0 +1,37 @@
+// Body-pose vectors: the local rotations of a selection of joints as continuous axis-angle.
+//
+// Contract. A pose matrix is frames x (3 * joints), radians, joint-major within a row
+// (joint k occupies columns 3k..3k+2), in the order of the selection. Along time each joint's
+// vector is continuous through pi (PROTOCOL.md): frame 0 takes the angle in [0, pi], every later
+// frame the equivalent vector nearest the previous one.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "mdn/core/motion.hpp"
+
+namespace mdn {
+
+using PoseMatrix = Eigen::MatrixXd;
+
+/// The body joints of a single clip when no model says otherwise: SMPL joints 1..21 for an SMPL
+/// skeleton, else the non-root joints with three rotation channels that move in the clip
+/// (ignoring a cgspeed reference T-pose frame).
+std::vector<int> default_body_joints(const Motion& m);
+
+PoseMatrix body_pose(const Motion& m, const std::vector<int>& joints);
+PoseMatrix body_pose(const Motion& m, const std::vector<int>& joints, int begin, int end);
+/// Writes a pose matrix back as the rotations of `joints` (rows = frames of m).
+void set_body_pose(Motion& m, const std::vector<int>& joints, const PoseMatrix& pose);
+
+/// Makes each joint's axis-angle track of `pose` continuous in time (in place).
+void make_axis_angle_continuous(PoseMatrix& pose);
+
+/// Joint indices of `names` in `skeleton`; InputError-ready message in `missing` for the first absent one.
+std::vector<int> joints_by_name(const Skeleton& skeleton, const std::vector<std::string>& names, std::string* missing);
+std::vector<std::string> joint_names(const Skeleton& skeleton, const std::vector<int>& joints);
+
+}  // namespace mdn

@@ -1,0 +1,16 @@
+#include "mdn/nn/torch_threads.hpp"
+
+#include <torch/torch.h>
+
+#include <cstdlib>
+
+namespace mdn {
+
+void set_torch_threads(int threads) {
+  if (threads < 1) threads = 1;
+  setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
+  torch::set_num_threads(threads);
+  torch::set_num_interop_threads(1);
+}
+
+}  // namespace mdn

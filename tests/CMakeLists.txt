@@ -1,0 +1,31 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB MDN_BASE_TESTS CONFIGURE_DEPENDS core/*.cpp io/*.cpp data/*.cpp noise/*.cpp filters/*.cpp
+  eval/*.cpp viz/*.cpp denoise/*.cpp)
+add_executable(mdn_tests ${MDN_BASE_TESTS} support/test_support.cpp)
+target_include_directories(mdn_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mdn_tests PRIVATE mdn_base GTest::gtest GTest::gtest_main)
+target_compile_definitions(mdn_tests PRIVATE MDN_BINARY="$<TARGET_FILE:mdn>")
+gtest_discover_tests(mdn_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+if(MDN_WITH_TORCH)
+  file(GLOB MDN_TORCH_TESTS CONFIGURE_DEPENDS nn/*.cpp train/*.cpp learned/*.cpp)
+  if(MDN_TORCH_TESTS)
+    add_executable(mdn_torch_tests ${MDN_TORCH_TESTS} support/test_support.cpp)
+    target_include_directories(mdn_torch_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(mdn_torch_tests PRIVATE mdn_torch GTest::gtest GTest::gtest_main)
+    target_compile_definitions(mdn_torch_tests PRIVATE MDN_BINARY="$<TARGET_FILE:mdn>")
+    target_precompile_headers(mdn_torch_tests PRIVATE <torch/torch.h>)
+    gtest_discover_tests(mdn_torch_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1800)
+  endif()
+endif()
+
+# The command-line contract: exit codes and one-line errors, run through the real binary.
+file(GLOB MDN_CLI_TESTS CONFIGURE_DEPENDS cli/*.cpp)
+add_executable(mdn_cli_tests ${MDN_CLI_TESTS} support/test_support.cpp)
+target_include_directories(mdn_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mdn_cli_tests PRIVATE mdn_base GTest::gtest GTest::gtest_main)
+target_compile_definitions(mdn_cli_tests PRIVATE MDN_BINARY="$<TARGET_FILE:mdn>")
+add_dependencies(mdn_cli_tests mdn)
+gtest_discover_tests(mdn_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

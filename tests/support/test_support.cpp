@@ -1,0 +1,99 @@
+#include "support/test_support.hpp"
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+namespace mdn::test {
+
+namespace fs = std::filesystem;
+
+std::optional<std::string> data_dir() {
+  if (const char* env = std::getenv("MDN_DATA")) {
+    if (fs::is_directory(env)) return std::string(env);
+    return std::nullopt;
+  }
+  const fs::path p = fs::path(MDN_SOURCE_DIR) / ".." / "shared" / "data";
+  if (fs::is_directory(p / "cmu")) return fs::weakly_canonical(p).string();
+  return std::nullopt;
+}
+
+std::string temp_dir(const std::string& tag) {
+  std::random_device rd;
+  fs::path p = fs::temp_directory_path() / ("mdn_test_" + tag + "_" + std::to_string(rd()));
+  fs::create_directories(p);
+  static std::vector<fs::path> all;
+  static struct Cleaner {
+    ~Cleaner() {
+      for (auto& d : all) {
+        std::error_code ec;
+        fs::remove_all(d, ec);
+      }
+    }
+  } cleaner;
+  all.push_back(p);
+  return p.string();
+}
+
+static std::string quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') out += "'\\''";
+    else out += c;
+  }
+  return out + "'";
+}
+
+RunResult run_shell(const std::string& command) {
+  RunResult r;
+  const std::string dir = temp_dir("run");
+  const std::string out = dir + "/out", err = dir + "/err";
+  const std::string full = command + " >" + quote(out) + " 2>" + quote(err);
+  const int status = std::system(full.c_str());
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_text(out);
+  r.err = read_text(err);
+  return r;
+}
+
+RunResult run_mdn(const std::vector<std::string>& args) {
+  std::string cmd = quote(MDN_BINARY);
+  for (const auto& a : args) cmd += " " + quote(a);
+  return run_shell(cmd);
+}
+
+bool python_has(const std::string& module) {
+  if (!fs::exists("/usr/bin/python3")) return false;
+  return run_shell("/usr/bin/python3 -c 'import " + module + "'").exit_code == 0;
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+bool file_exists(const std::string& path) { return fs::exists(path); }
+
+Skeleton chain_skeleton() {
+  std::vector<Joint> j(4);
+  j[0] = {"root", -1, Vec3(0, 0, 0), {Channel::Xposition, Channel::Yposition, Channel::Zposition, Channel::Zrotation, Channel::Xrotation, Channel::Yrotation}};
+  j[1] = {"a", 0, Vec3(0, 10, 0), {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation}};
+  j[2] = {"b", 1, Vec3(0, 10, 0), {Channel::Xrotation, Channel::Yrotation, Channel::Zrotation}};
+  j[3] = {"c", 2, Vec3(5, 0, 0), {Channel::Yrotation, Channel::Zrotation, Channel::Xrotation}};
+  return Skeleton(j, {EndSite{3, Vec3(0, 0, 3)}}, 10.0);
+}
+
+}  // namespace mdn::test

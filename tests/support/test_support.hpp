@@ -1,0 +1,46 @@
+// Test helpers: where the shared data is (MDN_DATA or ../shared/data beside the checkout; tests
+// that need it skip, saying so, when it is absent), temporary folders, running the mdn binary,
+// and small hand-made skeletons.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mdn/core/motion.hpp"
+
+namespace mdn::test {
+
+/// The shared data folder, or nullopt.
+std::optional<std::string> data_dir();
+/// A test-local empty folder under the system temp dir, removed at exit.
+std::string temp_dir(const std::string& tag);
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+/// Runs the mdn binary with `args` (shell-quoted here).
+RunResult run_mdn(const std::vector<std::string>& args);
+/// Runs a shell command line.
+RunResult run_shell(const std::string& command);
+
+/// Whether /usr/bin/python3 can import `module`.
+bool python_has(const std::string& module);
+
+void write_text(const std::string& path, const std::string& text);
+std::string read_text(const std::string& path);
+bool file_exists(const std::string& path);
+
+/// A 4-joint chain (root with 6 channels, three 3-channel joints, one End Site).
+Skeleton chain_skeleton();
+
+}  // namespace mdn::test
+
+#define MDN_REQUIRE_DATA(var)                                                       \
+  auto var##_opt = ::mdn::test::data_dir();                                       \
+  if (!var##_opt) GTEST_SKIP() << "shared data not found (set MDN_DATA or put it at ../shared/data)"; \
+  const std::string var = *var##_opt
