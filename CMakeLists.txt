@@ -25,6 +25,7 @@ pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(CGIF REQUIRED IMPORTED_TARGET cgif)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
@@ -36,7 +37,7 @@ file(GLOB MDN_BASE_SOURCES CONFIGURE_DEPENDS
 add_library(mdn_base STATIC ${MDN_BASE_SOURCES})
 target_include_directories(mdn_base PUBLIC src)
 target_link_libraries(mdn_base PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
-  PkgConfig::LIBZIP PkgConfig::CAIRO PkgConfig::CGIF Threads::Threads)
+  PkgConfig::LIBZIP PkgConfig::CAIRO PkgConfig::CGIF ZLIB::ZLIB Threads::Threads)
 target_compile_definitions(mdn_base PUBLIC MDN_VERSION="${PROJECT_VERSION}"
   MDN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
@@ -61,6 +62,9 @@ endif()
 file(GLOB MDN_APP_SOURCES CONFIGURE_DEPENDS apps/mdn/*.cpp)
 add_executable(mdn ${MDN_APP_SOURCES})
 target_link_libraries(mdn PRIVATE ${MDN_LIBS} CLI11::CLI11)
+if(MDN_WITH_TORCH)
+  target_precompile_headers(mdn PRIVATE <torch/torch.h>)
+endif()
 
 if(MDN_BUILD_TESTS)
   enable_testing()

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "mdn/io/input_error.hpp"
 
@@ -20,6 +21,14 @@ int main(int argc, char** argv) {
   mdn::cli::add_info(app);
   mdn::cli::add_convert(app);
   mdn::cli::add_noise(app);
+  mdn::cli::add_denoise(app);
+  mdn::cli::add_eval(app);
+  mdn::cli::add_methods(app);
+#ifdef MDN_WITH_TORCH
+  mdn::cli::add_train_prior(app);
+  mdn::cli::add_eval_prior(app);
+#endif
+  mdn::cli::remember_command_line(argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

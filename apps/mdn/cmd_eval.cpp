@@ -1,0 +1,58 @@
+// mdn eval --data DIR --protocol paper|extended --methods a,b,...: the paper's section 6 table.
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "mdn/eval/evaluation.hpp"
+#include "mdn/io/atomic_file.hpp"
+#include "mdn/io/input_error.hpp"
+#include "mdn/io/skeleton_json.hpp"
+#include "method_context.hpp"
+
+namespace mdn::cli {
+
+void add_eval(CLI::App& app) {
+  auto* cmd = app.add_subcommand("eval", "Measure methods on the evaluation protocol (PROTOCOL.md)");
+  static EvalOptions o;
+  static std::string methods = "noisy,keyframe-linear,gaussian,savgol,butterworth,one-euro,laplacian";
+  static std::string json_out, csv_out, md_out;
+  static ModelFlags models;
+  cmd->add_option("--data", o.data, "Folder of clips (PROTOCOL.md subject split)")->required();
+  cmd->add_option("--protocol", o.protocol, "paper | extended")->capture_default_str();
+  cmd->add_option("--methods", methods, "Comma-separated methods; a method without parameters is tuned on validation")->capture_default_str();
+  cmd->add_option("--seed", o.seed, "Seed of the window draw and the noise")->capture_default_str();
+  cmd->add_option("--windows", o.windows, "Windows per table")->capture_default_str();
+  cmd->add_option("--length", o.length, "Frames per window")->capture_default_str();
+  cmd->add_option("--tune", o.tune_metric, "Metric the validation grid minimises: mse | mpjpe")->capture_default_str();
+  cmd->add_option("--json", json_out, "Write the tables as JSON");
+  cmd->add_option("--csv", csv_out, "Write the tables as CSV");
+  cmd->add_option("--markdown", md_out, "Write the tables as markdown");
+  add_model_flags(cmd, models);
+  cmd->callback([] {
+    o.methods = split_methods(methods);
+    if (o.methods.empty()) throw InputError("--methods", "no method given");
+    if (o.windows < 1 || o.length < 3) throw InputError("--windows/--length", "need at least 1 window of 3 frames");
+    o.context = method_context(models);
+    o.quiet = globals().quiet;
+    const auto tables = run_evaluation(o);
+    std::string md;
+    for (const auto& t : tables) md += markdown_table(t) + "\n";
+    fmt::print("{}", md);
+    if (!json_out.empty()) write_json_file(json_out, tables_json(tables, o));
+    if (!csv_out.empty()) write_file_atomically(csv_out, tables_csv(tables));
+    if (!md_out.empty()) write_file_atomically(md_out, md);
+  });
+}
+
+void add_methods(CLI::App& app) {
+  auto* cmd = app.add_subcommand("methods", "List the denoising methods and their parameters");
+  cmd->callback([] {
+    for (const auto& m : method_registry().all()) {
+      std::string params;
+      for (const auto& [k, v] : m.parameters) params += fmt::format(" {}={}", k, v);
+      fmt::print("{:<20} {:<9} {}\n", m.name, m.family, m.description);
+      if (!params.empty()) fmt::print("{:<20} {:<9} parameters:{}\n", "", "", params);
+    }
+  });
+}
+
+}  // namespace mdn::cli

@@ -1,0 +1,135 @@
+// The classical methods as Denoisers: identity ("noisy"), keyframe interpolation, Gaussian,
+// Savitzky-Golay, Butterworth, One-Euro and the Laplacian-L1 objective (paper's Adam procedure
+// and the exact solver). Body tracks are continuous axis-angle, so any filtered value is a valid
+// rotation; root tracks go through the same filter (see denoiser.hpp).
+#include <fmt/format.h>
+
+#include "mdn/denoise/registry.hpp"
+#include "mdn/filters/butterworth.hpp"
+#include "mdn/filters/gaussian_filter.hpp"
+#include "mdn/filters/keyframe_interpolation.hpp"
+#include "mdn/filters/laplacian_l1.hpp"
+#include "mdn/filters/one_euro.hpp"
+#include "mdn/filters/savitzky_golay.hpp"
+
+namespace mdn {
+
+namespace {
+
+class TrackMethod : public Denoiser {
+ public:
+  TrackMethod(std::string name, std::function<Track(const Track&, double)> f) : name_(std::move(name)), f_(std::move(f)) {}
+  std::string name() const override { return name_; }
+  PoseMatrix denoise(const PoseMatrix& noisy, double fps) override { return f_(noisy, fps); }
+  std::optional<Track> filter_track(const Track& x, double fps) override { return f_(x, fps); }
+
+ private:
+  std::string name_;
+  std::function<Track(const Track&, double)> f_;
+};
+
+std::string param_text(const MethodSpec& s, const std::vector<std::pair<std::string, std::string>>& defaults) {
+  std::string t;
+  for (const auto& [k, d] : defaults) t += ":" + k + "=" + s.string(k, d);
+  return t;
+}
+
+double positive(const MethodSpec& s, const std::string& k, double d) {
+  const double v = s.number(k, d);
+  if (!(v > 0)) throw std::invalid_argument("method '" + s.name + "': " + k + " must be positive");
+  return v;
+}
+
+}  // namespace
+
+void register_classical_methods(MethodRegistry& r) {
+  r.add({"noisy", "reference", "The input unchanged (the row every method is compared with)", {}, {},
+         [](const MethodSpec&, const MethodContext&) {
+           return std::make_unique<TrackMethod>("noisy", [](const Track& x, double) { return x; });
+         }});
+  for (const std::string kind : {"nearest", "linear", "quadratic", "cubic"}) {
+    const std::vector<std::pair<std::string, std::string>> p = {{"step", "10"}};
+    r.add({"keyframe-" + kind, "classical", "Keep 1 frame in `step` and rebuild by " + kind + " interpolation (paper 4.1, pose space)", p, {},
+           [kind, p](const MethodSpec& s, const MethodContext&) {
+             const int step = s.integer("step", 10);
+             if (step < 1) throw std::invalid_argument("method '" + s.name + "': step must be at least 1");
+             const auto k = parse_interpolation_kind(kind);
+             return std::make_unique<TrackMethod>("keyframe-" + kind + param_text(s, p),
+                                                  [step, k](const Track& x, double) { return keyframe_interpolate(x, step, k); });
+           }});
+  }
+  {
+    const std::vector<std::pair<std::string, std::string>> p = {{"sigma", "2"}};
+    r.add({"gaussian", "classical", "Gaussian smoothing, sigma in frames", p,
+           {"sigma=0.75", "sigma=1", "sigma=1.25", "sigma=1.5", "sigma=1.75", "sigma=2", "sigma=2.25", "sigma=2.5", "sigma=3", "sigma=4"},
+           [p](const MethodSpec& s, const MethodContext&) {
+             const double sigma = positive(s, "sigma", 2);
+             return std::make_unique<TrackMethod>("gaussian" + param_text(s, p), [sigma](const Track& x, double) { return gaussian_filter(x, sigma); });
+           }});
+  }
+  {
+    const std::vector<std::pair<std::string, std::string>> p = {{"window", "15"}, {"order", "3"}};
+    std::vector<std::string> grid;
+    for (int o : {2, 3, 4, 5})
+      for (int w = 5; w <= 31; w += 2)
+        if (w > o + 1) grid.push_back(fmt::format("window={}:order={}", w, o));
+    r.add({"savgol", "classical", "Savitzky-Golay: least-squares polynomial of `order` over `window` frames", p, grid,
+           [p](const MethodSpec& s, const MethodContext&) {
+             const int w = s.integer("window", 15), o = s.integer("order", 3);
+             if (w < 1 || w % 2 == 0 || o < 0 || o >= w) throw std::invalid_argument("method 'savgol': window must be odd and above order");
+             return std::make_unique<TrackMethod>("savgol" + param_text(s, p), [w, o](const Track& x, double) { return savitzky_golay(x, w, o); });
+           }});
+  }
+  {
+    const std::vector<std::pair<std::string, std::string>> p = {{"cutoff", "4"}, {"order", "4"}};
+    std::vector<std::string> grid;
+    for (int o : {1, 2, 4})
+      for (double c : {1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0}) grid.push_back(fmt::format("cutoff={:g}:order={}", c, o));
+    r.add({"butterworth", "classical", "Zero-phase Butterworth low-pass (forward-backward), cutoff in Hz", p, grid,
+           [p](const MethodSpec& s, const MethodContext&) {
+             const double c = positive(s, "cutoff", 4);
+             const int o = s.integer("order", 4);
+             if (o < 1 || o > 12) throw std::invalid_argument("method 'butterworth': order must be in 1..12");
+             return std::make_unique<TrackMethod>("butterworth" + param_text(s, p), [c, o](const Track& x, double fps) {
+               if (c >= fps / 2) throw std::invalid_argument(fmt::format("butterworth: cutoff {:g} Hz is not below the Nyquist rate {:g} Hz", c, fps / 2));
+               return butterworth_filtfilt(x, c, fps, o);
+             });
+           }});
+  }
+  {
+    const std::vector<std::pair<std::string, std::string>> p = {{"min_cutoff", "3"}, {"beta", "0.5"}, {"d_cutoff", "1"}};
+    std::vector<std::string> grid;
+    for (double mc : {0.5, 1.0, 1.5, 2.0, 3.0, 5.0})
+      for (double b : {0.0, 0.05, 0.1, 0.3, 0.5, 1.0}) grid.push_back(fmt::format("min_cutoff={:g}:beta={:g}", mc, b));
+    r.add({"one-euro", "classical", "One-Euro filter (causal, speed-adaptive), cutoffs in Hz", p, grid,
+           [p](const MethodSpec& s, const MethodContext&) {
+             const double mc = positive(s, "min_cutoff", 3), b = s.number("beta", 0.5), dc = positive(s, "d_cutoff", 1);
+             if (b < 0) throw std::invalid_argument("method 'one-euro': beta must be non-negative");
+             return std::make_unique<TrackMethod>("one-euro" + param_text(s, p),
+                                                  [mc, b, dc](const Track& x, double fps) { return one_euro_filter(x, fps, mc, b, dc); });
+           }});
+  }
+  {
+    const std::vector<std::pair<std::string, std::string>> p = {{"lambda", "0.1"}, {"iterations", "10000"}, {"lr", "0.05"}};
+    r.add({"laplacian-adam", "classical", "min ||x-y||^2 + lambda ||Lap x||_1 by the paper's Adam procedure (4.2)", p, {},
+           [p](const MethodSpec& s, const MethodContext&) {
+             const double l = s.number("lambda", 0.1), lr = positive(s, "lr", 0.05);
+             const int it = s.integer("iterations", 10000);
+             if (l < 0 || it < 1) throw std::invalid_argument("method 'laplacian-adam': lambda >= 0 and iterations >= 1");
+             return std::make_unique<TrackMethod>("laplacian-adam" + param_text(s, p),
+                                                  [l, it, lr](const Track& x, double) { return laplacian_l1_adam(x, l, it, lr).x; });
+           }});
+  }
+  {
+    const std::vector<std::pair<std::string, std::string>> p = {{"lambda", "0.1"}};
+    r.add({"laplacian", "classical", "min ||x-y||^2 + lambda ||Lap x||_1 solved exactly (interior point + active-set polish)", p,
+           {"lambda=0.03", "lambda=0.1", "lambda=0.2", "lambda=0.3", "lambda=0.5", "lambda=1", "lambda=2", "lambda=4"},
+           [p](const MethodSpec& s, const MethodContext&) {
+             const double l = s.number("lambda", 0.1);
+             if (l < 0) throw std::invalid_argument("method 'laplacian': lambda must be non-negative");
+             return std::make_unique<TrackMethod>("laplacian" + param_text(s, p), [l](const Track& x, double) { return laplacian_l1_exact(x, l).x; });
+           }});
+  }
+}
+
+}  // namespace mdn

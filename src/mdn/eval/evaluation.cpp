@@ -1,0 +1,197 @@
+#include "mdn/eval/evaluation.hpp"
+
+#include <fmt/format.h>
+
+#include "mdn/io/input_error.hpp"
+#include "mdn/util/progress.hpp"
+
+namespace mdn {
+
+std::vector<WindowSetSpec> protocol_specs(const std::string& protocol, unsigned long long seed, int windows, int length,
+                                          std::vector<std::string>* titles) {
+  std::vector<WindowSetSpec> out;
+  auto add = [&](const NoiseSpec& n, const std::string& title) {
+    WindowSetSpec s;
+    s.windows = windows;
+    s.length = length;
+    s.noise = n;
+    s.seed = seed;
+    out.push_back(s);
+    if (titles) titles->push_back(title);
+  };
+  if (protocol == "paper") {
+    add(NoiseSpec{}, "paper protocol: i.i.d. Gaussian noise, sigma 0.1");
+  } else if (protocol == "extended") {
+    for (double s : {0.02, 0.05, 0.1, 0.2}) {
+      NoiseSpec n;
+      n.sigma = s;
+      add(n, fmt::format("i.i.d. Gaussian noise, sigma {:g}", s));
+    }
+    for (NoiseKind k : {NoiseKind::Correlated, NoiseKind::Spikes, NoiseKind::Dropout}) {
+      NoiseSpec n;
+      n.kind = k;
+      add(n, describe(n));
+    }
+  } else {
+    throw InputError("--protocol", "expected paper or extended, found '" + protocol + "'");
+  }
+  return out;
+}
+
+namespace {
+
+struct Candidate {
+  std::string spec;
+  bool tuned = false;
+};
+
+}  // namespace
+
+std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
+  std::vector<std::string> titles;
+  const auto specs = protocol_specs(o.protocol, o.seed, o.windows, o.length, &titles);
+  auto refs = scan_clips(o.data);
+  std::vector<ClipRef> train_refs, val_refs, test_refs;
+  for (const auto& r : refs) (r.split == Split::Train ? train_refs : r.split == Split::Validation ? val_refs : test_refs).push_back(r);
+  if (test_refs.empty()) throw InputError(o.data, "no clip falls in the test split");
+  if (val_refs.empty()) throw InputError(o.data, "no clip falls in the validation split");
+  DatasetOptions dopt;
+  long total = static_cast<long>(refs.size());
+  Progress load("loading clips", total, o.quiet);
+  long done = 0;
+  auto tick = [&](int, int) { load.update(++done); };
+  const auto train = load_clips(train_refs, dopt, tick);
+  const auto val = load_clips(val_refs, dopt, tick);
+  const auto test = load_clips(test_refs, dopt, tick);
+  load.finish();
+  const std::vector<int> joints = train.empty() ? select_moving_joints(test) : select_moving_joints(train);
+
+  std::vector<EvalTable> tables;
+  const MethodRegistry& reg = method_registry();
+  std::vector<std::unique_ptr<Denoiser>> cache;
+  for (size_t t = 0; t < specs.size(); ++t) {
+    EvalTable table;
+    table.title = titles[t];
+    table.spec = specs[t];
+    WindowSetSpec val_spec = specs[t];
+    const WindowSet vset = build_window_set(val, joints, val_spec);
+    const WindowSet tset = build_window_set(test, joints, specs[t]);
+    long steps = 0;
+    for (const auto& m : o.methods) {
+      const MethodSpec ms = MethodSpec::parse(m);
+      const MethodInfo* info = reg.find(ms.name);
+      steps += (info && ms.params.empty() && !info->grid.empty()) ? static_cast<long>(info->grid.size()) + 1 : 1;
+    }
+    Progress bar("eval " + std::to_string(t + 1) + "/" + std::to_string(specs.size()), steps, o.quiet);
+    long step = 0;
+    for (const auto& m : o.methods) {
+      MethodSpec ms;
+      try {
+        ms = MethodSpec::parse(m);
+      } catch (const std::invalid_argument& e) {
+        throw InputError("--methods", e.what());
+      }
+      const MethodInfo* info = reg.find(ms.name);
+      if (!info) {
+        try {
+          reg.make(ms, o.context);
+        } catch (const std::invalid_argument& e) {
+          throw InputError("--methods", e.what());
+        }
+      }
+      std::string chosen;
+      MethodSpec use = ms;
+      if (ms.params.empty() && !info->grid.empty()) {
+        double best = 1e300;
+        for (const auto& g : info->grid) {
+          MethodSpec cand = MethodSpec::parse(ms.name + ":" + g);
+          auto d = reg.make(cand, o.context);
+          const MethodRow r = evaluate_method(*d, vset);
+          const double score = o.tune_metric == "mpjpe" ? r.mpjpe_mm : r.mse;
+          if (score < best) {
+            best = score;
+            use = cand;
+          }
+          bar.update(++step, ms.name + " " + g);
+        }
+        chosen = use.text();
+      }
+      std::unique_ptr<Denoiser> d;
+      try {
+        d = reg.make(use, o.context);
+      } catch (const std::invalid_argument& e) {
+        throw InputError("--methods", e.what());
+      }
+      MethodRow row = evaluate_method(*d, tset);
+      row.chosen_on_validation = chosen;
+      table.rows.push_back(row);
+      bar.update(++step, ms.name);
+      bar.log(fmt::format("  {:<40} MSE {:.5f}  MPJPE {:.1f} mm  accel {:.2f}  {:.2f} ms/clip", row.method, row.mse, row.mpjpe_mm, row.accel,
+                          row.ms_per_clip));
+    }
+    bar.finish();
+    tables.push_back(std::move(table));
+  }
+  return tables;
+}
+
+std::string markdown_table(const EvalTable& t) {
+  const MethodRow* gauss = nullptr;
+  for (const auto& r : t.rows)
+    if (r.method.rfind("gaussian", 0) == 0) {
+      if (!gauss || r.mse < gauss->mse) gauss = &r;
+    }
+  std::string s = "### " + t.title + fmt::format(" ({} windows of {} frames, seed {})\n\n", t.spec.windows, t.spec.length, t.spec.seed);
+  s += "| method | MSE | grad | lap | MPJPE mm | accel mm/f^2 | MPJPE p95 | MPJPE max | ms/clip |";
+  if (gauss) s += " MSE vs best Gaussian | MPJPE vs best Gaussian |";
+  s += "\n|---|---|---|---|---|---|---|---|---|";
+  if (gauss) s += "---|---|";
+  s += "\n";
+  for (const auto& r : t.rows) {
+    s += fmt::format("| {} | {:.5f} | {:.5f} | {:.5f} | {:.1f} | {:.2f} | {:.1f} | {:.1f} | {:.2f} |", r.method, r.mse, r.grad, r.lap,
+                     r.mpjpe_mm, r.accel, r.mpjpe_p95, r.mpjpe_max, r.ms_per_clip);
+    if (gauss)
+      s += fmt::format(" {:+.1f}% | {:+.1f}% |", 100.0 * (r.mse / gauss->mse - 1), 100.0 * (r.mpjpe_mm / gauss->mpjpe_mm - 1));
+    s += "\n";
+  }
+  bool any = false;
+  for (const auto& r : t.rows)
+    if (!r.chosen_on_validation.empty()) any = true;
+  if (any) {
+    s += "\nParameters chosen on the validation split (lowest MSE):";
+    for (const auto& r : t.rows)
+      if (!r.chosen_on_validation.empty()) s += " `" + r.chosen_on_validation + "`";
+    s += "\n";
+  }
+  return s;
+}
+
+nlohmann::json tables_json(const std::vector<EvalTable>& tables, const EvalOptions& o) {
+  nlohmann::json out;
+  out["protocol"] = o.protocol;
+  out["seed"] = o.seed;
+  out["data"] = o.data;
+  nlohmann::json ts = nlohmann::json::array();
+  for (const auto& t : tables) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const auto& r : t.rows)
+      rows.push_back({{"method", r.method}, {"mse", r.mse}, {"grad", r.grad}, {"lap", r.lap}, {"mpjpe_mm", r.mpjpe_mm},
+                      {"accel", r.accel}, {"ms_per_clip", r.ms_per_clip}, {"mpjpe_p95_mm", r.mpjpe_p95}, {"mpjpe_max_mm", r.mpjpe_max},
+                      {"chosen_on_validation", r.chosen_on_validation}});
+    ts.push_back({{"title", t.title}, {"noise", describe(t.spec.noise)}, {"windows", t.spec.windows}, {"length", t.spec.length}, {"rows", rows}});
+  }
+  out["tables"] = ts;
+  if (!tables.empty()) out["rows"] = ts[0]["rows"];
+  return out;
+}
+
+std::string tables_csv(const std::vector<EvalTable>& tables) {
+  std::string s = "table,noise,method,mse,grad,lap,mpjpe_mm,accel,ms_per_clip,mpjpe_p95_mm,mpjpe_max_mm,chosen_on_validation\n";
+  for (size_t i = 0; i < tables.size(); ++i)
+    for (const auto& r : tables[i].rows)
+      s += fmt::format("{},\"{}\",{},{},{},{},{},{},{},{},{},{}\n", i, describe(tables[i].spec.noise), r.method, r.mse, r.grad, r.lap, r.mpjpe_mm,
+                       r.accel, r.ms_per_clip, r.mpjpe_p95, r.mpjpe_max, r.chosen_on_validation);
+  return s;
+}
+
+}  // namespace mdn

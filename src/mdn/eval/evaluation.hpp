@@ -1,0 +1,51 @@
+// `mdn eval` as a library call: load the splits, build the validation and test window sets of a
+// protocol, choose each grid method's parameters on validation, measure every method on test,
+// and render the results (markdown table in the shape of the paper's section 6, JSON, CSV).
+//
+// Protocols: "paper" = 100 windows of 60 frames, i.i.d. Gaussian sigma 0.1; "extended" = the
+// paper's table at sigma 0.02, 0.05, 0.1, 0.2 and one table per other noise model. Parameters
+// are chosen on validation by the lowest MSE (mean of MSE and MPJPE ranks would reward a filter
+// for one metric's scale; MSE is the paper's headline metric and is what the tables lead with).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mdn/denoise/registry.hpp"
+#include "mdn/eval/protocol.hpp"
+
+namespace mdn {
+
+struct EvalTable {
+  std::string title;
+  WindowSetSpec spec;
+  std::vector<MethodRow> rows;
+};
+
+struct EvalOptions {
+  std::string data;
+  std::string protocol = "paper";
+  std::vector<std::string> methods;
+  unsigned long long seed = 0;
+  int windows = 100;
+  int length = 60;
+  MethodContext context;
+  bool quiet = false;
+  std::string tune_metric = "mse";
+};
+
+std::vector<WindowSetSpec> protocol_specs(const std::string& protocol, unsigned long long seed, int windows, int length,
+                                          std::vector<std::string>* titles);
+
+/// Runs the evaluation. `progress` (may be empty) gets one line per finished method.
+std::vector<EvalTable> run_evaluation(const EvalOptions& options);
+
+std::string markdown_table(const EvalTable& t);
+nlohmann::json tables_json(const std::vector<EvalTable>& tables, const EvalOptions& o);
+std::string tables_csv(const std::vector<EvalTable>& tables);
+
+}  // namespace mdn

@@ -1,0 +1,58 @@
+#include "mdn/eval/metrics.hpp"
+
+#include "mdn/core/forward_kinematics.hpp"
+
+namespace mdn {
+
+double mean_squared_difference(const PoseMatrix& a, const PoseMatrix& b) { return a.size() ? (a - b).array().square().mean() : 0.0; }
+
+double mean_squared_gradient(const PoseMatrix& x) {
+  if (x.rows() < 2) return 0.0;
+  return (x.bottomRows(x.rows() - 1) - x.topRows(x.rows() - 1)).array().square().mean();
+}
+
+double mean_squared_laplacian(const PoseMatrix& x) {
+  if (x.rows() < 3) return 0.0;
+  const Eigen::Index n = x.rows();
+  return (x.bottomRows(n - 2) - 2 * x.middleRows(1, n - 2) + x.topRows(n - 2)).array().square().mean();
+}
+
+Eigen::MatrixX3d positions_mm(const Motion& motion, const std::vector<int>& joints, const PoseMatrix& pose) {
+  Motion m = motion;
+  set_body_pose(m, joints, pose);
+  const double unit = motion.skeleton().unit_mm() > 0 ? motion.skeleton().unit_mm() : 1.0;
+  return joint_positions(m) * unit;
+}
+
+WindowMetrics measure_window(const Motion& clean_motion, const std::vector<int>& joints, const PoseMatrix& clean,
+                             const PoseMatrix& est, const Eigen::MatrixX3d* clean_pos) {
+  WindowMetrics w;
+  w.mse = mean_squared_difference(est, clean);
+  w.grad = mean_squared_gradient(est);
+  w.lap = mean_squared_laplacian(est);
+  const Eigen::MatrixX3d pc = clean_pos ? *clean_pos : positions_mm(clean_motion, joints, clean);
+  const Eigen::MatrixX3d pe = positions_mm(clean_motion, joints, est);
+  const int J = clean_motion.num_joints(), T = clean_motion.num_frames();
+  w.per_frame_mpjpe.resize(T);
+  double total = 0;
+  for (int f = 0; f < T; ++f) {
+    double s = 0;
+    for (int j = 0; j < J; ++j) s += (pe.row(f * J + j) - pc.row(f * J + j)).norm();
+    w.per_frame_mpjpe[f] = s / J;
+    total += s;
+  }
+  w.mpjpe_mm = T ? total / (static_cast<double>(T) * J) : 0;
+  double acc = 0;
+  long n = 0;
+  for (int f = 1; f + 1 < T; ++f)
+    for (int j = 0; j < J; ++j) {
+      const Eigen::RowVector3d ae = pe.row((f + 1) * J + j) - 2 * pe.row(f * J + j) + pe.row((f - 1) * J + j);
+      const Eigen::RowVector3d ac = pc.row((f + 1) * J + j) - 2 * pc.row(f * J + j) + pc.row((f - 1) * J + j);
+      acc += (ae - ac).norm();
+      ++n;
+    }
+  w.accel = n ? acc / n : 0;
+  return w;
+}
+
+}  // namespace mdn

@@ -1,0 +1,34 @@
+// The quality metrics of PROTOCOL.md, measured on one window.
+//
+// Contract. `clean` and `estimate` are T x 3K body-pose tracks (axis-angle radians) of the same
+// joints; `clean_motion` is the clean window as a Motion (its root and non-body joints are used
+// for both, so that MPJPE measures the body pose only). MSE, grad and lap are means over frames
+// and components (grad and lap of the estimate); MPJPE is the mean Euclidean distance in mm over
+// every joint of the skeleton (End Sites excluded); accel the mean distance, mm per frame^2,
+// between second differences of the joint positions. `per_frame_mpjpe` lists each frame's MPJPE.
+// Millimetres use the skeleton's unit_mm (1 when unknown: file units).
+#pragma once
+
+#include <vector>
+
+#include "mdn/core/motion.hpp"
+#include "mdn/data/pose_vector.hpp"
+
+namespace mdn {
+
+struct WindowMetrics {
+  double mse = 0, grad = 0, lap = 0, mpjpe_mm = 0, accel = 0;
+  std::vector<double> per_frame_mpjpe;
+};
+
+/// Joint positions (frames x J x 3 as rows f*J + j) of `motion` with `joints` set from `pose`, in mm.
+Eigen::MatrixX3d positions_mm(const Motion& motion, const std::vector<int>& joints, const PoseMatrix& pose);
+
+WindowMetrics measure_window(const Motion& clean_motion, const std::vector<int>& joints, const PoseMatrix& clean,
+                             const PoseMatrix& estimate, const Eigen::MatrixX3d* clean_positions_mm = nullptr);
+
+double mean_squared_difference(const PoseMatrix& a, const PoseMatrix& b);
+double mean_squared_gradient(const PoseMatrix& x);
+double mean_squared_laplacian(const PoseMatrix& x);
+
+}  // namespace mdn

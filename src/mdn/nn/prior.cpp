@@ -1,0 +1,130 @@
+#include "mdn/nn/prior.hpp"
+
+#include <filesystem>
+
+#include "mdn/io/atomic_file.hpp"
+#include "mdn/io/input_error.hpp"
+#include "mdn/io/skeleton_json.hpp"
+
+namespace mdn {
+
+torch::Tensor to_tensor(const Eigen::MatrixXd& m) {
+  auto t = torch::empty({m.rows(), m.cols()}, torch::kFloat32);
+  auto a = t.accessor<float, 2>();
+  for (Eigen::Index r = 0; r < m.rows(); ++r)
+    for (Eigen::Index c = 0; c < m.cols(); ++c) a[r][c] = static_cast<float>(m(r, c));
+  return t;
+}
+
+Eigen::MatrixXd to_matrix(const torch::Tensor& tin) {
+  auto t = tin.detach().to(torch::kCPU, torch::kFloat64).contiguous();
+  if (t.dim() == 1) t = t.unsqueeze(0);
+  t = t.reshape({-1, t.size(-1)});
+  Eigen::MatrixXd m(t.size(0), t.size(1));
+  auto a = t.accessor<double, 2>();
+  for (int64_t r = 0; r < t.size(0); ++r)
+    for (int64_t c = 0; c < t.size(1); ++c) m(r, c) = a[r][c];
+  return m;
+}
+
+std::string Prior::sidecar_path(const std::string& model_path) {
+  return std::filesystem::path(model_path).replace_extension(".json").string();
+}
+
+void Prior::describe_into_sidecar() {
+  const auto& c = vae->config();
+  sidecar["kind"] = "mdn-prior";
+  sidecar["format_version"] = 1;
+  sidecar["skeleton"] = skeleton_to_json(skeleton);
+  sidecar["body_joints"] = joint_names(skeleton, body_joints);
+  nlohmann::json fixed = nlohmann::json::array();
+  for (const auto& q : fixed_rotations) fixed.push_back({q.w(), q.x(), q.y(), q.z()});
+  sidecar["fixed_rotations"] = fixed;
+  sidecar["fps"] = fps;
+  sidecar["config"] = {{"input_dim", c.input_dim}, {"latent", c.latent}, {"hidden", c.hidden}, {"blocks", c.blocks}, {"linear_path", c.linear_path}};
+  sidecar["alpha"] = alpha;
+}
+
+void Prior::save(const std::string& model_path) const {
+  AtomicOutput out(model_path);
+  torch::serialize::OutputArchive a;
+  Vae v = vae;
+  v->save(a);
+  a.save_to(out.temp_path());
+  write_json_file(sidecar_path(model_path), sidecar);
+  out.commit();
+}
+
+Prior Prior::load(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path, "no such model file");
+  const std::string side = sidecar_path(path);
+  if (!std::filesystem::exists(side, ec)) throw InputError(path, "has no sidecar " + side + " (a prior is NAME.pt plus NAME.json)");
+  Prior p;
+  p.sidecar = read_json_file(side);
+  try {
+    if (p.sidecar.value("kind", "") != "mdn-prior") throw InputError(side, "is not an mdn prior sidecar (kind is not 'mdn-prior')");
+    p.skeleton = skeleton_from_json(p.sidecar.at("skeleton"), side);
+    std::string missing;
+    p.body_joints = joints_by_name(p.skeleton, p.sidecar.at("body_joints").get<std::vector<std::string>>(), &missing);
+    if (p.body_joints.empty()) throw InputError(side, "body joint '" + missing + "' is not in its skeleton");
+    for (const auto& q : p.sidecar.at("fixed_rotations")) p.fixed_rotations.push_back(Quat(q[0], q[1], q[2], q[3]).normalized());
+    if (static_cast<int>(p.fixed_rotations.size()) != p.skeleton.num_joints()) throw InputError(side, "fixed_rotations does not list every joint");
+    p.fps = p.sidecar.at("fps").get<double>();
+    p.alpha = p.sidecar.value("alpha", 0.0);
+    const auto& c = p.sidecar.at("config");
+    VaeConfig vc;
+    vc.input_dim = c.at("input_dim").get<int>();
+    vc.latent = c.at("latent").get<int>();
+    vc.hidden = c.at("hidden").get<int>();
+    vc.blocks = c.at("blocks").get<int>();
+    vc.linear_path = c.at("linear_path").get<bool>();
+    if (vc.input_dim != 3 * static_cast<int>(p.body_joints.size())) throw InputError(side, "input_dim does not match the body joints");
+    if (vc.latent < 1 || vc.latent > 4096 || vc.hidden < 1 || vc.hidden > 65536 || vc.blocks < 0 || vc.blocks > 64)
+      throw InputError(side, "configuration out of range");
+    p.vae = Vae(vc);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(side, std::string("bad prior sidecar: ") + e.what());
+  }
+  try {
+    torch::serialize::InputArchive a;
+    a.load_from(path);
+    p.vae->load(a);
+  } catch (const c10::Error& e) {
+    throw InputError(path, "is not a LibTorch model archive matching its sidecar (" + std::string(e.what_without_backtrace()).substr(0, 160) + ")");
+  }
+  p.vae->eval();
+  p.fk = TorchFk(p.skeleton, p.body_joints, p.fixed_rotations);
+  return p;
+}
+
+std::vector<int> Prior::body_joints_for(const Skeleton& clip, const std::string& name) const {
+  std::vector<int> out;
+  for (int j : body_joints) {
+    const std::string& jn = skeleton.joint(j).name;
+    const int c = clip.find(jn);
+    if (c < 0) throw InputError(name, "skeleton does not match the model: it has no joint '" + jn + "'");
+    const int mp = skeleton.parent(j), cp = clip.parent(c);
+    const std::string mpn = mp < 0 ? "" : skeleton.joint(mp).name, cpn = cp < 0 ? "" : clip.joint(cp).name;
+    if (mpn != cpn) throw InputError(name, "skeleton does not match the model: joint '" + jn + "' has parent '" + cpn + "', the model's has '" + mpn + "'");
+    const Vec3 a = skeleton.joint(j).offset * skeleton.unit_mm(), b = clip.joint(c).offset * clip.unit_mm();
+    if (skeleton.unit_mm() > 0 && clip.unit_mm() > 0 && (a - b).norm() > 0.25 * a.norm() + 1.0)
+      throw InputError(name, "skeleton does not match the model: joint '" + jn + "' has a different offset");
+    out.push_back(c);
+  }
+  return out;
+}
+
+Eigen::MatrixXd Prior::encode_mean(const PoseMatrix& pose) const {
+  torch::NoGradGuard ng;
+  Vae v = vae;
+  return to_matrix(v->encode(to_tensor(pose)).first);
+}
+
+PoseMatrix Prior::decode(const Eigen::MatrixXd& z) const {
+  torch::NoGradGuard ng;
+  Vae v = vae;
+  return to_matrix(v->decode(to_tensor(z)));
+}
+
+}  // namespace mdn

@@ -1,0 +1,64 @@
+#include "mdn/nn/vae.hpp"
+
+namespace mdn {
+
+namespace {
+torch::nn::Functional lrelu() { return torch::nn::Functional(torch::leaky_relu, 0.01); }
+}  // namespace
+
+ResidualBlockImpl::ResidualBlockImpl(int width) { fc = register_module("fc", torch::nn::Linear(width, width)); }
+
+torch::Tensor ResidualBlockImpl::forward(const torch::Tensor& x) { return x + torch::leaky_relu(fc->forward(x), 0.01); }
+
+VaeImpl::VaeImpl(const VaeConfig& c) : config_(c) {
+  const int H = c.hidden, H2 = std::max(1, c.hidden / 2);
+  enc = torch::nn::Sequential(torch::nn::Linear(c.input_dim, H2), lrelu(), torch::nn::Linear(H2, H), lrelu(),
+                              torch::nn::Linear(H, H), lrelu());
+  for (int b = 0; b < c.blocks; ++b) enc->push_back(ResidualBlock(H));
+  dec = torch::nn::Sequential(torch::nn::Linear(c.latent, H2), lrelu(), torch::nn::Linear(H2, H), lrelu(),
+                              torch::nn::Linear(H, H), lrelu());
+  for (int b = 0; b < c.blocks; ++b) dec->push_back(ResidualBlock(H));
+  register_module("enc", enc);
+  register_module("dec", dec);
+  enc_out = register_module("enc_out", torch::nn::Linear(H, 2 * c.latent));
+  dec_out = register_module("dec_out", torch::nn::Linear(H, c.input_dim));
+  if (c.linear_path) {
+    enc_linear = register_module("enc_linear", torch::nn::Linear(torch::nn::LinearOptions(c.input_dim, c.latent).bias(false)));
+    dec_linear = register_module("dec_linear", torch::nn::Linear(torch::nn::LinearOptions(c.latent, c.input_dim).bias(false)));
+  }
+  mean = register_buffer("mean", torch::zeros({c.input_dim}));
+  scale = register_buffer("scale", torch::ones({1}));
+}
+
+std::pair<torch::Tensor, torch::Tensor> VaeImpl::encode(const torch::Tensor& pose) {
+  const auto x = (pose - mean) / scale;
+  auto h = enc_out->forward(enc->forward(x));
+  auto mu = h.narrow(-1, 0, config_.latent);
+  auto logvar = h.narrow(-1, config_.latent, config_.latent);
+  if (config_.linear_path) mu = mu + enc_linear->forward(x);
+  return {mu, logvar};
+}
+
+torch::Tensor VaeImpl::decode(const torch::Tensor& z) {
+  auto x = dec_out->forward(dec->forward(z));
+  if (config_.linear_path) x = x + dec_linear->forward(z);
+  return x * scale + mean;
+}
+
+void VaeImpl::initialise(const torch::Tensor& m, double s, const torch::Tensor& components, const torch::Tensor& variances) {
+  torch::NoGradGuard ng;
+  mean.copy_(m);
+  scale.fill_(s);
+  if (!config_.linear_path) return;
+  // Whitened PCA: z = diag(1/sqrt(var)) U^T x, x = U diag(sqrt(var)) z, in the scaled space.
+  const auto sd = torch::sqrt(variances.clamp_min(1e-12)) / s;  // std of each component, scaled
+  enc_linear->weight.copy_(components.t() / sd.unsqueeze(1));
+  dec_linear->weight.copy_(components * sd.unsqueeze(0));
+  enc_out->weight.zero_();
+  enc_out->bias.zero_();
+  enc_out->bias.narrow(0, config_.latent, config_.latent).fill_(std::log(1e-2));
+  dec_out->weight.zero_();
+  dec_out->bias.zero_();
+}
+
+}  // namespace mdn
