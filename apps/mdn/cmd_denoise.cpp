@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "mdn/data/pose_vector.hpp"
+#include "mdn/denoise/clip_denoise.hpp"
 #include "mdn/denoise/registry.hpp"
 #include "mdn/io/input_error.hpp"
 #include "method_context.hpp"
@@ -34,10 +35,8 @@ void add_denoise(CLI::App& app) {
     Motion clip = read_input(in, flags);
     if (flags.fill) clip = fill_nonfinite(clip, in);
     std::vector<int> body = resolve_joints(*denoiser, clip, joints, in);
-    Motion work = clip;
-    const double need_fps = denoiser->required_fps();
     const auto t0 = std::chrono::steady_clock::now();
-    Motion result = denoise_at_rate(*denoiser, clip, body, need_fps, DenoiseMotionOptions{keep_root});
+    Motion result = denoise_clip(*denoiser, clip, body, ClipDenoiseOptions{keep_root});
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_motion(result, out);
     if (!globals().quiet)

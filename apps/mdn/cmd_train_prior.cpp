@@ -30,6 +30,7 @@ void add_train_prior(CLI::App& app) {
   cmd->add_option("--w-pos", o.w_pos, "Weight of the joint-position MSE (metres^2)")->capture_default_str();
   cmd->add_option("--w-grad", o.w_grad, "Weight of L_grad (equation 2)")->capture_default_str();
   cmd->add_option("--input-noise", o.input_noise, "Std of noise added to encoder inputs, radians")->capture_default_str();
+  cmd->add_option("--position-metric", o.position_metric, "Weight of joint positions in the metric of the linear path's initial fit (0: plain PCA)")->capture_default_str();
   cmd->add_option("--mirror", o.mirror, "Augment with left/right mirrored poses (true/false)")->capture_default_str();
   cmd->add_option("--patience", o.patience, "Stop after N epochs without validation improvement (0: never)")->capture_default_str();
   cmd->add_option("--stop-after", o.stop_after, "Stop this run after N epochs (resume later)");
@@ -43,8 +44,8 @@ void add_train_prior(CLI::App& app) {
     o.command_line = command_line();
     const auto r = train_prior(o);
     if (!o.quiet)
-      fmt::print(stderr, "train-prior: {} epochs in {:.0f} s; best validation MSE {:.5f} at epoch {} -> {}\n", r.epochs_run, r.seconds,
-                 r.best_val_mse, r.best_epoch, o.out);
+      fmt::print(stderr, "train-prior: {} epochs in {:.0f} s; best validation objective {:.6f} at epoch {} -> {}\n", r.epochs_run, r.seconds,
+                 r.best_val_objective, r.best_epoch, o.out);
   });
 }
 

@@ -4,7 +4,12 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "mdn/denoise/registry.hpp"
 #include "mdn/io/input_error.hpp"
+#ifdef MDN_WITH_TORCH
+#include "mdn/learned/register_learned.hpp"
+#include "mdn/nn/torch_threads.hpp"
+#endif
 
 namespace mdn::cli {
 Globals& globals() {
@@ -29,6 +34,10 @@ int main(int argc, char** argv) {
   mdn::cli::add_eval_prior(app);
 #endif
   mdn::cli::remember_command_line(argc, argv);
+#ifdef MDN_WITH_TORCH
+  mdn::register_learned_methods(mdn::method_registry());
+  mdn::set_torch_threads(1);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

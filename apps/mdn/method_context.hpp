@@ -1,6 +1,5 @@
 // How commands turn a method name into a Denoiser: model flags (--prior, --model), the default
-// method, the body joints a method works on for a given clip, running a method whose model
-// expects another frame rate, and filling NaN frames (--fill).
+// method, and the body joints a method works on for a given clip.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -28,9 +27,4 @@ std::string default_method();
 std::string models_dir();
 
 std::vector<int> resolve_joints(const Denoiser& d, const Motion& clip, const std::vector<std::string>& names, const std::string& clip_name);
-/// Runs the method at its required frame rate (resampling in and out) when it has one.
-Motion denoise_at_rate(Denoiser& d, const Motion& clip, const std::vector<int>& joints, double fps, const DenoiseMotionOptions& o);
-/// Frames with NaN/inf rotation or translation become interpolated from their finite neighbours.
-Motion fill_nonfinite(const Motion& m, const std::string& name);
-
 }  // namespace mdn::cli

@@ -2,7 +2,8 @@
 // of `order` with cutoff `cutoff_hz` (bilinear transform with pre-warping), run forward then
 // backward, so the magnitude response is |H|^2 and the phase is zero. Borders as filtfilt's
 // defaults: odd extension by 3 * (order + 1) samples and steady-state initial conditions. The DC
-// gain is 1: constants pass unchanged; so do linear ramps, thanks to the odd extension.
+// gain is 1: constants pass unchanged; linear ramps pass unchanged away from the ends (the
+// initial state assumes a constant, so a ramp's first samples carry a short transient).
 #pragma once
 
 #include <vector>

@@ -10,7 +10,15 @@ void set_torch_threads(int threads) {
   if (threads < 1) threads = 1;
   setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
   torch::set_num_threads(threads);
-  torch::set_num_interop_threads(1);
+  static bool interop_set = false;
+  if (!interop_set) {
+    interop_set = true;
+    try {
+      torch::set_num_interop_threads(1);
+    } catch (const c10::Error&) {
+      // already started: LibTorch allows setting it only once, before any inter-op work
+    }
+  }
 }
 
 }  // namespace mdn

@@ -45,15 +45,14 @@ torch::Tensor VaeImpl::decode(const torch::Tensor& z) {
   return x * scale + mean;
 }
 
-void VaeImpl::initialise(const torch::Tensor& m, double s, const torch::Tensor& components, const torch::Tensor& variances) {
+void VaeImpl::initialise(const torch::Tensor& m, double s, const torch::Tensor& encoder, const torch::Tensor& decoder) {
   torch::NoGradGuard ng;
   mean.copy_(m);
   scale.fill_(s);
   if (!config_.linear_path) return;
-  // Whitened PCA: z = diag(1/sqrt(var)) U^T x, x = U diag(sqrt(var)) z, in the scaled space.
-  const auto sd = torch::sqrt(variances.clamp_min(1e-12)) / s;  // std of each component, scaled
-  enc_linear->weight.copy_(components.t() / sd.unsqueeze(1));
-  dec_linear->weight.copy_(components * sd.unsqueeze(0));
+  // The networks see (pose - mean) / s and produce the same scaled space.
+  enc_linear->weight.copy_(encoder * s);
+  dec_linear->weight.copy_(decoder / s);
   enc_out->weight.zero_();
   enc_out->bias.zero_();
   enc_out->bias.narrow(0, config_.latent, config_.latent).fill_(std::log(1e-2));

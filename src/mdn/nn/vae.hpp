@@ -5,9 +5,10 @@
 // residual blocks, -> D. Leaky ReLU (slope 0.01). Poses enter and leave in radians; inside, they
 // are centred by `mean` and divided by the scalar `scale`.
 // With `linear_path` (an addition to the paper, measured in docs/models.md), the latent mean and
-// the decoded pose each add a linear map of their input, initialised from a whitened PCA of the
-// training poses while the networks' last layers start at zero: training starts from the PCA
-// reconstruction and the networks learn what PCA misses.
+// the decoded pose each add a linear map of their input, initialised from a whitened linear
+// autoencoder of the training poses (PCA, or PCA in a metric that also weighs joint positions,
+// see train/linear_init.hpp) while the networks' last layers start at zero: training starts from
+// that linear reconstruction and the networks learn what it misses.
 #pragma once
 
 #include <torch/torch.h>
@@ -42,9 +43,9 @@ class VaeImpl : public torch::nn::Module {
   /// Poses [..., D] of latent codes [..., latent].
   torch::Tensor decode(const torch::Tensor& z);
 
-  /// Sets the normalisation and, with the linear path, its PCA initialisation.
-  /// `components` D x latent (orthonormal columns), `variances` latent.
-  void initialise(const torch::Tensor& mean, double scale, const torch::Tensor& components, const torch::Tensor& variances);
+  /// Sets the normalisation and, with the linear path, its initialisation: latent = encoder
+  /// (pose - mean), pose = mean + decoder latent, in radians (`encoder` latent x D, `decoder` D x latent).
+  void initialise(const torch::Tensor& mean, double scale, const torch::Tensor& encoder, const torch::Tensor& decoder);
 
   torch::Tensor mean, scale;  // buffers
 

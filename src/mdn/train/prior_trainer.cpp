@@ -7,11 +7,11 @@
 #include <filesystem>
 
 #include "mdn/data/mirror.hpp"
-#include "mdn/eval/pca.hpp"
 #include "mdn/io/input_error.hpp"
 #include "mdn/nn/prior.hpp"
 #include "mdn/nn/torch_threads.hpp"
 #include "mdn/train/checkpoint.hpp"
+#include "mdn/train/linear_init.hpp"
 #include "mdn/train/prior_data.hpp"
 #include "mdn/util/progress.hpp"
 
@@ -38,7 +38,7 @@ std::pair<double, double> successive_latent_distance(Vae& vae, const std::vector
 }
 
 struct ValMetrics {
-  double mse = 0, mpjpe_mm = 0;
+  double mse = 0, mpjpe_mm = 0, pos_mse = 0;
 };
 
 ValMetrics validate(Vae& vae, const TorchFk& fk, const torch::Tensor& x, const torch::Tensor& pos) {
@@ -46,16 +46,19 @@ ValMetrics validate(Vae& vae, const TorchFk& fk, const torch::Tensor& x, const t
   vae->eval();
   ValMetrics m;
   const int64_t N = x.size(0), B = 8192;
-  double se = 0, pe = 0;
+  double se = 0, pe = 0, pse = 0;
   for (int64_t s = 0; s < N; s += B) {
     const int64_t n = std::min(B, N - s);
     const auto xb = x.narrow(0, s, n);
     const auto rec = vae->decode(vae->encode(xb).first);
     se += (rec - xb).pow(2).sum().item<double>();
-    pe += (fk.positions(rec) - pos.narrow(0, s, n)).norm(2, {-1}).sum().item<double>();
+    const auto d = fk.positions(rec) - pos.narrow(0, s, n);
+    pe += d.norm(2, {-1}).sum().item<double>();
+    pse += d.pow(2).sum().item<double>();
   }
   m.mse = se / (N * x.size(1));
   m.mpjpe_mm = 1000.0 * pe / (N * pos.size(1));
+  m.pos_mse = pse / (N * pos.size(1) * 3);
   vae->train();
   return m;
 }
@@ -102,9 +105,10 @@ PriorTrainResult train_prior(const PriorTrainOptions& o) {
   prior.fk = TorchFk(data.skeleton, data.body_joints, data.fixed_rotations);
   Vae& vae = prior.vae;
 
-  const Pca pca = Pca::fit(train_all, cfg.latent);
-  const double scale = std::sqrt((train_all.rowwise() - pca.mean.transpose()).array().square().mean());
-  vae->initialise(to_tensor(pca.mean.transpose()).squeeze(0), scale, to_tensor(pca.components), to_tensor(pca.variances.transpose()).squeeze(0));
+  const Eigen::MatrixXd metric = o.position_metric > 0 ? position_metric(prior.fk, train_all, 256, o.seed) : Eigen::MatrixXd();
+  const LinearAutoencoder lin = fit_linear_autoencoder(train_all, cfg.latent, metric, o.position_metric);
+  const double scale = std::sqrt((train_all.rowwise() - lin.mean.transpose()).array().square().mean());
+  vae->initialise(to_tensor(lin.mean.transpose()).squeeze(0), scale, to_tensor(lin.encoder), to_tensor(lin.decoder));
 
   const auto X = to_tensor(train_all);
   const auto Xv = to_tensor(val_all);
@@ -129,6 +133,7 @@ PriorTrainResult train_prior(const PriorTrainOptions& o) {
   double best = 1e300, plateau = 1.0;
   int best_epoch = 0, since_best = 0;
   nlohmann::json history = nlohmann::json::array();
+  double seconds_before = 0;  // training time of earlier runs that this one resumes
   if (o.resume) {
     std::vector<std::string> warnings;
     auto rec = load_latest_checkpoint(ckpt, *vae, *opt, &warnings);
@@ -140,6 +145,7 @@ PriorTrainResult train_prior(const PriorTrainOptions& o) {
       since_best = rec->state.at("since_best").get<int>();
       plateau = rec->state.at("plateau").get<double>();
       history = rec->state.at("history");
+      seconds_before = rec->state.value("seconds", 0.0);
       if (!o.quiet) fmt::print(stderr, "resuming after epoch {} from {}\n", start_epoch, ckpt);
     } else if (!o.quiet) {
       fmt::print(stderr, "no checkpoint in {}; starting afresh\n", ckpt);
@@ -196,9 +202,10 @@ PriorTrainResult train_prior(const PriorTrainOptions& o) {
                              s_pos / (b + 1), s_kl / (b + 1), s_grad / (b + 1)));
     }
     const ValMetrics v = validate(vae, prior.fk, Xv, Pv);
-    const bool improved = v.mse < best;
+    const double objective = o.w_rot * v.mse + o.w_pos * v.pos_mse;
+    const bool improved = objective < best;
     if (improved) {
-      best = v.mse;
+      best = objective;
       best_epoch = epoch + 1;
       since_best = 0;
     } else {
@@ -206,7 +213,7 @@ PriorTrainResult train_prior(const PriorTrainOptions& o) {
       if (o.schedule == "plateau" && since_best % 10 == 0) plateau *= 0.5;
     }
     nlohmann::json h = {{"epoch", epoch + 1},     {"loss", s_loss / steps}, {"rot", s_rot / steps},   {"pos", s_pos / steps},
-                        {"kl", s_kl / steps},     {"grad", s_grad / steps}, {"val_mse", v.mse},      {"val_mpjpe_mm", v.mpjpe_mm},
+                        {"kl", s_kl / steps},     {"grad", s_grad / steps}, {"val_mse", v.mse},      {"val_mpjpe_mm", v.mpjpe_mm}, {"val_objective", objective},
                         {"alpha", alpha},         {"alpha_cv", alpha_cv},   {"lr", lr_at(o, epoch, plateau)}};
     history.push_back(h);
     bar.log(fmt::format("epoch {:4d}  loss {:.5f}  rot {:.5f}  pos {:.6f}  kl {:.2f}  grad {:.2e}  | val mse {:.5f} mpjpe {:.1f} mm{}  alpha {:.3f}",
@@ -221,16 +228,20 @@ PriorTrainResult train_prior(const PriorTrainOptions& o) {
       prior.sidecar["training"] = {{"optimizer", o.optimizer}, {"lr", o.lr}, {"momentum", o.momentum}, {"weight_decay", o.weight_decay},
                                    {"schedule", o.schedule}, {"batch", o.batch}, {"epochs", o.epochs}, {"best_epoch", best_epoch},
                                    {"seed", o.seed}, {"threads", o.threads}, {"mirror", o.mirror && mirror.valid}, {"input_noise", o.input_noise},
+                                   {"position_metric", o.position_metric},
                                    {"weights", {{"kl", o.w_kl}, {"rot", o.w_rot}, {"pos", o.w_pos}, {"grad", o.w_grad}}}};
       prior.sidecar["data"] = {{"folder", o.data}, {"fps", data.fps}, {"train_clips", data.train_clips}, {"validation_clips", data.validation_clips},
                                {"test_clips", data.test_clips}, {"train_poses", N}};
-      prior.sidecar["normalisation"] = {{"mean", std::vector<double>(pca.mean.data(), pca.mean.data() + pca.mean.size())}, {"scale", scale}};
+      prior.sidecar["normalisation"] = {{"mean", std::vector<double>(lin.mean.data(), lin.mean.data() + lin.mean.size())}, {"scale", scale}};
       prior.sidecar["metrics"] = {{"validation_mse", v.mse}, {"validation_mpjpe_mm", v.mpjpe_mm}};
+      prior.sidecar["training_seconds"] = seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       prior.save(o.out);
     }
     CheckpointRecord rec;
     rec.epoch = epoch + 1;
-    rec.state = {{"best", best}, {"best_epoch", best_epoch}, {"since_best", since_best}, {"plateau", plateau}, {"history", history}};
+    const double seconds = seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rec.state = {{"best", best}, {"best_epoch", best_epoch}, {"since_best", since_best}, {"plateau", plateau}, {"history", history},
+                 {"seconds", seconds}};
     save_checkpoint(ckpt, rec, *vae, *opt);
     ++epochs_this_run;
     if (o.patience > 0 && since_best >= o.patience) {
@@ -242,7 +253,7 @@ PriorTrainResult train_prior(const PriorTrainOptions& o) {
   bar.finish();
   res.epochs_run = epochs_this_run;
   res.best_epoch = best_epoch;
-  res.best_val_mse = best;
+  res.best_val_objective = best;
   res.history = history;
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;

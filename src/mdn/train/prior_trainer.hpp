@@ -6,7 +6,7 @@
 // |f(g(x)) - f(mu + alpha d)|)^2, alpha being the mean latent distance between successive frames
 // of the training clips, recomputed from the current encoder at the start of every epoch.
 // Validation (posterior-mean reconstruction of the validation split) runs after every epoch; the
-// best epoch on validation MSE is written to `out`. A checkpoint is written after every epoch;
+// epoch with the lowest validation objective (w_rot MSE + w_pos position MSE) is written to `out`. A checkpoint is written after every epoch;
 // `resume` continues from the newest good one and, on one thread with the same seed, reproduces
 // the uninterrupted run exactly.
 #pragma once
@@ -31,9 +31,10 @@ struct PriorTrainOptions {
   double momentum = 0.9;
   double weight_decay = 0.0;
   std::string schedule = "cosine";  // cosine | constant | plateau
-  double w_kl = 1e-4, w_rot = 1.0, w_pos = 5.0, w_grad = 0.1;
+  double w_kl = 1e-5, w_rot = 1.0, w_pos = 1.3, w_grad = 0.1;
   double input_noise = 0.0;         // std of Gaussian noise added to encoder inputs (radians)
-  bool mirror = true;               // left/right mirrored copies of the training poses
+  bool mirror = false;              // left/right mirrored copies of the training poses
+  double position_metric = 0.5;     // weight of joint positions in the linear path's initial metric (0: PCA)
   int patience = 0;                 // stop after this many epochs without improvement (0: never)
   int stop_after = 0;               // stop this run after N epochs (tests of resume); 0: run to the end
   VaeConfig vae;
@@ -47,7 +48,7 @@ struct PriorTrainOptions {
 struct PriorTrainResult {
   int epochs_run = 0;
   int best_epoch = 0;
-  double best_val_mse = 0.0;
+  double best_val_objective = 0.0;
   double seconds = 0.0;
   nlohmann::json history;  // one object per epoch
 };
