@@ -26,7 +26,7 @@ void add_eval_prior(CLI::App& app) {
     for (const auto& m : models) priors.push_back(Prior::load(m));
     const Prior& first = priors.front();
     PriorData d = PriorData::load_with_joints(data, DatasetOptions{}, joint_names(first.skeleton, first.body_joints), globals().quiet);
-    for (size_t i = 0; i < priors.size(); ++i) priors[i].body_joints_for(d.skeleton, data + " (first clip)");
+    for (size_t i = 0; i < priors.size(); ++i) priors[i].match_clip(d.skeleton, data + " (first clip)");
     const Pca pca = Pca::fit(stack_rows(d.train), first.latent_dim());
     auto pos = [&](const PoseMatrix& p) { return prior_positions_mm(first, p); };
     nlohmann::json rows = nlohmann::json::array();

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
 #ifdef MDN_WITH_TORCH
   mdn::cli::add_train_prior(app);
   mdn::cli::add_eval_prior(app);
+  mdn::cli::add_train_denoiser(app);
 #endif
   mdn::cli::remember_command_line(argc, argv);
 #ifdef MDN_WITH_TORCH

@@ -2,8 +2,6 @@
 
 namespace mdn {
 
-void register_neural_methods(MethodRegistry&) {}
-
 void register_learned_methods(MethodRegistry& r) {
   register_latent_methods(r);
   register_neural_methods(r);

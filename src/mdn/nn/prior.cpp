@@ -35,12 +35,7 @@ void Prior::describe_into_sidecar() {
   const auto& c = vae->config();
   sidecar["kind"] = "mdn-prior";
   sidecar["format_version"] = 1;
-  sidecar["skeleton"] = skeleton_to_json(skeleton);
-  sidecar["body_joints"] = joint_names(skeleton, body_joints);
-  nlohmann::json fixed = nlohmann::json::array();
-  for (const auto& q : fixed_rotations) fixed.push_back({q.w(), q.x(), q.y(), q.z()});
-  sidecar["fixed_rotations"] = fixed;
-  sidecar["fps"] = fps;
+  write_json(sidecar);
   sidecar["config"] = {{"input_dim", c.input_dim}, {"latent", c.latent}, {"hidden", c.hidden}, {"blocks", c.blocks}, {"linear_path", c.linear_path}};
   sidecar["alpha"] = alpha;
 }
@@ -64,13 +59,7 @@ Prior Prior::load(const std::string& path) {
   p.sidecar = read_json_file(side);
   try {
     if (p.sidecar.value("kind", "") != "mdn-prior") throw InputError(side, "is not an mdn prior sidecar (kind is not 'mdn-prior')");
-    p.skeleton = skeleton_from_json(p.sidecar.at("skeleton"), side);
-    std::string missing;
-    p.body_joints = joints_by_name(p.skeleton, p.sidecar.at("body_joints").get<std::vector<std::string>>(), &missing);
-    if (p.body_joints.empty()) throw InputError(side, "body joint '" + missing + "' is not in its skeleton");
-    for (const auto& q : p.sidecar.at("fixed_rotations")) p.fixed_rotations.push_back(Quat(q[0], q[1], q[2], q[3]).normalized());
-    if (static_cast<int>(p.fixed_rotations.size()) != p.skeleton.num_joints()) throw InputError(side, "fixed_rotations does not list every joint");
-    p.fps = p.sidecar.at("fps").get<double>();
+    static_cast<PoseSpace&>(p) = PoseSpace::from_json(p.sidecar, side);
     p.alpha = p.sidecar.value("alpha", 0.0);
     const auto& c = p.sidecar.at("config");
     VaeConfig vc;
@@ -96,23 +85,6 @@ Prior Prior::load(const std::string& path) {
   p.vae->eval();
   p.fk = TorchFk(p.skeleton, p.body_joints, p.fixed_rotations);
   return p;
-}
-
-std::vector<int> Prior::body_joints_for(const Skeleton& clip, const std::string& name) const {
-  std::vector<int> out;
-  for (int j : body_joints) {
-    const std::string& jn = skeleton.joint(j).name;
-    const int c = clip.find(jn);
-    if (c < 0) throw InputError(name, "skeleton does not match the model: it has no joint '" + jn + "'");
-    const int mp = skeleton.parent(j), cp = clip.parent(c);
-    const std::string mpn = mp < 0 ? "" : skeleton.joint(mp).name, cpn = cp < 0 ? "" : clip.joint(cp).name;
-    if (mpn != cpn) throw InputError(name, "skeleton does not match the model: joint '" + jn + "' has parent '" + cpn + "', the model's has '" + mpn + "'");
-    const Vec3 a = skeleton.joint(j).offset * skeleton.unit_mm(), b = clip.joint(c).offset * clip.unit_mm();
-    if (skeleton.unit_mm() > 0 && clip.unit_mm() > 0 && (a - b).norm() > 0.25 * a.norm() + 1.0)
-      throw InputError(name, "skeleton does not match the model: joint '" + jn + "' has a different offset");
-    out.push_back(c);
-  }
-  return out;
 }
 
 Eigen::MatrixXd Prior::encode_mean(const PoseMatrix& pose) const {

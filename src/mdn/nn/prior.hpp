@@ -3,7 +3,7 @@
 // normalisation, configuration, alpha, the command line, the data it saw, its metrics).
 //
 // Contract. `load` checks that the archive and the sidecar agree and reports a file that is not a
-// model, or a sidecar that does not describe one, as InputError (exit 2). `body_joints_for`
+// model, or a sidecar that does not describe one, as InputError (exit 2). `match_clip` (PoseSpace)
 // checks a clip's skeleton against the prior's and names the first joint that differs.
 // Encode/decode work on pose matrices (frames x 3K, radians) in float32, without gradients.
 #pragma once
@@ -13,18 +13,15 @@
 #include <vector>
 
 #include "mdn/core/motion.hpp"
+#include "mdn/data/pose_space.hpp"
 #include "mdn/data/pose_vector.hpp"
 #include "mdn/nn/torch_fk.hpp"
 #include "mdn/nn/vae.hpp"
 
 namespace mdn {
 
-struct Prior {
+struct Prior : PoseSpace {
   Vae vae{nullptr};
-  Skeleton skeleton;
-  std::vector<int> body_joints;        // indices in `skeleton`
-  std::vector<Quat> fixed_rotations;   // per joint of `skeleton`
-  double fps = 30.0;
   double alpha = 0.0;
   nlohmann::json sidecar;
   TorchFk fk;
@@ -36,8 +33,6 @@ struct Prior {
   /// Fills the sidecar's skeleton, joints, fixed rotations, fps, config and alpha fields.
   void describe_into_sidecar();
 
-  /// The clip's indices of the prior's body joints; InputError naming the first joint that differs.
-  std::vector<int> body_joints_for(const Skeleton& clip, const std::string& clip_name) const;
 
   Eigen::MatrixXd encode_mean(const PoseMatrix& pose) const;
   PoseMatrix decode(const Eigen::MatrixXd& latent) const;

@@ -38,10 +38,44 @@ TorchFk::TorchFk(const Skeleton& sk, const std::vector<int>& body, const std::ve
   }
   offsets_ = off;
   fixed_ = fx;
+  // Depth levels (root = level 0).
+  std::vector<int> depth(J, 0), row(J, 0);
+  int max_depth = 0;
+  for (int j = 1; j < J; ++j) max_depth = std::max(max_depth, depth[j] = depth[parents_[j]] + 1);
+  int next_row = 1;  // row 0 is the root
+  for (int d = 1; d <= max_depth; ++d) {
+    Level L;
+    std::vector<int64_t> js, prow, brow, frow;
+    for (int j = 1; j < J; ++j)
+      if (depth[j] == d) {
+        L.joint_ids.push_back(j);
+        js.push_back(j);
+        prow.push_back(row[parents_[j]]);
+        if (body_slot_[j] >= 0) {
+          L.body_pos.push_back(static_cast<int64_t>(js.size()) - 1);
+          brow.push_back(body_slot_[j]);
+        } else {
+          L.fixed_pos.push_back(static_cast<int64_t>(js.size()) - 1);
+          frow.push_back(j);
+        }
+      }
+    for (int j : L.joint_ids) row[j] = next_row++;
+    L.joints = torch::tensor(js, torch::kLong);
+    L.parent_rows = torch::tensor(prow, torch::kLong);
+    L.body_rows = torch::tensor(brow, torch::kLong);
+    L.fixed_rows = torch::tensor(frow, torch::kLong);
+    std::vector<int64_t> perm(L.joint_ids.size());
+    for (size_t i = 0; i < L.body_pos.size(); ++i) perm[L.body_pos[i]] = static_cast<int64_t>(i);
+    for (size_t i = 0; i < L.fixed_pos.size(); ++i) perm[L.fixed_pos[i]] = static_cast<int64_t>(L.body_pos.size() + i);
+    L.perm = torch::tensor(perm, torch::kLong);
+    levels_.push_back(L);
+  }
+  std::vector<int64_t> ord(J);
+  for (int j = 0; j < J; ++j) ord[j] = row[j];
+  order_ = torch::tensor(ord, torch::kLong);
 }
 
 torch::Tensor TorchFk::positions(const torch::Tensor& pose) const {
-  const int J = num_joints();
   auto lead = pose.sizes().vec();
   lead.pop_back();
   const int64_t K = pose.size(-1) / 3;
@@ -52,21 +86,37 @@ torch::Tensor TorchFk::positions(const torch::Tensor& pose) const {
   const auto opts = pose.options();
   const auto offsets = offsets_.to(opts);
   const auto fixed = fixed_.to(opts);
-  std::vector<torch::Tensor> wr(J), wp(J);
-  auto eye_shape = lead;
-  eye_shape.push_back(3);
-  eye_shape.push_back(3);
-  wr[0] = torch::eye(3, opts).expand(eye_shape);
+  const int64_t nd = static_cast<int64_t>(lead.size());
+  auto rot_shape = lead;
+  rot_shape.insert(rot_shape.end(), {1, 3, 3});
   auto pos_shape = lead;
-  pos_shape.push_back(3);
-  wp[0] = torch::zeros(pos_shape, opts);
-  for (int j = 1; j < J; ++j) {
-    const int p = parents_[j];
-    const auto local = body_slot_[j] >= 0 ? R_body.select(-3, body_slot_[j]) : fixed[j];
-    wp[j] = wp[p] + torch::matmul(wr[p], offsets[j].unsqueeze(-1)).squeeze(-1);
-    wr[j] = torch::matmul(wr[p], local);
+  pos_shape.insert(pos_shape.end(), {1, 3});
+  // Rows of world rotations / positions in level order, concatenated as levels complete.
+  torch::Tensor WR = torch::eye(3, opts).expand(rot_shape);
+  torch::Tensor WP = torch::zeros(pos_shape, opts);
+  for (const Level& L : levels_) {
+    const auto pr = WR.index_select(nd, L.parent_rows);  // [..., n, 3, 3]
+    const auto pp = WP.index_select(nd, L.parent_rows);  // [..., n, 3]
+    const auto off = offsets.index_select(0, L.joints);   // [n, 3]
+    const auto p = pp + torch::matmul(pr, off.unsqueeze(-1)).squeeze(-1);
+    // Local rotations of the level: body joints from the pose, the others fixed.
+    torch::Tensor local;
+    if (L.fixed_pos.empty()) {
+      local = R_body.index_select(nd, L.body_rows);
+    } else if (L.body_pos.empty()) {
+      local = fixed.index_select(0, L.fixed_rows).expand_as(pr);
+    } else {
+      const auto b = R_body.index_select(nd, L.body_rows);
+      auto fshape = lead;
+      fshape.insert(fshape.end(), {static_cast<int64_t>(L.fixed_pos.size()), 3, 3});
+      const auto f = fixed.index_select(0, L.fixed_rows).expand(fshape);
+      local = torch::cat({b, f}, nd).index_select(nd, L.perm);
+    }
+    const auto r = torch::matmul(pr, local);
+    WR = torch::cat({WR, r}, nd);
+    WP = torch::cat({WP, p}, nd);
   }
-  return torch::stack(wp, -2);
+  return WP.index_select(nd, order_);
 }
 
 }  // namespace mdn

@@ -30,6 +30,15 @@ class TorchFk {
   std::vector<int> body_slot_;  // per joint: index in the selection, or -1
   torch::Tensor offsets_;       // [J, 3] metres
   torch::Tensor fixed_;         // [J, 3, 3]
+  // Joints grouped by depth, so that each level is one batched step: its joints, their parents'
+  // positions in the concatenated output so far, and, for body joints, their pose slots.
+  struct Level {
+    torch::Tensor joints, parent_rows, body_rows, fixed_rows, perm;  // index tensors
+    std::vector<int> joint_ids;
+    std::vector<int64_t> body_pos, fixed_pos;  // positions within the level
+  };
+  std::vector<Level> levels_;
+  torch::Tensor order_;  // output row of each joint in the level-concatenated layout
 };
 
 }  // namespace mdn

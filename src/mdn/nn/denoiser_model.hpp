@@ -1,0 +1,34 @@
+// A trained neural denoiser as a file pair, `NAME.pt` (LibTorch archive of the network, including
+// the prior's decoder where the architecture uses one) and `NAME.json` (the sidecar: kind
+// "mdn-denoiser", the network configuration, the pose space, the command line, the data, the
+// training record and the measured metrics). The archive is self-contained: no prior file is
+// needed at inference.
+//
+// Contract. `denoise` runs whole tracks of any length: windows of the configured length with a
+// third of overlap, batched, cross-faded (denoise/windowing.hpp); tracks shorter than a window
+// are reflected up to one. No gradients; the network in eval mode.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "mdn/data/pose_space.hpp"
+#include "mdn/data/pose_vector.hpp"
+#include "mdn/nn/denoiser_nets.hpp"
+
+namespace mdn {
+
+struct DenoiserModel : PoseSpace {
+  DenoiserNet net{nullptr};
+  nlohmann::json sidecar;
+
+  static std::string sidecar_path(const std::string& model_path);
+  static DenoiserModel load(const std::string& model_path);
+  void save(const std::string& model_path) const;
+
+  PoseMatrix denoise(const PoseMatrix& noisy) const;
+  /// Windows [B, T, D] at once.
+  torch::Tensor denoise_batch(const torch::Tensor& windows) const;
+};
+
+}  // namespace mdn

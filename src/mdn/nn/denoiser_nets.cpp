@@ -1,0 +1,139 @@
+#include "mdn/nn/denoiser_nets.hpp"
+
+#include <stdexcept>
+
+namespace mdn {
+
+nlohmann::json DenoiserNetConfig::to_json() const {
+  return {{"arch", arch},     {"input_dim", input_dim}, {"window", window}, {"hidden", hidden},
+          {"layers", layers}, {"fc", fc},               {"latent", latent},  {"base_sigma", base_sigma},
+          {"sinusoid", {{"harmonics", sinusoid.harmonics}, {"f0", sinusoid.f0}, {"fs", sinusoid.fs}}}};
+}
+
+DenoiserNetConfig DenoiserNetConfig::from_json(const nlohmann::json& j) {
+  DenoiserNetConfig c;
+  c.arch = j.at("arch").get<std::string>();
+  c.input_dim = j.at("input_dim").get<int>();
+  c.window = j.at("window").get<int>();
+  c.hidden = j.at("hidden").get<int>();
+  c.layers = j.at("layers").get<int>();
+  c.fc = j.value("fc", 512);
+  c.latent = j.value("latent", 28);
+  c.base_sigma = j.value("base_sigma", 0.0);
+  if (j.contains("sinusoid")) {
+    c.sinusoid.harmonics = j["sinusoid"].at("harmonics").get<int>();
+    c.sinusoid.f0 = j["sinusoid"].at("f0").get<double>();
+    c.sinusoid.fs = j["sinusoid"].at("fs").get<double>();
+  }
+  if (c.input_dim < 3 || c.input_dim > 3000 || c.window < 3 || c.window > 10000 || c.hidden < 1 || c.hidden > 8192 || c.layers < 1 ||
+      c.layers > 16 || c.fc < 1 || c.fc > 16384 || c.latent < 1 || c.latent > 4096)
+    throw std::invalid_argument("denoiser configuration out of range");
+  return c;
+}
+
+DenoiserNetImpl::DenoiserNetImpl(const DenoiserNetConfig& c, Vae source) : config_(c) {
+  mean = register_buffer("mean", torch::zeros({c.input_dim}));
+  std = register_buffer("std", torch::ones({c.input_dim}));
+  const int D = c.input_dim, H = c.hidden;
+  if (c.arch == "lstm-sinusoid") {
+    check_band(c.sinusoid);
+    lstm = register_module("lstm", torch::nn::LSTM(torch::nn::LSTMOptions(D, H).num_layers(c.layers).bidirectional(true).batch_first(true)));
+    fc1 = register_module("fc1", torch::nn::Linear(c.window * 2 * H, c.fc));
+    fc2 = register_module("fc2", torch::nn::Linear(c.fc, c.fc));
+    head = register_module("head", torch::nn::Linear(c.fc, c.latent * (2 * c.sinusoid.harmonics + 1)));
+    basis = register_buffer("basis", sinusoid_basis(c.window, c.sinusoid));
+  } else if (c.arch == "bigru" || c.arch == "bigru-prior") {
+    const bool base = c.arch == "bigru" && c.base_sigma > 0;
+    if (base) {
+      const int R = static_cast<int>(4 * c.base_sigma + 0.5);
+      auto k = torch::exp(-0.5 * torch::pow(torch::arange(-R, R + 1, torch::kFloat32) / c.base_sigma, 2));
+      smoothing = register_buffer("smoothing", (k / k.sum()).reshape({1, 1, -1}));
+    }
+    gru = register_module("gru", torch::nn::GRU(torch::nn::GRUOptions(base ? 2 * D : D, H).num_layers(c.layers).bidirectional(true).batch_first(true)));
+    out = register_module("out", torch::nn::Linear(2 * H, c.arch == "bigru" ? D : c.latent));
+    if (c.arch == "bigru-prior") residual = register_module("residual", torch::nn::Linear(2 * H, D));
+    torch::NoGradGuard ng;
+    if (c.arch == "bigru") {  // start as the identity: the correction is learned from zero
+      out->weight.zero_();
+      out->bias.zero_();
+    } else {
+      residual->weight.zero_();
+      residual->bias.zero_();
+    }
+  } else {
+    throw std::invalid_argument("unknown denoiser architecture '" + c.arch + "' (lstm-sinusoid, bigru, bigru-prior)");
+  }
+  if (c.arch != "bigru") {
+    if (!source) throw std::invalid_argument(c.arch + " needs a prior (its decoder)");
+    VaeConfig vc = source->config();
+    if (vc.latent != c.latent || vc.input_dim != D) throw std::invalid_argument("the prior's sizes do not match the denoiser's");
+    vae = register_module("vae", Vae(vc));
+    torch::NoGradGuard ng;
+    auto src = source->named_parameters();
+    for (auto& p : vae->named_parameters()) p.value().copy_(src[p.key()]);
+    auto srcb = source->named_buffers();
+    for (auto& b : vae->named_buffers()) b.value().copy_(srcb[b.key()]);
+  }
+  if (c.arch == "lstm-sinusoid")
+    for (auto& p : vae->parameters()) p.set_requires_grad(false);
+}
+
+torch::Tensor DenoiserNetImpl::smooth(const torch::Tensor& x) const {
+  const int64_t B = x.size(0), T = x.size(1), D = x.size(2);
+  const int64_t R = smoothing.size(2) / 2;
+  auto y = x.permute({0, 2, 1}).reshape({B * D, 1, T});
+  // Half-sample reflection (d c b a | a b c d | d c b a), as filters/gaussian_filter does; tracks
+  // shorter than the kernel radius are first reflected up to it.
+  std::vector<int64_t> idx(T + 2 * R);
+  for (int64_t i = -R; i < T + R; ++i) {
+    int64_t k = i % (2 * T);
+    if (k < 0) k += 2 * T;
+    idx[i + R] = k < T ? k : 2 * T - 1 - k;
+  }
+  y = y.index_select(2, torch::tensor(idx, torch::kLong));
+  y = torch::conv1d(y, smoothing);
+  return y.reshape({B, D, T}).permute({0, 2, 1});
+}
+
+void DenoiserNetImpl::set_normalisation(const torch::Tensor& m, const torch::Tensor& s) {
+  torch::NoGradGuard ng;
+  mean.copy_(m);
+  std.copy_(s.clamp_min(0.1));  // a floor at the noise level: near-constant channels must still be correctable
+}
+
+std::vector<torch::Tensor> DenoiserNetImpl::decoder_parameters() { return vae ? vae->parameters() : std::vector<torch::Tensor>{}; }
+
+std::vector<torch::Tensor> DenoiserNetImpl::network_parameters() {
+  std::vector<torch::Tensor> out;
+  for (auto& p : named_parameters())
+    if (p.key().rfind("vae.", 0) != 0) out.push_back(p.value());
+  return out;
+}
+
+std::pair<torch::Tensor, torch::Tensor> DenoiserNetImpl::forward(const torch::Tensor& noisy) {
+  const auto x = (noisy - mean) / std;
+  const int64_t B = noisy.size(0), T = noisy.size(1);
+  if (config_.arch == "lstm-sinusoid") {
+    if (T != config_.window) throw std::invalid_argument("lstm-sinusoid takes windows of exactly " + std::to_string(config_.window) + " frames");
+    auto h = std::get<0>(lstm->forward(x));  // [B, T, 2H]
+    h = torch::elu(h).reshape({B, -1});
+    h = torch::elu(fc1->forward(h));
+    h = torch::elu(fc2->forward(h));
+    const int L = config_.latent, Nh = config_.sinusoid.harmonics;
+    const auto p = head->forward(h).reshape({B, L, 2 * Nh + 1});
+    const auto a = p.narrow(2, 0, Nh), phi = p.narrow(2, Nh, Nh), b = p.select(2, 2 * Nh);
+    const auto z = sinusoid_trajectory(a, phi, b, basis);  // [B, T, L]
+    return {vae->decode(z), a.abs().mean()};
+  }
+  if (config_.arch == "bigru") {
+    if (!smoothing.defined()) return {noisy + out->forward(std::get<0>(gru->forward(x))) * std, torch::zeros({}, noisy.options())};
+    const auto base = smooth(noisy);
+    const auto h = std::get<0>(gru->forward(torch::cat({x, (base - mean) / std}, -1)));
+    return {base + out->forward(h) * std, torch::zeros({}, noisy.options())};
+  }
+  auto h = std::get<0>(gru->forward(x));  // [B, T, 2H]
+  const auto z = out->forward(h);
+  return {vae->decode(z) + residual->forward(h) * std, torch::zeros({}, noisy.options())};
+}
+
+}  // namespace mdn

@@ -1,0 +1,66 @@
+// The neural denoisers: networks that map a noisy body-pose window [B, T, D] to a clean one.
+//
+// Contract. `forward` returns the estimate [B, T, D] and an auxiliary penalty (a scalar, 0 when
+// the architecture has none) that the trainer adds with its own weight.
+//  - "lstm-sinusoid" (the paper, section 5.1, figure 10): a bidirectional LSTM of `layers` layers
+//    over the normalised window, ELU, the hidden states of all T frames flattened and combined by
+//    two fully connected layers with ELU, a head that predicts for every latent dimension Nh
+//    amplitudes, Nh phases and a bias, the latent trajectory of equation (5), and the prior's
+//    decoder, frozen. The penalty is the mean |amplitude| (equation 7's L1 term). T is fixed.
+//  - "bigru": a bidirectional GRU over the normalised window and its Gaussian-smoothed copy
+//    (`base_sigma` frames, half-sample reflection at the ends; 0 for none), whose per-frame
+//    output, through a linear layer, is a correction added to that smoothed copy: the network
+//    starts as the Gaussian filter and learns what it gets wrong; any T. No penalty.
+//  - "bigru-prior": the same, with the prior's decoder applied to a latent predicted per frame,
+//    plus a per-frame pose residual (the decoder is fine-tuned at the trainer's rate); any T.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "mdn/nn/sinusoid_basis.hpp"
+#include "mdn/nn/vae.hpp"
+
+namespace mdn {
+
+struct DenoiserNetConfig {
+  std::string arch = "bigru";
+  int input_dim = 48;
+  int window = 60;
+  int hidden = 128;
+  int layers = 2;
+  int fc = 512;          // lstm-sinusoid: width of the two fully connected layers
+  int latent = 28;       // lstm-sinusoid / bigru-prior: the prior's latent size
+  double base_sigma = 2.0;  // bigru: Gaussian smoothing of the base the correction is added to
+  SinusoidSpec sinusoid;  // lstm-sinusoid
+  nlohmann::json to_json() const;
+  static DenoiserNetConfig from_json(const nlohmann::json& j);
+};
+
+class DenoiserNetImpl : public torch::nn::Module {
+ public:
+  DenoiserNetImpl(const DenoiserNetConfig& config, Vae decoder_source);
+  const DenoiserNetConfig& config() const { return config_; }
+  std::pair<torch::Tensor, torch::Tensor> forward(const torch::Tensor& noisy);
+  /// Normalisation of the input: per-channel mean and std of the training poses.
+  void set_normalisation(const torch::Tensor& mean, const torch::Tensor& std);
+  /// Parameters of the frozen or fine-tuned prior decoder (empty for bigru).
+  std::vector<torch::Tensor> decoder_parameters();
+  std::vector<torch::Tensor> network_parameters();
+
+  torch::Tensor mean, std;  // buffers
+
+ private:
+  DenoiserNetConfig config_;
+  torch::nn::LSTM lstm{nullptr};
+  torch::nn::GRU gru{nullptr};
+  torch::nn::Linear fc1{nullptr}, fc2{nullptr}, head{nullptr}, out{nullptr}, residual{nullptr};
+  Vae vae{nullptr};
+  torch::Tensor basis, smoothing;  // buffers
+  torch::Tensor smooth(const torch::Tensor& x) const;  // [B, T, D] Gaussian along T
+};
+TORCH_MODULE(DenoiserNet);
+
+}  // namespace mdn

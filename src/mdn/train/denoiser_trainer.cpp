@@ -1,0 +1,342 @@
+#include "mdn/train/denoiser_trainer.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+#include "mdn/io/input_error.hpp"
+#include "mdn/nn/denoiser_model.hpp"
+#include "mdn/nn/prior.hpp"
+#include "mdn/nn/torch_threads.hpp"
+#include "mdn/noise/noise_model.hpp"
+#include "mdn/train/checkpoint.hpp"
+#include "mdn/train/prior_data.hpp"
+#include "mdn/util/progress.hpp"
+
+namespace mdn {
+
+void apply_recipe(const std::string& recipe, DenoiserTrainOptions& o) {
+  if (recipe.empty() || recipe == "default") return;
+  if (recipe != "paper") throw InputError("--recipe", "expected paper or default, found '" + recipe + "'");
+  o.optimizer = "sgd";
+  o.lr = 0.1;
+  o.momentum = 0.9;
+  o.noise = "gaussian";
+  o.w_acc = 0.0;
+  o.w_amp = 0.01;
+}
+
+namespace {
+
+struct Batch {
+  torch::Tensor noisy, clean;
+};
+
+class WindowSampler {
+ public:
+  WindowSampler(const std::vector<PoseMatrix>& clips, int T) : clips_(clips), T_(T) {
+    for (size_t i = 0; i < clips.size(); ++i)
+      if (clips[i].rows() >= T) {
+        eligible_.push_back(static_cast<int>(i));
+        weights_.push_back(static_cast<double>(clips[i].rows() - T + 1));
+      }
+    if (eligible_.empty()) throw InputError("--data", "no training clip is as long as the window (" + std::to_string(T) + " frames)");
+  }
+  PoseMatrix draw(std::mt19937_64& rng) const {
+    std::discrete_distribution<int> pick(weights_.begin(), weights_.end());
+    const PoseMatrix& c = clips_[eligible_[pick(rng)]];
+    const int start = std::uniform_int_distribution<int>(0, static_cast<int>(c.rows()) - T_)(rng);
+    PoseMatrix w = c.middleRows(start, T_);
+    make_axis_angle_continuous(w);
+    return w;
+  }
+
+ private:
+  const std::vector<PoseMatrix>& clips_;
+  int T_;
+  std::vector<int> eligible_;
+  std::vector<double> weights_;
+};
+
+NoiseSpec draw_noise(const DenoiserTrainOptions& o, double sigma_hi, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0, 1);
+  NoiseSpec n;
+  n.sigma = o.sigma_min + (sigma_hi - o.sigma_min) * u(rng);
+  if (o.noise == "gaussian") return n;
+  const double r = u(rng);
+  if (r < 0.55) return n;
+  if (r < 0.7) {
+    n.kind = NoiseKind::Correlated;
+    n.correlation_time = 0.03 + 0.2 * u(rng);
+  } else if (r < 0.85) {
+    n.kind = NoiseKind::Spikes;
+    n.spike_probability = 0.005 + 0.05 * u(rng);
+    n.spike_magnitude = 0.2 + 0.8 * u(rng);
+  } else {
+    n.kind = NoiseKind::Dropout;
+    n.dropout_probability = 0.005 + 0.05 * u(rng);
+    n.dropout_max_frames = 2 + static_cast<int>(13 * u(rng));
+  }
+  return n;
+}
+
+torch::Tensor second_difference(const torch::Tensor& p) {  // [B, T, ...] -> [B, T-2, ...]
+  const int64_t T = p.size(1);
+  return p.narrow(1, 2, T - 2) - 2 * p.narrow(1, 1, T - 2) + p.narrow(1, 0, T - 2);
+}
+
+struct Losses {
+  torch::Tensor rot, pos, acc;
+};
+
+Losses losses(const TorchFk& fk, const torch::Tensor& est, const torch::Tensor& clean, const torch::Tensor& clean_pos) {
+  Losses l;
+  l.rot = (est - clean).pow(2).mean();
+  const auto pe = fk.positions(est);
+  l.pos = (pe - clean_pos).pow(2).mean();
+  l.acc = (second_difference(pe) - second_difference(clean_pos)).pow(2).mean();
+  return l;
+}
+
+struct ValFigures {
+  double mse = 0, mpjpe_mm = 0, accel = 0, objective = 0;
+};
+
+ValFigures validate(DenoiserNet& net, const TorchFk& fk, const torch::Tensor& noisy, const torch::Tensor& clean, const torch::Tensor& clean_pos,
+                    const DenoiserTrainOptions& o) {
+  torch::NoGradGuard ng;
+  net->eval();
+  ValFigures v;
+  const auto est = net->forward(noisy).first;
+  const auto l = losses(fk, est, clean, clean_pos);
+  const auto pe = fk.positions(est);
+  v.mse = l.rot.item<double>();
+  v.mpjpe_mm = 1000 * (pe - clean_pos).norm(2, {-1}).mean().item<double>();
+  v.accel = 1000 * (second_difference(pe) - second_difference(clean_pos)).norm(2, {-1}).mean().item<double>();
+  v.objective = v.mse + o.w_pos * l.pos.item<double>() + o.w_acc * l.acc.item<double>();
+  net->train();
+  return v;
+}
+
+}  // namespace
+
+DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  set_torch_threads(o.threads);
+  torch::manual_seed(o.seed);
+  std::mt19937_64 rng(o.seed * 7919 + 1);
+  if (o.optimizer != "sgd" && o.optimizer != "adam") throw InputError("--optimizer", "expected sgd or adam, found '" + o.optimizer + "'");
+  if (o.noise != "mixture" && o.noise != "gaussian") throw InputError("--noise", "expected mixture or gaussian, found '" + o.noise + "'");
+  if (o.epochs < 1 || o.steps < 1 || o.batch < 1) throw InputError("--epochs/--steps/--batch", "must be positive");
+
+  Prior prior;
+  bool have_prior = false;
+  if (!o.prior.empty()) {
+    prior = Prior::load(o.prior);
+    have_prior = true;
+  } else if (o.net.arch != "bigru") {
+    throw InputError("--prior", o.net.arch + " needs a prior (--prior PATH)");
+  }
+  DatasetOptions dopt;
+  PriorData data = have_prior ? PriorData::load_with_joints(o.data, dopt, prior.body_joint_names(), o.quiet) : PriorData::load(o.data, dopt, o.quiet);
+  if (have_prior) prior.match_clip(data.skeleton, o.data);
+  if (data.validation.empty()) throw InputError(o.data, "no clip falls in the validation split");
+  PoseSpace space;
+  space.skeleton = data.skeleton;
+  space.body_joints = data.body_joints;
+  space.fixed_rotations = have_prior ? prior.fixed_rotations : data.fixed_rotations;
+  space.fps = data.fps;
+  const TorchFk fk(space.skeleton, space.body_joints, space.fixed_rotations);
+
+  DenoiserNetConfig cfg = o.net;
+  cfg.input_dim = 3 * static_cast<int>(space.body_joints.size());
+  cfg.sinusoid.fs = space.fps;
+  if (have_prior) cfg.latent = prior.latent_dim();
+  DenoiserNet net(cfg, have_prior ? prior.vae : Vae(nullptr));
+  {
+    const PoseMatrix all = stack_rows(data.train);
+    const Eigen::RowVectorXd mean = all.colwise().mean();
+    const Eigen::RowVectorXd sd = ((all.rowwise() - mean).array().square().colwise().mean()).sqrt();
+    net->set_normalisation(to_tensor(mean).squeeze(0), to_tensor(sd).squeeze(0));
+  }
+
+  std::vector<torch::optim::OptimizerParamGroup> groups;
+  groups.emplace_back(net->network_parameters());
+  const bool tune_decoder = cfg.arch == "bigru-prior" && o.decoder_lr > 0;
+  if (tune_decoder) groups.emplace_back(net->decoder_parameters());
+  std::unique_ptr<torch::optim::Optimizer> opt;
+  if (o.optimizer == "sgd") {
+    opt = std::make_unique<torch::optim::SGD>(groups, torch::optim::SGDOptions(o.lr).momentum(o.momentum).nesterov(true).weight_decay(o.weight_decay));
+  } else {
+    opt = std::make_unique<torch::optim::Adam>(groups, torch::optim::AdamOptions(o.lr).weight_decay(o.weight_decay));
+  }
+  auto set_lr = [&](double factor) {
+    auto& pg = opt->param_groups();
+    pg[0].options().set_lr(o.lr * factor);
+    if (pg.size() > 1) pg[1].options().set_lr(o.decoder_lr * factor);
+  };
+
+  // The fixed validation set: the paper protocol's noise on validation windows.
+  const WindowSampler train_windows(data.train, cfg.window);
+  torch::Tensor vnoisy, vclean, vpos;
+  {
+    std::vector<int> lengths;
+    for (const auto& c : data.validation) lengths.push_back(static_cast<int>(c.rows()));
+    const auto refs = draw_windows(lengths, cfg.window, 100, 12345);
+    if (refs.empty()) throw InputError(o.data, "no validation clip is as long as the window");
+    vnoisy = torch::empty({static_cast<int64_t>(refs.size()), cfg.window, cfg.input_dim});
+    vclean = torch::empty_like(vnoisy);
+    for (size_t i = 0; i < refs.size(); ++i) {
+      PoseMatrix w = data.validation[refs[i].clip].middleRows(refs[i].start, cfg.window);
+      make_axis_angle_continuous(w);
+      vclean[i].copy_(to_tensor(w));
+      std::mt19937_64 vr(777 + i);
+      add_noise(w, space.fps, NoiseSpec{}, vr);
+      vnoisy[i].copy_(to_tensor(w));
+    }
+    torch::NoGradGuard ng;
+    vpos = fk.positions(vclean);
+  }
+
+  const std::string ckpt = !o.checkpoints.empty() ? o.checkpoints : std::filesystem::path(o.out).replace_extension(".ckpt").string();
+  int start_epoch = 0, best_epoch = 0, since_best = 0;
+  double best = 1e300, seconds_before = 0;
+  nlohmann::json history = nlohmann::json::array();
+  if (o.resume) {
+    std::vector<std::string> warnings;
+    auto rec = load_latest_checkpoint(ckpt, *net, *opt, &warnings);
+    for (const auto& w : warnings) fmt::print(stderr, "warning: {}\n", w);
+    if (rec) {
+      start_epoch = rec->epoch;
+      best = rec->state.at("best").get<double>();
+      best_epoch = rec->state.at("best_epoch").get<int>();
+      since_best = rec->state.at("since_best").get<int>();
+      history = rec->state.at("history");
+      seconds_before = rec->state.value("seconds", 0.0);
+      std::istringstream rs(rec->state.at("rng").get<std::string>());
+      rs >> rng;
+      if (!o.quiet) fmt::print(stderr, "resuming after epoch {} from {}\n", start_epoch, ckpt);
+    } else if (!o.quiet) {
+      fmt::print(stderr, "no checkpoint in {}; starting afresh\n", ckpt);
+    }
+  }
+
+  Progress bar("train-denoiser", static_cast<long>(o.epochs) * o.steps, o.quiet);
+  if (!o.quiet)
+    bar.log(fmt::format("train-denoiser: {} ({} parameters), {} training clips, windows of {} frames, batch {}, {} steps/epoch, noise {}",
+                        cfg.arch, [&] {
+                          int64_t n = 0;
+                          for (auto& p : net->network_parameters()) n += p.numel();
+                          return n;
+                        }(),
+                        data.train.size(), cfg.window, o.batch, o.steps, o.noise));
+  net->train();
+  int run_epochs = 0;
+  for (int epoch = start_epoch; epoch < o.epochs; ++epoch) {
+    const double progress = static_cast<double>(epoch) / o.epochs;
+    const double sigma_hi = o.curriculum > 0 ? o.sigma_start + (o.sigma_max - o.sigma_start) * std::min(1.0, progress / o.curriculum) : o.sigma_max;
+    const double factor = o.schedule == "cosine" ? 0.02 + 0.98 * 0.5 * (1 + std::cos(M_PI * progress)) : 1.0;
+    set_lr(factor);
+    double s_loss = 0, s_rot = 0, s_pos = 0, s_acc = 0, s_amp = 0;
+    for (int step = 0; step < o.steps; ++step) {
+      auto noisy = torch::empty({o.batch, cfg.window, cfg.input_dim});
+      auto clean = torch::empty_like(noisy);
+      for (int b = 0; b < o.batch; ++b) {
+        PoseMatrix w = train_windows.draw(rng);
+        clean[b].copy_(to_tensor(w));
+        const NoiseSpec n = draw_noise(o, sigma_hi, rng);
+        add_noise(w, space.fps, n, rng);
+        if (n.kind == NoiseKind::Spikes || n.kind == NoiseKind::Dropout) {
+          NoiseSpec g;
+          g.sigma = 0.05 * std::uniform_real_distribution<double>(0, 1)(rng);
+          add_noise(w, space.fps, g, rng);
+        }
+        noisy[b].copy_(to_tensor(w));
+      }
+      torch::Tensor cpos;
+      {
+        torch::NoGradGuard ng;
+        cpos = fk.positions(clean);
+      }
+      auto [est, amp] = net->forward(noisy);
+      const Losses l = losses(fk, est, clean, cpos);
+      auto loss = l.rot + o.w_pos * l.pos + o.w_acc * l.acc + o.w_amp * amp;
+      opt->zero_grad();
+      loss.backward();
+      torch::nn::utils::clip_grad_norm_(net->parameters(), 10.0);
+      opt->step();
+      s_loss += loss.item<double>();
+      s_rot += l.rot.item<double>();
+      s_pos += l.pos.item<double>();
+      s_acc += l.acc.item<double>();
+      s_amp += amp.item<double>();
+      bar.update(static_cast<long>(epoch) * o.steps + step + 1,
+                 fmt::format("epoch {} loss {:.4g} rot {:.3g} sigma<={:.2f}", epoch + 1, s_loss / (step + 1), s_rot / (step + 1), sigma_hi));
+    }
+    const ValFigures v = validate(net, fk, vnoisy, vclean, vpos, o);
+    const bool improved = v.objective < best;
+    if (improved) {
+      best = v.objective;
+      best_epoch = epoch + 1;
+      since_best = 0;
+    } else {
+      ++since_best;
+    }
+    const double seconds = seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    history.push_back({{"epoch", epoch + 1}, {"loss", s_loss / o.steps}, {"rot", s_rot / o.steps}, {"pos", s_pos / o.steps}, {"acc", s_acc / o.steps},
+                       {"amp", s_amp / o.steps}, {"sigma_max", sigma_hi}, {"val_mse", v.mse}, {"val_mpjpe_mm", v.mpjpe_mm}, {"val_accel", v.accel},
+                       {"val_objective", v.objective}});
+    bar.log(fmt::format("epoch {:4d}  loss {:.5f}  rot {:.5f}  | val mse {:.5f} mpjpe {:.1f} mm accel {:.2f}{}  sigma<={:.2f}", epoch + 1,
+                        s_loss / o.steps, s_rot / o.steps, v.mse, v.mpjpe_mm, v.accel, improved ? " *" : "", sigma_hi));
+    if (improved) {
+      DenoiserModel m;
+      static_cast<PoseSpace&>(m) = space;
+      m.net = net;
+      m.sidecar = nlohmann::json::object();
+      m.sidecar["kind"] = "mdn-denoiser";
+      m.sidecar["format_version"] = 1;
+      space.write_json(m.sidecar);
+      m.sidecar["config"] = cfg.to_json();
+      if (have_prior) {
+        const auto& pc = prior.vae->config();
+        m.sidecar["prior_config"] = {{"input_dim", pc.input_dim}, {"latent", pc.latent}, {"hidden", pc.hidden}, {"blocks", pc.blocks},
+                                     {"linear_path", pc.linear_path}};
+        m.sidecar["prior"] = o.prior;
+      }
+      m.sidecar["command"] = o.command_line;
+      m.sidecar["training"] = {{"optimizer", o.optimizer}, {"lr", o.lr}, {"momentum", o.momentum}, {"decoder_lr", o.decoder_lr},
+                               {"schedule", o.schedule}, {"batch", o.batch}, {"steps", o.steps}, {"epochs", o.epochs}, {"best_epoch", best_epoch},
+                               {"seed", o.seed}, {"threads", o.threads}, {"noise", o.noise}, {"sigma_min", o.sigma_min}, {"sigma_max", o.sigma_max},
+                               {"curriculum", o.curriculum}, {"weights", {{"pos", o.w_pos}, {"acc", o.w_acc}, {"amp", o.w_amp}}}};
+      m.sidecar["data"] = {{"folder", o.data}, {"fps", data.fps}, {"train_clips", data.train_clips}, {"validation_clips", data.validation_clips}};
+      m.sidecar["metrics"] = {{"validation_mse", v.mse}, {"validation_mpjpe_mm", v.mpjpe_mm}, {"validation_accel", v.accel}};
+      m.sidecar["training_seconds"] = seconds;
+      m.save(o.out);
+    }
+    CheckpointRecord rec;
+    rec.epoch = epoch + 1;
+    std::ostringstream rs;
+    rs << rng;
+    rec.state = {{"best", best}, {"best_epoch", best_epoch}, {"since_best", since_best}, {"history", history}, {"seconds", seconds}, {"rng", rs.str()}};
+    save_checkpoint(ckpt, rec, *net, *opt);
+    ++run_epochs;
+    if (o.patience > 0 && since_best >= o.patience) {
+      bar.log(fmt::format("no improvement for {} epochs: stopping (best epoch {})", o.patience, best_epoch));
+      break;
+    }
+    if (o.stop_after > 0 && run_epochs >= o.stop_after) break;
+  }
+  bar.finish();
+  DenoiserTrainResult r;
+  r.epochs_run = run_epochs;
+  r.best_epoch = best_epoch;
+  r.best_objective = best;
+  r.history = history;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace mdn

@@ -1,0 +1,55 @@
+// Training the neural denoisers (paper section 5, equation 7, and the project's own) with the
+// same progress, checkpoint, resume, seed and sidecar behaviour as the prior's trainer.
+//
+// Contract. Every step draws `batch` windows of `window` frames from the training split (clip
+// chosen in proportion to its length, start uniform), corrupts each with the noise mixture
+// (gaussian with sigma uniform in [sigma_min, current sigma_max], correlated jitter, spikes,
+// dropped frames, in proportions `mixture`; `gaussian` alone for the paper recipe), and minimises
+//   MSE(pose) + w_pos MSE(joint positions, m) + w_acc MSE(second differences of positions)
+//   + w_amp mean|amplitude| (lstm-sinusoid's L1 term).
+// sigma_max rises linearly from sigma_start to sigma_max over the first `curriculum` fraction of
+// the epochs (the paper's progressive noise). After each epoch the model is measured on a fixed
+// validation set (100 windows of the validation split, i.i.d. sigma 0.1: the paper protocol on
+// validation); the epoch with the lowest validation objective (the loss's first three terms) is
+// written to `out`.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "mdn/nn/denoiser_nets.hpp"
+
+namespace mdn {
+
+struct DenoiserTrainOptions {
+  std::string data, prior, out, checkpoints;
+  DenoiserNetConfig net;
+  int epochs = 60;
+  int steps = 200;  // per epoch
+  int batch = 64;
+  std::string optimizer = "adam";
+  double lr = 1e-3, momentum = 0.9, weight_decay = 0.0, decoder_lr = 1e-4;
+  std::string schedule = "cosine";
+  double w_pos = 5.0, w_acc = 20.0, w_amp = 0.0;
+  std::string noise = "mixture";  // mixture | gaussian
+  double sigma_min = 0.01, sigma_start = 0.05, sigma_max = 0.25, curriculum = 0.2;
+  int patience = 0, stop_after = 0;
+  unsigned long long seed = 0;
+  int threads = 1;
+  bool resume = false, quiet = false;
+  std::string command_line;
+};
+
+struct DenoiserTrainResult {
+  int epochs_run = 0, best_epoch = 0;
+  double best_objective = 0, seconds = 0;
+  nlohmann::json history;
+};
+
+/// Applies a named recipe's settings: "paper" = SGD, Nesterov momentum 0.9, lr 0.1, Gaussian
+/// noise with the curriculum, w_acc 0, w_amp 0.01 (the L1 of equation 7).
+void apply_recipe(const std::string& recipe, DenoiserTrainOptions& o);
+DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& options);
+
+}  // namespace mdn
