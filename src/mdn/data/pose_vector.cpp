@@ -8,7 +8,7 @@ namespace mdn {
 std::vector<int> default_body_joints(const Motion& m) {
   std::vector<int> out;
   if (is_smpl_skeleton(m.skeleton())) {
-    for (int j = 1; j <= 21; ++j) out.push_back(j);
+    for (int j = 1; j <= 21; ++j) out.push_back(m.skeleton().find(smpl_joint_names()[j]));
     return out;
   }
   for (int j : animated_joints(m, has_reference_tpose(m) ? 1 : 0))

@@ -111,12 +111,23 @@ Skeleton smpl_skeleton_from_model(const std::string& path, const std::vector<dou
   return smpl_skeleton_with_offsets(off);
 }
 
-bool is_smpl_skeleton(const Skeleton& s) {
-  if (s.num_joints() != kJoints) return false;
-  for (int j = 0; j < kJoints; ++j)
-    if (s.joint(j).name != smpl_joint_names()[j] || s.parent(j) != smpl_parents()[j]) return false;
-  return true;
+namespace {
+// Index in `s` of every SMPL joint (SMPL order), or empty when a joint or a parent link differs.
+// A BVH written from an AMASS clip lists the joints depth-first, so the order may differ.
+std::vector<int> smpl_joint_map(const Skeleton& s) {
+  if (s.num_joints() != kJoints) return {};
+  std::vector<int> map(kJoints);
+  for (int j = 0; j < kJoints; ++j) {
+    map[j] = s.find(smpl_joint_names()[j]);
+    if (map[j] < 0) return {};
+  }
+  for (int j = 1; j < kJoints; ++j)
+    if (s.parent(map[j]) != map[smpl_parents()[j]]) return {};
+  return map;
 }
+}  // namespace
+
+bool is_smpl_skeleton(const Skeleton& s) { return !smpl_joint_map(s).empty(); }
 
 Motion read_amass(const std::string& path, const AmassReadOptions& options) {
   Npz z = read_npz(path, options.limits);
@@ -171,14 +182,15 @@ Motion read_amass(const std::string& path, const AmassReadOptions& options) {
 }
 
 void write_amass(const Motion& m, const std::string& path) {
-  if (!is_smpl_skeleton(m.skeleton()))
+  const std::vector<int> map = smpl_joint_map(m.skeleton());
+  if (map.empty())
     throw InputError(path, "this skeleton cannot be written as AMASS/SMPL npz (it needs the 24 SMPL joints; write .bvh instead)");
   const MotionSource* src = m.source() && m.source()->format == "amass" ? m.source().get() : nullptr;
   const int W = src ? src->pose_width : 72;
   const int N = m.num_frames();
   const int body_joints = W == 72 ? 24 : 22;
   std::vector<double> poses(static_cast<size_t>(N) * W, 0.0), trans(static_cast<size_t>(N) * 3);
-  const Vec3 root_rest = m.skeleton().joint(0).offset;
+  const Vec3 root_rest = m.skeleton().joint(map[0]).offset;
   std::vector<Vec3> prev(kJoints, Vec3::Zero());
   for (int f = 0; f < N; ++f) {
     const int r = src ? m.source_row(f) : -1;
@@ -186,19 +198,19 @@ void write_amass(const Motion& m, const std::string& path) {
       Vec3 v;
       if (r >= 0) {
         const Vec3 s(src->values(r, 3 * j), src->values(r, 3 * j + 1), src->values(r, 3 * j + 2));
-        v = axis_angle_to_quat(s).coeffs() == m.rotation(f, j).coeffs() ? s : axis_angle_near(m.rotation(f, j), s);
+        v = axis_angle_to_quat(s).coeffs() == m.rotation(f, map[j]).coeffs() ? s : axis_angle_near(m.rotation(f, map[j]), s);
       } else {
-        v = axis_angle_near(m.rotation(f, j), prev[j]);
+        v = axis_angle_near(m.rotation(f, map[j]), prev[j]);
       }
       prev[j] = v;
       for (int c = 0; c < 3; ++c) poses[static_cast<size_t>(f) * W + 3 * j + c] = v[c];
     }
     if (r >= 0)
       for (int c = 3 * body_joints; c < W; ++c) poses[static_cast<size_t>(f) * W + c] = src->values(r, c);
-    Vec3 t = m.translation(f, 0) - root_rest;
+    Vec3 t = m.translation(f, map[0]) - root_rest;
     if (r >= 0) {
       const Vec3 st(src->values(r, W), src->values(r, W + 1), src->values(r, W + 2));
-      if (root_rest + st == m.translation(f, 0)) t = st;
+      if (root_rest + st == m.translation(f, map[0])) t = st;
     }
     for (int c = 0; c < 3; ++c) trans[static_cast<size_t>(f) * 3 + c] = t[c];
   }

@@ -448,6 +448,16 @@ std::string format_bvh(const Motion& m) {
   for (size_t e = 0; e < sk.end_sites().size(); ++e) ends[sk.end_sites()[e].parent].push_back(static_cast<int>(e));
   o << "HIERARCHY\n";
   write_joint(o, sk, 0, children, ends, 0);
+  // The motion lines list channels in the order the hierarchy was written (depth-first), which
+  // differs from the skeleton's order when that is not depth-first (SMPL's is not).
+  std::vector<int> order;
+  std::vector<int> stack = {0};
+  while (!stack.empty()) {
+    const int j = stack.back();
+    stack.pop_back();
+    order.push_back(j);
+    for (auto it = children[j].rbegin(); it != children[j].rend(); ++it) stack.push_back(*it);
+  }
   o << "MOTION\nFrames:\t" << m.num_frames() << "\n";
   const MotionSource* src = m.source() && m.source()->format == "bvh" && m.source()->values.cols() == C ? m.source().get() : nullptr;
   if (src && !src->frame_time_text.empty() && std::abs(1.0 / m.fps() - std::strtod(src->frame_time_text.c_str(), nullptr)) < 1e-15)
@@ -462,7 +472,7 @@ std::string format_bvh(const Motion& m) {
     if (r >= 0)
       for (int c = 0; c < C; ++c) src_row[c] = src->values(r, c);
     line.clear();
-    for (int j = 0; j < J; ++j) {
+    for (int j : order) {
       const int base = sk.channel_offset(j);
       const int n = static_cast<int>(sk.joint(j).channels.size());
       if (n == 0) continue;

@@ -1,0 +1,83 @@
+#include "mdn/data/dataset.hpp"
+
+#include <gtest/gtest.h>
+
+#include "mdn/data/mirror.hpp"
+#include "mdn/io/input_error.hpp"
+#include "mdn/io/bvh.hpp"
+#include "support/test_support.hpp"
+
+using namespace mdn;
+using namespace mdn::test;
+
+TEST(Dataset, ProtocolSplitAndPreparation) {
+  MDN_REQUIRE_DATA(data);
+  const auto refs = scan_clips(data + "/cmu");
+  ASSERT_EQ(refs.size(), 118u);
+  int train = 0, val = 0, test = 0;
+  for (const auto& r : refs) {
+    if (r.split == Split::Train) {
+      ++train;
+      EXPECT_TRUE(r.subject == "01" || r.subject == "05" || r.subject == "06" || r.subject == "13" || r.subject == "14") << r.path;
+    }
+    if (r.split == Split::Validation) {
+      ++val;
+      EXPECT_EQ(r.subject, "07");
+    }
+    if (r.split == Split::Test) {
+      ++test;
+      EXPECT_TRUE(r.subject == "02" || r.subject == "08");
+    }
+  }
+  EXPECT_EQ(train, 85);
+  EXPECT_EQ(val, 12);
+  EXPECT_EQ(test, 21);
+  // 02_01: 344 frames with the T-pose; 343 captured frames at 120 fps -> frames 1, 5, ..., 341: 86.
+  const Motion raw = read_bvh(data + "/cmu/02/02_01.bvh");
+  const Motion m = prepare_motion(raw, DatasetOptions{});
+  EXPECT_EQ(m.num_frames(), 86);
+  EXPECT_NEAR(m.fps(), 30.0, 1e-9);
+  for (int j = 0; j < m.num_joints(); ++j) {
+    EXPECT_EQ(m.rotation(0, j).coeffs(), raw.rotation(1, j).coeffs());
+    EXPECT_EQ(m.rotation(2, j).coeffs(), raw.rotation(9, j).coeffs());
+  }
+}
+
+TEST(Dataset, TheSixteenMovingJointsOfTheTrainingSplit) {
+  MDN_REQUIRE_DATA(data);
+  std::vector<ClipRef> train;
+  for (const auto& r : scan_clips(data + "/cmu"))
+    if (r.split == Split::Train) train.push_back(r);
+  train.resize(6);
+  const auto clips = load_clips(train, DatasetOptions{});
+  const auto joints = select_moving_joints(clips);
+  const std::vector<std::string> expect = {"abdomen", "chest", "neck", "head", "rShldr", "rForeArm", "rHand", "lShldr",
+                                           "lForeArm", "lHand", "rThigh", "rShin", "rFoot", "lThigh", "lShin", "lFoot"};
+  EXPECT_EQ(joint_names(clips[0].motion.skeleton(), joints), expect);
+  const Mirror mir = find_mirror(clips[0].motion.skeleton(), joints);
+  EXPECT_TRUE(mir.valid) << mir.reason;
+  EXPECT_EQ(mir.axis, 0);
+  EXPECT_EQ(mir.partner[4], 7);  // rShldr <-> lShldr
+  EXPECT_EQ(mir.partner[0], 0);  // abdomen is its own mirror
+}
+
+TEST(Dataset, WindowsAndUnknownSubjects) {
+  const auto w = sliding_windows({10, 3, 7}, 5, 2);
+  ASSERT_EQ(w.size(), 5u);  // clip 0: 0,2,4,(6>5 no) -> 3; clip 2: 0,2 -> 2
+  EXPECT_EQ(w[3].clip, 2);
+  const auto d1 = draw_windows({100, 50}, 60, 20, 7), d2 = draw_windows({100, 50}, 60, 20, 7);
+  ASSERT_EQ(d1.size(), 20u);
+  for (size_t i = 0; i < d1.size(); ++i) {
+    EXPECT_EQ(d1[i].clip, 0);
+    EXPECT_LE(d1[i].start, 40);
+    EXPECT_EQ(d1[i].start, d2[i].start);
+  }
+  const std::string d = temp_dir("subjects");
+  EXPECT_THROW(scan_clips(d), InputError);
+  for (const char* n : {"alice_1.bvh", "bob_1.bvh", "carol_1.bvh"}) write_text(d + "/" + n, "x");
+  const auto refs = scan_clips(d);
+  ASSERT_EQ(refs.size(), 3u);
+  EXPECT_EQ(refs[0].split, Split::Train);
+  EXPECT_EQ(refs[1].split, Split::Validation);
+  EXPECT_EQ(refs[2].split, Split::Test);
+}
