@@ -14,6 +14,7 @@
 #include "mdn/noise/noise_model.hpp"
 #include "mdn/train/checkpoint.hpp"
 #include "mdn/train/prior_data.hpp"
+#include "mdn/io/skeleton_json.hpp"
 #include "mdn/util/progress.hpp"
 
 namespace mdn {
@@ -322,6 +323,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
     rs << rng;
     rec.state = {{"best", best}, {"best_epoch", best_epoch}, {"since_best", since_best}, {"history", history}, {"seconds", seconds}, {"rng", rs.str()}};
     save_checkpoint(ckpt, rec, *net, *opt);
+    write_json_file((std::filesystem::path(ckpt) / "history.json").string(), history);
     ++run_epochs;
     if (o.patience > 0 && since_best >= o.patience) {
       bar.log(fmt::format("no improvement for {} epochs: stopping (best epoch {})", o.patience, best_epoch));

@@ -13,6 +13,7 @@
 #include "mdn/train/checkpoint.hpp"
 #include "mdn/train/linear_init.hpp"
 #include "mdn/train/prior_data.hpp"
+#include "mdn/io/skeleton_json.hpp"
 #include "mdn/util/progress.hpp"
 
 namespace mdn {
@@ -243,6 +244,7 @@ PriorTrainResult train_prior(const PriorTrainOptions& o) {
     rec.state = {{"best", best}, {"best_epoch", best_epoch}, {"since_best", since_best}, {"plateau", plateau}, {"history", history},
                  {"seconds", seconds}};
     save_checkpoint(ckpt, rec, *vae, *opt);
+    write_json_file((std::filesystem::path(ckpt) / "history.json").string(), history);
     ++epochs_this_run;
     if (o.patience > 0 && since_best >= o.patience) {
       bar.log(fmt::format("no improvement for {} epochs: stopping (best epoch {})", o.patience, best_epoch));

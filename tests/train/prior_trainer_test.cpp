@@ -1,0 +1,140 @@
+// Training the prior end to end on a few real clips: the same seed on one thread gives the same
+// curve, a run killed after its first checkpoint resumes to exactly the uninterrupted curve,
+// SIGKILL at random moments never leaves an unusable checkpoint, and bad inputs exit 2.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <random>
+#include <thread>
+
+#include "mdn/io/skeleton_json.hpp"
+#include "mdn/nn/prior.hpp"
+#include "support/test_support.hpp"
+
+using namespace mdn;
+using namespace mdn::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Train 06_01-03 and 06_10-12, validation 07_01, test 08_01, linked from the shared data.
+std::string small_data(const std::string& data) {
+  const std::string d = temp_dir("priordata");
+  for (const char* c : {"06/06_01.bvh", "06/06_02.bvh", "06/06_03.bvh", "06/06_10.bvh", "06/06_11.bvh", "06/06_12.bvh", "07/07_01.bvh",
+                        "08/08_01.bvh"}) {
+    const fs::path src = fs::path(data) / "cmu" / c;
+    fs::create_symlink(src, fs::path(d) / src.filename());
+  }
+  return d;
+}
+
+std::vector<std::string> train_args(const std::string& data, const std::string& out, int epochs) {
+  return {"-q", "train-prior", "--data", data, "--out", out, "--epochs", std::to_string(epochs), "--batch", "128", "--hidden", "256",
+          "--optimizer", "adam", "--seed", "5", "--threads", "1"};
+}
+
+nlohmann::json history(const std::string& out) {
+  return read_json_file((fs::path(out).replace_extension(".ckpt") / "history.json").string());
+}
+
+}  // namespace
+
+TEST(PriorTraining, ResumeAfterAKillReproducesTheUninterruptedRun) {
+  MDN_REQUIRE_DATA(data);
+  const std::string d = small_data(data), out = temp_dir("prior_out");
+  const RunResult full = run_mdn(train_args(d, out + "/full.pt", 3));
+  ASSERT_EQ(full.exit_code, 0) << full.err;
+  const auto h_full = history(out + "/full.pt");
+  ASSERT_EQ(h_full.size(), 3u);
+  // Same seed, one thread: the same curve.
+  const RunResult again = run_mdn(train_args(d, out + "/again.pt", 3));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(history(out + "/again.pt"), h_full);
+  // Killed right after the first checkpoint appears, then resumed.
+  std::string cmd = "'" MDN_BINARY "'";
+  for (const auto& a : train_args(d, out + "/killed.pt", 3)) cmd += " '" + a + "'";
+  const std::string seal = out + "/killed.ckpt/epoch_000001.seal";
+  const RunResult k = run_shell("(" + cmd + " & pid=$!; for i in $(seq 1 6000); do [ -f '" + seal +
+                                "' ] && break; sleep 0.01; done; kill -9 $pid; wait $pid; exit 0)");
+  ASSERT_TRUE(file_exists(seal)) << k.err;
+  ASSERT_EQ(history(out + "/killed.pt").size(), 1u) << "the kill came after the second epoch; the test needs a slower run";
+  auto resume = train_args(d, out + "/killed.pt", 3);
+  resume.push_back("--resume");
+  const RunResult r = run_mdn(resume);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto h = history(out + "/killed.pt");
+  ASSERT_EQ(h.size(), 3u);
+  for (int e = 1; e < 3; ++e) {
+    EXPECT_EQ(h[e]["loss"], h_full[e]["loss"]) << "epoch " << e + 1;
+    EXPECT_EQ(h[e]["val_mse"], h_full[e]["val_mse"]) << "epoch " << e + 1;
+  }
+  // The saved model loads and its sidecar records the command and the data.
+  const Prior p = Prior::load(out + "/killed.pt");
+  EXPECT_NE(p.sidecar.at("command").get<std::string>().find("train-prior"), std::string::npos);
+  EXPECT_EQ(p.sidecar.at("data").at("train_clips").size(), 6u);
+  EXPECT_GT(p.alpha, 0.0);
+}
+
+TEST(PriorTraining, RandomKillsNeverLeaveAnUnusableCheckpoint) {
+  MDN_REQUIRE_DATA(data);
+  const std::string d = small_data(data), out = temp_dir("prior_kill");
+  std::string cmd = "'" MDN_BINARY "'";
+  for (const auto& a : train_args(d, out + "/p.pt", 4)) cmd += " '" + a + "'";
+  cmd += " --resume";
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 3; ++trial) {
+    const double delay = 4.0 + std::uniform_real_distribution<double>(0, 6)(rng);
+    run_shell("(" + cmd + " & pid=$!; sleep " + std::to_string(delay) + "; kill -9 $pid; wait $pid; exit 0)");
+  }
+  const RunResult r = run_mdn({"train-prior", "--data", d, "--out", out + "/p.pt", "--epochs", "4", "--batch", "128", "--hidden", "32",
+                               "--optimizer", "adam", "--seed", "5", "--resume"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("unusable checkpoint"), std::string::npos) << r.err;
+  EXPECT_EQ(history(out + "/p.pt").size(), 4u);
+  // A checkpoint truncated by hand is detected and the previous one used.
+  const auto ckpt = fs::path(out) / "p.ckpt";
+  std::vector<fs::path> pts;
+  for (auto& e : fs::directory_iterator(ckpt))
+    if (e.path().extension() == ".pt") pts.push_back(e.path());
+  std::sort(pts.begin(), pts.end());
+  ASSERT_GE(pts.size(), 2u);
+  fs::resize_file(pts.back(), fs::file_size(pts.back()) / 2);
+  const RunResult r2 = run_mdn({"train-prior", "--data", d, "--out", out + "/p.pt", "--epochs", "5", "--batch", "128", "--hidden", "32",
+                                "--optimizer", "adam", "--seed", "5", "--resume"});
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  EXPECT_NE(r2.err.find("unusable checkpoint"), std::string::npos) << r2.err;
+  EXPECT_NE(r2.err.find("resuming after epoch 3"), std::string::npos) << r2.err;
+}
+
+TEST(PriorTraining, BadInputsExitWithCode2) {
+  const std::string d = temp_dir("prior_bad");
+  write_text(d + "/notamodel.pt", "hello");
+  write_text(d + "/notamodel.json", "{\"kind\": \"mdn-prior\"}");
+  RunResult r = run_mdn({"eval-prior", "--model", d + "/notamodel.pt", "--data", d});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("notamodel.json"), std::string::npos) << r.err;
+  write_text(d + "/nosidecar.pt", "x");
+  r = run_mdn({"eval-prior", "--model", d + "/nosidecar.pt", "--data", d});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("has no sidecar"), std::string::npos) << r.err;
+  fs::create_directories(d + "/empty");
+  r = run_mdn({"train-prior", "--data", d + "/empty", "--out", d + "/x.pt"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("holds no .bvh or .npz clips"), std::string::npos) << r.err;
+  // A shipped prior with a clip of another skeleton: the joint that differs is named.
+  const std::string shipped = std::string(MDN_SOURCE_DIR) + "/models/cmu_prior.pt";
+  if (file_exists(shipped)) {
+    write_text(d + "/other.bvh",
+               "HIERARCHY\nROOT hip\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
+               "JOINT abdomen\n{\nOFFSET 0 20 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 5 0\n}\n}\n}\n"
+               "MOTION\nFrames: 2\nFrame Time: 0.0333333\n0 0 0 0 0 0 1 2 3\n0 0 0 0 0 0 1 2 3\n");
+    r = run_mdn({"denoise", d + "/other.bvh", d + "/o.bvh", "--method", "latent-interp-linear"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("has no joint 'chest'"), std::string::npos) << r.err;
+    EXPECT_FALSE(file_exists(d + "/o.bvh"));
+  }
+}
