@@ -80,6 +80,23 @@ void BM_BiGruForwardBackward(benchmark::State& state) {
 }
 BENCHMARK(BM_BiGruForwardBackward)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond);
 
+void BM_MixerForwardBackward(benchmark::State& state) {
+  setup();
+  DenoiserNetConfig c;
+  c.arch = "mixer";
+  c.hidden = static_cast<int>(state.range(0));
+  c.layers = 4;
+  c.fc = 128;
+  DenoiserNet net(c, Vae(nullptr));
+  const auto x = 0.3 * torch::randn({64, 60, 48});
+  for (auto _ : state) {
+    auto [y, aux] = net->forward(x);
+    y.pow(2).mean().backward();
+  }
+  state.SetItemsProcessed(state.iterations() * 64 * 60);
+}
+BENCHMARK(BM_MixerForwardBackward)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
+
 void BM_FkForwardBackward(benchmark::State& state) {
   auto& s = setup();
   auto x = (0.3 * torch::randn({64, 60, 48})).set_requires_grad(true);

@@ -1,12 +1,17 @@
 // mdn eval --data DIR --protocol paper|extended --methods a,b,...: the paper's section 6 table.
 #include <fmt/format.h>
 
+#include <filesystem>
+
 #include "commands.hpp"
 #include "mdn/eval/evaluation.hpp"
 #include "mdn/io/atomic_file.hpp"
 #include "mdn/io/input_error.hpp"
 #include "mdn/io/skeleton_json.hpp"
+#include "mdn/data/pose_vector.hpp"
+#include "mdn/eval/clip_comparison.hpp"
 #include "method_context.hpp"
+#include "read_options.hpp"
 
 namespace mdn::cli {
 
@@ -16,7 +21,15 @@ void add_eval(CLI::App& app) {
   static std::string methods = "noisy,keyframe-linear,gaussian,savgol,butterworth,one-euro,laplacian";
   static std::string json_out, csv_out, md_out;
   static ModelFlags models;
-  cmd->add_option("--data", o.data, "Folder of clips (PROTOCOL.md subject split)")->required();
+  static std::string clean, noisy;
+  static std::vector<std::string> denoised, labels, joints;
+  static ReadFlags flags;
+  cmd->add_option("--data", o.data, "Folder of clips (PROTOCOL.md subject split)");
+  cmd->add_option("--clean", clean, "Instead of a protocol: measure given files against this clean clip");
+  cmd->add_option("--noisy", noisy, "With --clean: the noisy clip");
+  cmd->add_option("--denoised", denoised, "With --clean: denoised clips");
+  cmd->add_option("--labels", labels, "With --clean: names of the denoised clips")->delimiter(',');
+  cmd->add_option("--joints", joints, "With --clean: body joints (default: the clean clip's moving joints)")->delimiter(',');
   cmd->add_option("--protocol", o.protocol, "paper | extended")->capture_default_str();
   cmd->add_option("--methods", methods, "Comma-separated methods; a method without parameters is tuned on validation")->capture_default_str();
   cmd->add_option("--seed", o.seed, "Seed of the window draw and the noise")->capture_default_str();
@@ -28,6 +41,35 @@ void add_eval(CLI::App& app) {
   cmd->add_option("--markdown", md_out, "Write the tables as markdown");
   add_model_flags(cmd, models);
   cmd->callback([] {
+    if (!clean.empty()) {
+      if (noisy.empty()) throw InputError("--noisy", "needed with --clean");
+      const Motion c = read_input(clean, flags, false);
+      std::vector<int> js;
+      if (joints.empty()) {
+        js = default_body_joints(c);
+      } else {
+        std::string missing;
+        js = joints_by_name(c.skeleton(), joints, &missing);
+        if (js.empty()) throw InputError(clean, "has no joint '" + missing + "'");
+      }
+      EvalTable t;
+      t.title = "clips measured against " + clean;
+      t.spec.windows = 1;
+      t.spec.length = c.num_frames();
+      std::vector<std::string> files = {noisy};
+      files.insert(files.end(), denoised.begin(), denoised.end());
+      for (size_t i = 0; i < files.size(); ++i) {
+        const Motion m = read_input(files[i], flags, false);
+        check_comparable(c, m, files[i]);
+        const std::string label = i == 0 ? "noisy" : (i - 1 < labels.size() ? labels[i - 1] : std::filesystem::path(files[i]).stem().string());
+        t.rows.push_back(compare_clip(c, m, js, label).row);
+      }
+      fmt::print("{}", markdown_table(t));
+      o.protocol = "clips";
+      if (!json_out.empty()) write_json_file(json_out, tables_json({t}, o));
+      return;
+    }
+    if (o.data.empty()) throw InputError("--data", "needed (or --clean with --noisy and --denoised)");
     o.methods = split_methods(methods);
     if (o.methods.empty()) throw InputError("--methods", "no method given");
     if (o.windows < 1 || o.length < 3) throw InputError("--windows/--length", "need at least 1 window of 3 frames");

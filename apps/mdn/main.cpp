@@ -29,6 +29,10 @@ int main(int argc, char** argv) {
   mdn::cli::add_denoise(app);
   mdn::cli::add_eval(app);
   mdn::cli::add_methods(app);
+  mdn::cli::add_render(app);
+  mdn::cli::add_plot(app);
+  mdn::cli::add_report(app);
+  mdn::cli::add_demo(app);
 #ifdef MDN_WITH_TORCH
   mdn::cli::add_train_prior(app);
   mdn::cli::add_eval_prior(app);

@@ -40,7 +40,7 @@ std::string default_method() {
     const MethodInfo* info = method_registry().find(m);
     if (info && std::filesystem::exists(models_dir() + "/" + m + ".pt")) return m;
   }
-  return "gaussian";
+  return "laplacian";
 }
 
 std::vector<int> resolve_joints(const Denoiser& d, const Motion& clip, const std::vector<std::string>& names, const std::string& clip_name) {

@@ -1,6 +1,7 @@
 // The classical methods as Denoisers: identity ("noisy"), keyframe interpolation, Gaussian,
 // Savitzky-Golay, Butterworth, One-Euro and the Laplacian-L1 objective (paper's Adam procedure
-// and the exact solver). Body tracks are continuous axis-angle, so any filtered value is a valid
+// and the exact solver). Default parameters are the ones chosen on the validation split under the
+// paper protocol (30 fps; docs/results.md); laplacian-adam keeps the paper's own values. Body tracks are continuous axis-angle, so any filtered value is a valid
 // rotation; root tracks go through the same filter (see denoiser.hpp).
 #include <fmt/format.h>
 
@@ -59,36 +60,36 @@ void register_classical_methods(MethodRegistry& r) {
            }});
   }
   {
-    const std::vector<std::pair<std::string, std::string>> p = {{"sigma", "2"}};
+    const std::vector<std::pair<std::string, std::string>> p = {{"sigma", "1.75"}};
     r.add({"gaussian", "classical", "Gaussian smoothing, sigma in frames", p,
            {"sigma=0.75", "sigma=1", "sigma=1.25", "sigma=1.5", "sigma=1.75", "sigma=2", "sigma=2.25", "sigma=2.5", "sigma=3", "sigma=4"},
            [p](const MethodSpec& s, const MethodContext&) {
-             const double sigma = positive(s, "sigma", 2);
+             const double sigma = positive(s, "sigma", 1.75);
              return std::make_unique<TrackMethod>("gaussian" + param_text(s, p), [sigma](const Track& x, double) { return gaussian_filter(x, sigma); });
            }});
   }
   {
-    const std::vector<std::pair<std::string, std::string>> p = {{"window", "15"}, {"order", "3"}};
+    const std::vector<std::pair<std::string, std::string>> p = {{"window", "13"}, {"order", "3"}};
     std::vector<std::string> grid;
     for (int o : {2, 3, 4, 5})
       for (int w = 5; w <= 31; w += 2)
         if (w > o + 1) grid.push_back(fmt::format("window={}:order={}", w, o));
     r.add({"savgol", "classical", "Savitzky-Golay: least-squares polynomial of `order` over `window` frames", p, grid,
            [p](const MethodSpec& s, const MethodContext&) {
-             const int w = s.integer("window", 15), o = s.integer("order", 3);
+             const int w = s.integer("window", 13), o = s.integer("order", 3);
              if (w < 1 || w % 2 == 0 || o < 0 || o >= w) throw std::invalid_argument("method 'savgol': window must be odd and above order");
              return std::make_unique<TrackMethod>("savgol" + param_text(s, p), [w, o](const Track& x, double) { return savitzky_golay(x, w, o); });
            }});
   }
   {
-    const std::vector<std::pair<std::string, std::string>> p = {{"cutoff", "4"}, {"order", "4"}};
+    const std::vector<std::pair<std::string, std::string>> p = {{"cutoff", "3"}, {"order", "2"}};
     std::vector<std::string> grid;
     for (int o : {1, 2, 4})
       for (double c : {1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0}) grid.push_back(fmt::format("cutoff={:g}:order={}", c, o));
     r.add({"butterworth", "classical", "Zero-phase Butterworth low-pass (forward-backward), cutoff in Hz", p, grid,
            [p](const MethodSpec& s, const MethodContext&) {
-             const double c = positive(s, "cutoff", 4);
-             const int o = s.integer("order", 4);
+             const double c = positive(s, "cutoff", 3);
+             const int o = s.integer("order", 2);
              if (o < 1 || o > 12) throw std::invalid_argument("method 'butterworth': order must be in 1..12");
              return std::make_unique<TrackMethod>("butterworth" + param_text(s, p), [c, o](const Track& x, double fps) {
                if (c >= fps / 2) throw std::invalid_argument(fmt::format("butterworth: cutoff {:g} Hz is not below the Nyquist rate {:g} Hz", c, fps / 2));
@@ -97,13 +98,13 @@ void register_classical_methods(MethodRegistry& r) {
            }});
   }
   {
-    const std::vector<std::pair<std::string, std::string>> p = {{"min_cutoff", "3"}, {"beta", "0.5"}, {"d_cutoff", "1"}};
+    const std::vector<std::pair<std::string, std::string>> p = {{"min_cutoff", "3"}, {"beta", "1"}, {"d_cutoff", "1"}};
     std::vector<std::string> grid;
     for (double mc : {0.5, 1.0, 1.5, 2.0, 3.0, 5.0})
       for (double b : {0.0, 0.05, 0.1, 0.3, 0.5, 1.0}) grid.push_back(fmt::format("min_cutoff={:g}:beta={:g}", mc, b));
     r.add({"one-euro", "classical", "One-Euro filter (causal, speed-adaptive), cutoffs in Hz", p, grid,
            [p](const MethodSpec& s, const MethodContext&) {
-             const double mc = positive(s, "min_cutoff", 3), b = s.number("beta", 0.5), dc = positive(s, "d_cutoff", 1);
+             const double mc = positive(s, "min_cutoff", 3), b = s.number("beta", 1), dc = positive(s, "d_cutoff", 1);
              if (b < 0) throw std::invalid_argument("method 'one-euro': beta must be non-negative");
              return std::make_unique<TrackMethod>("one-euro" + param_text(s, p),
                                                   [mc, b, dc](const Track& x, double fps) { return one_euro_filter(x, fps, mc, b, dc); });
@@ -121,11 +122,11 @@ void register_classical_methods(MethodRegistry& r) {
            }});
   }
   {
-    const std::vector<std::pair<std::string, std::string>> p = {{"lambda", "0.1"}};
+    const std::vector<std::pair<std::string, std::string>> p = {{"lambda", "0.5"}};
     r.add({"laplacian", "classical", "min ||x-y||^2 + lambda ||Lap x||_1 solved exactly (interior point + active-set polish)", p,
            {"lambda=0.03", "lambda=0.1", "lambda=0.2", "lambda=0.3", "lambda=0.5", "lambda=1", "lambda=2", "lambda=4"},
            [p](const MethodSpec& s, const MethodContext&) {
-             const double l = s.number("lambda", 0.1);
+             const double l = s.number("lambda", 0.5);
              if (l < 0) throw std::invalid_argument("method 'laplacian': lambda must be non-negative");
              return std::make_unique<TrackMethod>("laplacian" + param_text(s, p), [l](const Track& x, double) { return laplacian_l1_exact(x, l).x; });
            }});

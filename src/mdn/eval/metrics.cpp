@@ -34,10 +34,15 @@ WindowMetrics measure_window(const Motion& clean_motion, const std::vector<int>&
   const Eigen::MatrixX3d pe = positions_mm(clean_motion, joints, est);
   const int J = clean_motion.num_joints(), T = clean_motion.num_frames();
   w.per_frame_mpjpe.resize(T);
+  w.per_joint_mpjpe.assign(J, 0.0);
   double total = 0;
   for (int f = 0; f < T; ++f) {
     double s = 0;
-    for (int j = 0; j < J; ++j) s += (pe.row(f * J + j) - pc.row(f * J + j)).norm();
+    for (int j = 0; j < J; ++j) {
+      const double d = (pe.row(f * J + j) - pc.row(f * J + j)).norm();
+      s += d;
+      w.per_joint_mpjpe[j] += d / std::max(1, T);
+    }
     w.per_frame_mpjpe[f] = s / J;
     total += s;
   }

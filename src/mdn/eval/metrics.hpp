@@ -18,7 +18,8 @@ namespace mdn {
 
 struct WindowMetrics {
   double mse = 0, grad = 0, lap = 0, mpjpe_mm = 0, accel = 0;
-  std::vector<double> per_frame_mpjpe;
+  std::vector<double> per_frame_mpjpe;  // mm, one per frame
+  std::vector<double> per_joint_mpjpe;  // mm, one per joint of the skeleton
 };
 
 /// Joint positions (frames x J x 3 as rows f*J + j) of `motion` with `joints` set from `pose`, in mm.

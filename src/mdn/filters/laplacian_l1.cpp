@@ -21,12 +21,19 @@ void apply_dt(const double* v, int n, double* out) {
   }
 }
 
-// Solves S z = r for a symmetric positive-definite pentadiagonal S given by its diagonal d,
-// first and second off-diagonals e, f (LDL^T, in place on copies).
-void solve_penta(std::vector<double> d, std::vector<double> e, std::vector<double> f, std::vector<double>& r) {
+// Solves S z = r in place for a symmetric positive-definite pentadiagonal S given by its
+// diagonal d and first and second off-diagonals e, f (banded LDL^T; D, l1, l2 are workspace).
+struct PentaWork {
+  std::vector<double> D, l1, l2;
+};
+void solve_penta(const std::vector<double>& d, const std::vector<double>& e, const std::vector<double>& f, std::vector<double>& r, PentaWork& w) {
   const int m = static_cast<int>(d.size());
-  // Banded LDL^T with bandwidth 2: L has sub-diagonals l1 (i, i-1) and l2 (i, i-2).
-  std::vector<double> D(m), l1(m, 0.0), l2(m, 0.0);
+  w.D.resize(m);
+  w.l1.assign(m, 0.0);
+  w.l2.assign(m, 0.0);
+  auto& D = w.D;
+  auto& l1 = w.l1;
+  auto& l2 = w.l2;
   for (int i = 0; i < m; ++i) {
     if (i >= 2) l2[i] = f[i - 2] / D[i - 2];
     if (i >= 1) l1[i] = (e[i - 1] - (i >= 2 ? l2[i] * D[i - 2] * l1[i - 1] : 0.0)) / D[i - 1];
@@ -72,7 +79,11 @@ void trend_filter_channel(const double* y, int n, double c, double* x) {
     f1[i] = z[i] - c;
     f2[i] = -z[i] - c;
   }
-  const double ALPHA = 0.01, BETA = 0.5, MU = 2, TOL = 1e-10;
+  // The interior-point phase stops at a relative duality gap of 1e-5; the polish below then
+  // solves the identified face exactly.
+  const double ALPHA = 0.01, BETA = 0.5, MU = 2, TOL = 1e-5;
+  PentaWork work;
+  std::vector<double> dz(m);
   double t = 1e-10, step = 1e300;
   std::vector<double> dd(m), de(m > 1 ? m - 1 : 1, -4.0), df(m > 2 ? m - 2 : 1, 1.0), r(m), dmu1(m), dmu2(m);
   std::vector<double> nz(m), nmu1(m), nmu2(m), nf1(m), nf2(m), tmp(m);
@@ -106,8 +117,8 @@ void trend_filter_channel(const double* y, int n, double c, double* x) {
       dd[i] = 6.0 - mu1[i] / f1[i] - mu2[i] / f2[i];
       r[i] = -DDTz[i] + Dy[i] + (1 / t) / f1[i] - (1 / t) / f2[i];
     }
-    std::vector<double> dz = r;
-    solve_penta(dd, de, df, dz);
+    dz = r;
+    solve_penta(dd, de, df, dz, work);
     for (int i = 0; i < m; ++i) {
       dmu1[i] = -(mu1[i] + ((1 / t) + dz[i] * mu1[i]) / f1[i]);
       dmu2[i] = -(mu2[i] + ((1 / t) - dz[i] * mu2[i]) / f2[i]);
@@ -140,43 +151,53 @@ void trend_filter_channel(const double* y, int n, double c, double* x) {
   apply_dt(z.data(), n, DTz.data());
   for (int i = 0; i < n; ++i) x[i] = y[i] - DTz[i];
 
-  // Polish: at the optimum, D x = 0 where |z| < c and sign(D x) = z / c where |z| = c. Fix the
-  // bound set, solve the free coordinates of the dual exactly, and keep the result when it is
-  // consistent and no worse.
-  std::vector<int> is_bound(m);
-  for (int i = 0; i < m; ++i) is_bound[i] = std::abs(z[i]) > c * (1 - 1e-7);
-  std::vector<int> free_idx;
-  for (int i = 0; i < m; ++i)
-    if (!is_bound[i]) free_idx.push_back(i);
-  std::vector<double> zp(m);
-  for (int i = 0; i < m; ++i) zp[i] = is_bound[i] ? (z[i] > 0 ? c : -c) : 0.0;
-  if (!free_idx.empty()) {
-    // rhs = Dy_F - (D D^T)_{F,B} z_B, system (D D^T)_{F,F} z_F = rhs: pentadiagonal in the induced order.
-    std::vector<double> full;
-    apply_ddt(zp, full);
-    const int k = static_cast<int>(free_idx.size());
-    std::vector<double> d2(k, 6.0), e2(k > 1 ? k - 1 : 1, 0.0), f2b(k > 2 ? k - 2 : 1, 0.0), rhs(k);
-    auto ddt_entry = [](int a, int b) {
-      const int d = std::abs(a - b);
-      return d == 0 ? 6.0 : d == 1 ? -4.0 : d == 2 ? 1.0 : 0.0;
-    };
-    for (int i = 0; i < k; ++i) {
-      rhs[i] = Dy[free_idx[i]] - full[free_idx[i]];
-      if (i + 1 < k) e2[i] = ddt_entry(free_idx[i], free_idx[i + 1]);
-      if (i + 2 < k) f2b[i] = ddt_entry(free_idx[i], free_idx[i + 2]);
+  // Polish: at the optimum, (D x)_i = 0 where |z_i| < c, and z_i = c sign((D x)_i) elsewhere
+  // (x = y - D^T z). Take the bound set the interior point suggests, solve the free coordinates
+  // exactly, and repair the set from the KKT conditions (free ones past a bound join it, bound
+  // ones whose (D x)_i has the wrong sign leave it) until it is consistent; keep the result when
+  // it is no worse.
+  std::vector<int> bound(m);  // 0 free, +1 / -1 at +c / -c
+  for (int i = 0; i < m; ++i) bound[i] = std::abs(z[i]) > c * (1 - 1e-4) ? (z[i] > 0 ? 1 : -1) : 0;
+  std::vector<double> zp(m), full, Dx(m), xp(n), dtp(n);
+  auto ddt_entry = [](int a, int b) {
+    const int d = std::abs(a - b);
+    return d == 0 ? 6.0 : d == 1 ? -4.0 : d == 2 ? 1.0 : 0.0;
+  };
+  bool consistent = false;
+  for (int round = 0; round < 30 && !consistent; ++round) {
+    std::vector<int> free_idx;
+    for (int i = 0; i < m; ++i) {
+      zp[i] = bound[i] * c;
+      if (!bound[i]) free_idx.push_back(i);
     }
-    solve_penta(d2, e2, f2b, rhs);
-    bool ok = true;
-    for (int i = 0; i < k; ++i) {
-      if (std::abs(rhs[i]) > c) ok = false;
-      zp[free_idx[i]] = rhs[i];
+    if (!free_idx.empty()) {
+      apply_ddt(zp, full);
+      const int k = static_cast<int>(free_idx.size());
+      std::vector<double> d2(k, 6.0), e2(std::max(1, k - 1), 0.0), f2b(std::max(1, k - 2), 0.0), rhs(k);
+      for (int i = 0; i < k; ++i) {
+        rhs[i] = Dy[free_idx[i]] - full[free_idx[i]];
+        if (i + 1 < k) e2[i] = ddt_entry(free_idx[i], free_idx[i + 1]);
+        if (i + 2 < k) f2b[i] = ddt_entry(free_idx[i], free_idx[i + 2]);
+      }
+      solve_penta(d2, e2, f2b, rhs, work);
+      for (int i = 0; i < k; ++i) zp[free_idx[i]] = rhs[i];
     }
-    if (!ok) return;
+    apply_dt(zp.data(), n, dtp.data());
+    for (int i = 0; i < n; ++i) xp[i] = y[i] - dtp[i];
+    apply_d(xp.data(), n, Dx.data());
+    consistent = true;
+    const double tol = 1e-12 * (1 + c);
+    for (int i = 0; i < m; ++i) {
+      if (!bound[i] && std::abs(zp[i]) > c) {
+        bound[i] = zp[i] > 0 ? 1 : -1;
+        consistent = false;
+      } else if (bound[i] && bound[i] * Dx[i] < -tol) {
+        bound[i] = 0;
+        consistent = false;
+      }
+    }
   }
-  std::vector<double> xp(n), dtp(n);
-  apply_dt(zp.data(), n, dtp.data());
-  for (int i = 0; i < n; ++i) xp[i] = y[i] - dtp[i];
-  if (channel_objective(xp.data(), y, n, 2 * c) <= channel_objective(x, y, n, 2 * c))
+  if (consistent && channel_objective(xp.data(), y, n, 2 * c) <= channel_objective(x, y, n, 2 * c))
     for (int i = 0; i < n; ++i) x[i] = xp[i];
 }
 

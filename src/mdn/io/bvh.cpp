@@ -495,7 +495,9 @@ std::string format_bvh(const Motion& m) {
           }
         }
       } else {
-        channels_from_pose(sk, j, m.rotation(f, j), m.translation(f, j), (r >= 0 ? src_row.data() : prev_row.data()) + base,
+        bool finite_source = r >= 0;
+        for (int c = base; c < base + n && finite_source; ++c) finite_source = std::isfinite(src_row[c]);
+        channels_from_pose(sk, j, m.rotation(f, j), m.translation(f, j), (finite_source ? src_row.data() : prev_row.data()) + base,
                            out_row.data() + base);
         for (int c = base; c < base + n; ++c) {
           if (!line.empty()) line += ' ';

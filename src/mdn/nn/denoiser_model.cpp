@@ -38,7 +38,7 @@ DenoiserModel DenoiserModel::load(const std::string& path) {
   try {
     cfg = DenoiserNetConfig::from_json(m.sidecar.at("config"));
     if (cfg.input_dim != 3 * static_cast<int>(m.body_joints.size())) throw InputError(side, "input_dim does not match the body joints");
-    if (cfg.arch != "bigru") {
+    if (cfg.arch == "lstm-sinusoid" || cfg.arch == "bigru-prior") {
       const auto& pc = m.sidecar.at("prior_config");
       VaeConfig vc;
       vc.input_dim = pc.at("input_dim").get<int>();

@@ -42,6 +42,26 @@ DenoiserNetImpl::DenoiserNetImpl(const DenoiserNetConfig& c, Vae source) : confi
     fc2 = register_module("fc2", torch::nn::Linear(c.fc, c.fc));
     head = register_module("head", torch::nn::Linear(c.fc, c.latent * (2 * c.sinusoid.harmonics + 1)));
     basis = register_buffer("basis", sinusoid_basis(c.window, c.sinusoid));
+  } else if (c.arch == "mixer") {
+    if (c.base_sigma > 0) {
+      const int R = static_cast<int>(4 * c.base_sigma + 0.5);
+      auto k = torch::exp(-0.5 * torch::pow(torch::arange(-R, R + 1, torch::kFloat32) / c.base_sigma, 2));
+      smoothing = register_buffer("smoothing", (k / k.sum()).reshape({1, 1, -1}));
+    }
+    embed = register_module("embed", torch::nn::Linear(c.base_sigma > 0 ? 2 * D : D, H));
+    time_mlp = register_module("time_mlp", torch::nn::ModuleList());
+    channel_mlp = register_module("channel_mlp", torch::nn::ModuleList());
+    norms = register_module("norms", torch::nn::ModuleList());
+    for (int l = 0; l < c.layers; ++l) {
+      time_mlp->push_back(torch::nn::Sequential(torch::nn::Linear(c.window, c.fc), torch::nn::GELU(), torch::nn::Linear(c.fc, c.window)));
+      channel_mlp->push_back(torch::nn::Sequential(torch::nn::Linear(H, 2 * H), torch::nn::GELU(), torch::nn::Linear(2 * H, H)));
+      norms->push_back(torch::nn::LayerNorm(torch::nn::LayerNormOptions({H})));
+      norms->push_back(torch::nn::LayerNorm(torch::nn::LayerNormOptions({H})));
+    }
+    out = register_module("out", torch::nn::Linear(H, D));
+    torch::NoGradGuard ng;
+    out->weight.zero_();
+    out->bias.zero_();
   } else if (c.arch == "bigru" || c.arch == "bigru-prior") {
     const bool base = c.arch == "bigru" && c.base_sigma > 0;
     if (base) {
@@ -61,9 +81,9 @@ DenoiserNetImpl::DenoiserNetImpl(const DenoiserNetConfig& c, Vae source) : confi
       residual->bias.zero_();
     }
   } else {
-    throw std::invalid_argument("unknown denoiser architecture '" + c.arch + "' (lstm-sinusoid, bigru, bigru-prior)");
+    throw std::invalid_argument("unknown denoiser architecture '" + c.arch + "' (lstm-sinusoid, mixer, bigru, bigru-prior)");
   }
-  if (c.arch != "bigru") {
+  if (c.arch == "lstm-sinusoid" || c.arch == "bigru-prior") {
     if (!source) throw std::invalid_argument(c.arch + " needs a prior (its decoder)");
     VaeConfig vc = source->config();
     if (vc.latent != c.latent || vc.input_dim != D) throw std::invalid_argument("the prior's sizes do not match the denoiser's");
@@ -124,6 +144,22 @@ std::pair<torch::Tensor, torch::Tensor> DenoiserNetImpl::forward(const torch::Te
     const auto a = p.narrow(2, 0, Nh), phi = p.narrow(2, Nh, Nh), b = p.select(2, 2 * Nh);
     const auto z = sinusoid_trajectory(a, phi, b, basis);  // [B, T, L]
     return {vae->decode(z), a.abs().mean()};
+  }
+  if (config_.arch == "mixer") {
+    if (T != config_.window) throw std::invalid_argument("mixer takes windows of exactly " + std::to_string(config_.window) + " frames");
+    torch::Tensor base = noisy, in = x;
+    if (smoothing.defined()) {
+      base = smooth(noisy);
+      in = torch::cat({x, (base - mean) / std}, -1);
+    }
+    auto h = embed->forward(in);  // [B, T, H]
+    for (int l = 0; l < config_.layers; ++l) {
+      auto y = norms[2 * l]->as<torch::nn::LayerNorm>()->forward(h).transpose(1, 2);  // [B, H, T]
+      h = h + time_mlp[l]->as<torch::nn::Sequential>()->forward(y).transpose(1, 2);
+      y = norms[2 * l + 1]->as<torch::nn::LayerNorm>()->forward(h);
+      h = h + channel_mlp[l]->as<torch::nn::Sequential>()->forward(y);
+    }
+    return {base + out->forward(h) * std, torch::zeros({}, noisy.options())};
   }
   if (config_.arch == "bigru") {
     if (!smoothing.defined()) return {noisy + out->forward(std::get<0>(gru->forward(x))) * std, torch::zeros({}, noisy.options())};

@@ -11,7 +11,12 @@
 //    (`base_sigma` frames, half-sample reflection at the ends; 0 for none), whose per-frame
 //    output, through a linear layer, is a correction added to that smoothed copy: the network
 //    starts as the Gaussian filter and learns what it gets wrong; any T. No penalty.
-//  - "bigru-prior": the same, with the prior's decoder applied to a latent predicted per frame,
+//  - "mixer": an MLP-mixer over the window (fixed T): the normalised window and its Gaussian-
+//    smoothed copy embedded per frame to `hidden` channels, then `layers` blocks each mixing
+//    along time (an MLP over the T frames, shared by the channels) and across channels (an MLP
+//    per frame), with layer norms and residuals; a linear read-out is the correction added to the
+//    smoothed copy, as in "bigru". Big matrix products instead of a recurrence: fast on a CPU.
+//  - "bigru-prior": the same as "bigru", with the prior's decoder applied to a latent predicted per frame,
 //    plus a per-frame pose residual (the decoder is fine-tuned at the trainer's rate); any T.
 #pragma once
 
@@ -56,7 +61,8 @@ class DenoiserNetImpl : public torch::nn::Module {
   DenoiserNetConfig config_;
   torch::nn::LSTM lstm{nullptr};
   torch::nn::GRU gru{nullptr};
-  torch::nn::Linear fc1{nullptr}, fc2{nullptr}, head{nullptr}, out{nullptr}, residual{nullptr};
+  torch::nn::Linear fc1{nullptr}, fc2{nullptr}, head{nullptr}, out{nullptr}, residual{nullptr}, embed{nullptr};
+  torch::nn::ModuleList time_mlp{nullptr}, channel_mlp{nullptr}, norms{nullptr};
   Vae vae{nullptr};
   torch::Tensor basis, smoothing;  // buffers
   torch::Tensor smooth(const torch::Tensor& x) const;  // [B, T, D] Gaussian along T

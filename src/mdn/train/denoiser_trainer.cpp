@@ -138,7 +138,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
   if (!o.prior.empty()) {
     prior = Prior::load(o.prior);
     have_prior = true;
-  } else if (o.net.arch != "bigru") {
+  } else if (o.net.arch == "lstm-sinusoid" || o.net.arch == "bigru-prior") {
     throw InputError("--prior", o.net.arch + " needs a prior (--prior PATH)");
   }
   DatasetOptions dopt;

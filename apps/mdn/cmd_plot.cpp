@@ -1,0 +1,88 @@
+// mdn plot IN [IN2 ...] --joints NAMES --out FILE.{png,svg}: rotation curves over time.
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "commands.hpp"
+#include "mdn/data/pose_vector.hpp"
+#include "mdn/io/atomic_file.hpp"
+#include "mdn/io/input_error.hpp"
+#include "mdn/viz/plot.hpp"
+#include "read_options.hpp"
+
+namespace mdn::cli {
+
+void add_plot(CLI::App& app) {
+  auto* cmd = app.add_subcommand("plot", "Plot joint rotation curves of several clips overlaid");
+  static std::vector<std::string> inputs, joints;
+  static std::string out;
+  static bool euler = false, force = false;
+  static int width = 420, height = 240;
+  static ReadFlags flags;
+  cmd->add_option("IN", inputs, "Clips (.bvh/.npz) with the same skeleton")->required();
+  cmd->add_option("--joints", joints, "Joints to plot (comma-separated)")->delimiter(',')->required();
+  cmd->add_option("--out", out, "Output .png or .svg")->required();
+  cmd->add_flag("--euler", euler, "Plot each joint's Euler channels (in its own order) instead of axis-angle components");
+  cmd->add_option("--panel-width", width, "Pixels per panel, horizontally")->capture_default_str();
+  cmd->add_option("--panel-height", height, "Pixels per panel, vertically")->capture_default_str();
+  cmd->add_flag("--force", force, "Allow OUT to be one of the inputs");
+  add_read_flags(cmd, flags);
+  cmd->callback([] {
+    const std::string ext = std::filesystem::path(out).extension().string();
+    if (ext != ".png" && ext != ".svg") throw InputError(out, "plot writes .png or .svg");
+    ensure_writable_output(out, inputs, force);
+    std::vector<Motion> clips;
+    for (const auto& in : inputs) clips.push_back(read_input(in, flags, false));
+    Figure fig;
+    fig.columns = 3;
+    fig.panel_width = width;
+    fig.panel_height = height;
+    for (const auto& jn : joints) {
+      std::vector<std::vector<std::vector<double>>> values;  // clip, component, frame
+      std::vector<std::string> comp_names;
+      for (size_t c = 0; c < clips.size(); ++c) {
+        const int j = clips[c].skeleton().find(jn);
+        if (j < 0) throw InputError(inputs[c], "has no joint '" + jn + "'");
+        std::vector<std::vector<double>> comps(3);
+        if (euler && clips[c].skeleton().has_full_rotation(j)) {
+          const EulerOrder order = clips[c].skeleton().euler_order(j);
+          Vec3 prev = Vec3::Zero();
+          for (int f = 0; f < clips[c].num_frames(); ++f) {
+            prev = quat_to_euler_near(order, clips[c].rotation(f, j), prev);
+            for (int k = 0; k < 3; ++k) comps[k].push_back(prev[k] * 180 / M_PI);
+          }
+          if (c == 0)
+            for (int k = 0; k < 3; ++k) comp_names.push_back(std::string(1, "XYZ"[static_cast<int>(order[k])]) + "rotation");
+        } else {
+          const PoseMatrix p = body_pose(clips[c], {j});
+          for (int f = 0; f < p.rows(); ++f)
+            for (int k = 0; k < 3; ++k) comps[k].push_back(p(f, k) * 180 / M_PI);
+          if (c == 0) comp_names = {"axis-angle x", "axis-angle y", "axis-angle z"};
+        }
+        values.push_back(comps);
+      }
+      for (int k = 0; k < 3; ++k) {
+        Panel p;
+        p.title = jn + " " + comp_names[k];
+        p.xlabel = "time (s)";
+        p.ylabel = "degrees";
+        for (size_t c = 0; c < clips.size(); ++c) {
+          Series s;
+          s.label = std::filesystem::path(inputs[c]).filename().string();
+          for (size_t f = 0; f < values[c][k].size(); ++f) {
+            s.x.push_back(f / clips[c].fps());
+            s.y.push_back(values[c][k][f]);
+          }
+          p.series.push_back(s);
+        }
+        fig.panels.push_back(p);
+      }
+    }
+    save_figure(fig, out);
+    if (!globals().quiet)
+      fmt::print(stderr, "plot: {} joint(s) of {} clip(s) -> {} ({}x{})\n", joints.size(), clips.size(), out, fig.columns * width,
+                 ((static_cast<int>(fig.panels.size()) + fig.columns - 1) / fig.columns) * height);
+  });
+}
+
+}  // namespace mdn::cli

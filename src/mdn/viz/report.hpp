@@ -1,0 +1,37 @@
+// A report comparing denoised clips with their clean and noisy versions: one self-contained HTML
+// page (images embedded) plus report.md, metrics.json and the images beside them.
+//
+// Contract. The page shows the metric table (eval/clip_comparison.hpp: the same numbers
+// `mdn eval --clean --noisy --denoised` prints), the rotation curves of the three joints the
+// noise affects most, per-joint MPJPE bars, the speed and acceleration magnitude over time, a
+// filmstrip and the render GIF (clean | noisy | denoised...). `notes` lines are shown at the top.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mdn/core/motion.hpp"
+#include "mdn/eval/clip_comparison.hpp"
+
+namespace mdn {
+
+struct ReportInput {
+  Motion clean, noisy;
+  std::vector<Motion> denoised;
+  std::vector<std::string> labels;       // one per denoised clip
+  std::vector<double> ms_per_clip;       // optional, one per denoised clip
+  std::vector<int> joints;               // body joints compared
+  std::vector<std::string> notes;
+  std::string title = "mdn denoising report";
+  int gif_frames = 150;
+};
+
+struct ReportOutput {
+  std::vector<ClipComparison> rows;  // noisy first, then each denoised clip
+  std::string html_path;
+};
+
+ReportOutput write_report(const ReportInput& in, const std::string& folder);
+std::string base64(const std::string& bytes);
+
+}  // namespace mdn
