@@ -36,10 +36,12 @@ void add_train_denoiser(CLI::App& app) {
   cmd->add_option("--w-acc", o.w_acc, "Weight of the joint-acceleration MSE")->capture_default_str();
   cmd->add_option("--w-amp", o.w_amp, "Weight of the L1 on amplitudes (beta2 of equation 7)")->capture_default_str();
   cmd->add_option("--noise", o.noise, "mixture | gaussian")->capture_default_str();
+  cmd->add_option("--gaussian-share", o.gaussian_share, "mixture: fraction of windows with i.i.d. Gaussian noise (the rest: correlated, spikes, dropout)")->capture_default_str();
   cmd->add_option("--sigma-min", o.sigma_min, "Smallest Gaussian sigma drawn")->capture_default_str();
   cmd->add_option("--sigma-start", o.sigma_start, "Largest sigma at the start of the curriculum")->capture_default_str();
   cmd->add_option("--sigma-max", o.sigma_max, "Largest sigma after the curriculum")->capture_default_str();
   cmd->add_option("--curriculum", o.curriculum, "Fraction of the epochs over which sigma rises")->capture_default_str();
+  cmd->add_option("--augment", o.augment, "Speed, time-reversal and mirror augmentation of training windows (true/false)")->capture_default_str();
   cmd->add_option("--patience", o.patience, "Stop after N epochs without validation improvement (0: never)")->capture_default_str();
   cmd->add_option("--stop-after", o.stop_after, "Stop this run after N epochs (resume later)");
   cmd->add_option("--seed", o.seed, "Random seed")->capture_default_str();

@@ -190,10 +190,35 @@ DictionaryResult dictionary_fast(const Prior& prior, const PoseMatrix& yin, cons
     torch::NoGradGuard ng;
     return smooth(Wx).item<double>() + penalty(Wx);
   };
+  // Stage 1: L-BFGS on the objective with the amplitude norm smoothed (sqrt(c^2 + s^2 + eps^2)),
+  // in the coordinates V = R W of an orthonormal basis (B = Q R): the sinusoids of a short window
+  // are far from orthogonal, and the data term is much better conditioned in V. Stage 2:
+  // monotone FISTA on the exact objective from there (its prox keeps zero amplitudes exact).
+  {
+    const auto qr = torch::linalg::qr(B);
+    const auto Q = std::get<0>(qr), R = std::get<1>(qr);
+    auto Vv = torch::matmul(R, W).set_requires_grad(true);
+    torch::optim::LBFGS lbfgs({Vv}, torch::optim::LBFGSOptions(1.0).max_iter(std::max(1, iterations)).history_size(20).line_search_fn("strong_wolfe")
+                                        .tolerance_grad(1e-10).tolerance_change(1e-14));
+    const double eps2 = 1e-8;
+    auto closure = [&]() {
+      lbfgs.zero_grad();
+      const auto Wx = torch::linalg::solve_triangular(R, Vv, true, true, false);
+      const auto c = Wx.narrow(0, 0, H), sn = Wx.narrow(0, H, H);
+      ++r.decoder_passes;
+      auto loss = (vae->decode(torch::matmul(Q, Vv)) - y).pow(2).sum() + beta * torch::sqrt(c * c + sn * sn + eps2).sum();
+      loss.backward();
+      return loss;
+    };
+    lbfgs.step(closure);
+    torch::NoGradGuard ng;
+    const auto Wl = torch::linalg::solve_triangular(R, Vv.detach(), true, true, false);
+    if (objective(Wl) < objective(W)) W = Wl.clone();
+  }
   double Fx = objective(W);
   torch::Tensor X = W, Yk = W;
-  double t = 1.0, step = 1e-3;
-  for (int it = 0; it < iterations; ++it) {
+  double t = 1.0, step = 1e-2;
+  for (int it = 0; it < 10; ++it) {
     auto Yv = Yk.detach().clone().set_requires_grad(true);
     const auto gy = smooth(Yv);
     const auto grad = torch::autograd::grad({gy}, {Yv})[0];

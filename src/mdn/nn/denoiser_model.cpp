@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "mdn/data/mirror.hpp"
 #include "mdn/denoise/windowing.hpp"
 #include "mdn/io/atomic_file.hpp"
 #include "mdn/io/input_error.hpp"
@@ -62,6 +63,7 @@ DenoiserModel DenoiserModel::load(const std::string& path) {
     throw InputError(path, "is not a LibTorch model archive matching its sidecar (" + std::string(e.what_without_backtrace()).substr(0, 160) + ")");
   }
   m.net->eval();
+  m.tta = m.sidecar.value("inference", nlohmann::json::object()).value("tta", m.sidecar.at("training").value("augment", false));
   return m;
 }
 
@@ -73,12 +75,32 @@ torch::Tensor DenoiserModel::denoise_batch(const torch::Tensor& windows) const {
 
 PoseMatrix DenoiserModel::denoise(const PoseMatrix& noisy) const {
   const int T = net->config().window;
+  const Mirror mirror = find_mirror(skeleton, body_joints);
+  const bool augment = tta && mirror.valid;
   return denoise_windowed(noisy, T, T / 3, BatchWindowFunction([&](const std::vector<Track>& ws) {
-                            auto batch = torch::empty({static_cast<int64_t>(ws.size()), T, noisy.cols()});
-                            for (size_t i = 0; i < ws.size(); ++i) batch[i].copy_(to_tensor(ws[i]));
+                            const int64_t n = static_cast<int64_t>(ws.size()), k = augment ? 4 : 1;
+                            auto batch = torch::empty({n * k, T, noisy.cols()});
+                            for (int64_t i = 0; i < n; ++i) {
+                              batch[i].copy_(to_tensor(ws[i]));
+                              if (augment) {
+                                const Track m = mirror_pose(ws[i], mirror);
+                                batch[n + i].copy_(to_tensor(ws[i].colwise().reverse().eval()));
+                                batch[2 * n + i].copy_(to_tensor(m));
+                                batch[3 * n + i].copy_(to_tensor(m.colwise().reverse().eval()));
+                              }
+                            }
                             const auto out = denoise_batch(batch);
                             std::vector<Track> res;
-                            for (size_t i = 0; i < ws.size(); ++i) res.push_back(to_matrix(out[i]));
+                            for (int64_t i = 0; i < n; ++i) {
+                              Track y = to_matrix(out[i]);
+                              if (augment) {
+                                y += to_matrix(out[n + i]).colwise().reverse().eval();
+                                y += mirror_pose(to_matrix(out[2 * n + i]), mirror);  // the mirror is its own inverse
+                                y += mirror_pose(to_matrix(out[3 * n + i]).colwise().reverse().eval(), mirror);
+                                y /= 4.0;
+                              }
+                              res.push_back(y);
+                            }
                             return res;
                           }));
 }

@@ -6,7 +6,10 @@
 //
 // Contract. `denoise` runs whole tracks of any length: windows of the configured length with a
 // third of overlap, batched, cross-faded (denoise/windowing.hpp); tracks shorter than a window
-// are reflected up to one. No gradients; the network in eval mode.
+// are reflected up to one. No gradients; the network in eval mode. With test-time augmentation
+// (`tta`, on unless the sidecar's "inference" says otherwise, and only where the skeleton has a
+// left/right mirror), each window is also run time-reversed, mirrored, and both, and the four
+// estimates, mapped back, are averaged: the training windows were augmented the same way.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -21,6 +24,7 @@ namespace mdn {
 struct DenoiserModel : PoseSpace {
   DenoiserNet net{nullptr};
   nlohmann::json sidecar;
+  bool tta = true;
 
   static std::string sidecar_path(const std::string& model_path);
   static DenoiserModel load(const std::string& model_path);

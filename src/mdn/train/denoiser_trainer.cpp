@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <random>
 
+#include "mdn/data/mirror.hpp"
 #include "mdn/io/input_error.hpp"
 #include "mdn/nn/denoiser_model.hpp"
 #include "mdn/nn/prior.hpp"
@@ -36,21 +37,38 @@ struct Batch {
   torch::Tensor noisy, clean;
 };
 
+// Training windows: a clip in proportion to its length, a start uniform; with augmentation, the
+// window is played at a speed uniform in [0.8, 1.25] (linear resampling of the continuous
+// axis-angle tracks), reversed in time half of the time, and mirrored left/right half of the time.
 class WindowSampler {
  public:
-  WindowSampler(const std::vector<PoseMatrix>& clips, int T) : clips_(clips), T_(T) {
+  WindowSampler(const std::vector<PoseMatrix>& clips, int T, const Mirror* mirror)
+      : clips_(clips), T_(T), mirror_(mirror) {
     for (size_t i = 0; i < clips.size(); ++i)
-      if (clips[i].rows() >= T) {
+      if (clips[i].rows() >= 2 * T) {
         eligible_.push_back(static_cast<int>(i));
         weights_.push_back(static_cast<double>(clips[i].rows() - T + 1));
       }
-    if (eligible_.empty()) throw InputError("--data", "no training clip is as long as the window (" + std::to_string(T) + " frames)");
+    if (eligible_.empty()) throw InputError("--data", "no training clip is twice as long as the window (" + std::to_string(T) + " frames)");
   }
   PoseMatrix draw(std::mt19937_64& rng) const {
     std::discrete_distribution<int> pick(weights_.begin(), weights_.end());
+    std::uniform_real_distribution<double> u(0, 1);
     const PoseMatrix& c = clips_[eligible_[pick(rng)]];
-    const int start = std::uniform_int_distribution<int>(0, static_cast<int>(c.rows()) - T_)(rng);
-    PoseMatrix w = c.middleRows(start, T_);
+    const double speed = mirror_ ? 0.8 * std::pow(1.25 / 0.8, u(rng)) : 1.0;
+    const double span = (T_ - 1) * speed;
+    const double start = u(rng) * (c.rows() - 1 - span);
+    PoseMatrix w(T_, c.cols());
+    for (int t = 0; t < T_; ++t) {
+      const double x = start + t * speed;
+      const int i = std::min(static_cast<int>(x), static_cast<int>(c.rows()) - 2);
+      const double a = x - i;
+      w.row(t) = (1 - a) * c.row(i) + a * c.row(i + 1);
+    }
+    if (mirror_) {
+      if (u(rng) < 0.5) w = w.colwise().reverse().eval();
+      if (mirror_->valid && u(rng) < 0.5) w = mirror_pose(w, *mirror_);
+    }
     make_axis_angle_continuous(w);
     return w;
   }
@@ -58,6 +76,7 @@ class WindowSampler {
  private:
   const std::vector<PoseMatrix>& clips_;
   int T_;
+  const Mirror* mirror_;  // null: no augmentation
   std::vector<int> eligible_;
   std::vector<double> weights_;
 };
@@ -68,11 +87,12 @@ NoiseSpec draw_noise(const DenoiserTrainOptions& o, double sigma_hi, std::mt1993
   n.sigma = o.sigma_min + (sigma_hi - o.sigma_min) * u(rng);
   if (o.noise == "gaussian") return n;
   const double r = u(rng);
-  if (r < 0.55) return n;
-  if (r < 0.7) {
+  const double g = o.gaussian_share, rest = (1 - g) / 3;
+  if (r < g) return n;
+  if (r < g + rest) {
     n.kind = NoiseKind::Correlated;
     n.correlation_time = 0.03 + 0.2 * u(rng);
-  } else if (r < 0.85) {
+  } else if (r < g + 2 * rest) {
     n.kind = NoiseKind::Spikes;
     n.spike_probability = 0.005 + 0.05 * u(rng);
     n.spike_magnitude = 0.2 + 0.8 * u(rng);
@@ -130,6 +150,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
   torch::manual_seed(o.seed);
   std::mt19937_64 rng(o.seed * 7919 + 1);
   if (o.optimizer != "sgd" && o.optimizer != "adam") throw InputError("--optimizer", "expected sgd or adam, found '" + o.optimizer + "'");
+  if (!(o.gaussian_share >= 0 && o.gaussian_share <= 1)) throw InputError("--gaussian-share", "expected a fraction in [0, 1]");
   if (o.noise != "mixture" && o.noise != "gaussian") throw InputError("--noise", "expected mixture or gaussian, found '" + o.noise + "'");
   if (o.epochs < 1 || o.steps < 1 || o.batch < 1) throw InputError("--epochs/--steps/--batch", "must be positive");
 
@@ -181,7 +202,8 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
   };
 
   // The fixed validation set: the paper protocol's noise on validation windows.
-  const WindowSampler train_windows(data.train, cfg.window);
+  const Mirror mirror = find_mirror(space.skeleton, space.body_joints);
+  const WindowSampler train_windows(data.train, cfg.window, o.augment ? &mirror : nullptr);
   torch::Tensor vnoisy, vclean, vpos;
   {
     std::vector<int> lengths;
@@ -310,8 +332,8 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
       m.sidecar["command"] = o.command_line;
       m.sidecar["training"] = {{"optimizer", o.optimizer}, {"lr", o.lr}, {"momentum", o.momentum}, {"decoder_lr", o.decoder_lr},
                                {"schedule", o.schedule}, {"batch", o.batch}, {"steps", o.steps}, {"epochs", o.epochs}, {"best_epoch", best_epoch},
-                               {"seed", o.seed}, {"threads", o.threads}, {"noise", o.noise}, {"sigma_min", o.sigma_min}, {"sigma_max", o.sigma_max},
-                               {"curriculum", o.curriculum}, {"weights", {{"pos", o.w_pos}, {"acc", o.w_acc}, {"amp", o.w_amp}}}};
+                               {"seed", o.seed}, {"threads", o.threads}, {"noise", o.noise}, {"gaussian_share", o.gaussian_share}, {"sigma_min", o.sigma_min}, {"sigma_max", o.sigma_max},
+                               {"curriculum", o.curriculum}, {"augment", o.augment}, {"weights", {{"pos", o.w_pos}, {"acc", o.w_acc}, {"amp", o.w_amp}}}};
       m.sidecar["data"] = {{"folder", o.data}, {"fps", data.fps}, {"train_clips", data.train_clips}, {"validation_clips", data.validation_clips}};
       m.sidecar["metrics"] = {{"validation_mse", v.mse}, {"validation_mpjpe_mm", v.mpjpe_mm}, {"validation_accel", v.accel}};
       m.sidecar["training_seconds"] = seconds;

@@ -2,7 +2,8 @@
 // same progress, checkpoint, resume, seed and sidecar behaviour as the prior's trainer.
 //
 // Contract. Every step draws `batch` windows of `window` frames from the training split (clip
-// chosen in proportion to its length, start uniform), corrupts each with the noise mixture
+// chosen in proportion to its length, start uniform; with `augment`, played at a random speed,
+// reversed and mirrored: the networks otherwise learn the five training subjects), corrupts each with the noise mixture
 // (gaussian with sigma uniform in [sigma_min, current sigma_max], correlated jitter, spikes,
 // dropped frames, in proportions `mixture`; `gaussian` alone for the paper recipe), and minimises
 //   MSE(pose) + w_pos MSE(joint positions, m) + w_acc MSE(second differences of positions)
@@ -33,7 +34,9 @@ struct DenoiserTrainOptions {
   std::string schedule = "cosine";
   double w_pos = 5.0, w_acc = 20.0, w_amp = 0.0;
   std::string noise = "mixture";  // mixture | gaussian
+  double gaussian_share = 0.55;     // mixture: fraction of windows with i.i.d. Gaussian noise; the rest split evenly
   double sigma_min = 0.01, sigma_start = 0.05, sigma_max = 0.25, curriculum = 0.2;
+  bool augment = true;  // speed, time reversal and left/right mirroring of the training windows
   int patience = 0, stop_after = 0;
   unsigned long long seed = 0;
   int threads = 1;
