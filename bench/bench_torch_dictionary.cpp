@@ -61,6 +61,6 @@ static void BM_DictionaryFast(benchmark::State& state) {
   state.counters["objective"] = obj;
   state.counters["decoder_passes"] = passes;
 }
-BENCHMARK(BM_DictionaryFast)->Arg(40)->Arg(200)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DictionaryFast)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

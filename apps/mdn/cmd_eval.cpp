@@ -10,6 +10,7 @@
 #include "mdn/io/skeleton_json.hpp"
 #include "mdn/data/pose_vector.hpp"
 #include "mdn/eval/clip_comparison.hpp"
+#include "mdn/eval/seam_analysis.hpp"
 #include "method_context.hpp"
 #include "read_options.hpp"
 
@@ -24,17 +25,20 @@ void add_eval(CLI::App& app) {
   static std::string clean, noisy;
   static std::vector<std::string> denoised, labels, joints;
   static ReadFlags flags;
+  static bool seams = false;
   cmd->add_option("--data", o.data, "Folder of clips (PROTOCOL.md subject split)");
   cmd->add_option("--clean", clean, "Instead of a protocol: measure given files against this clean clip");
   cmd->add_option("--noisy", noisy, "With --clean: the noisy clip");
   cmd->add_option("--denoised", denoised, "With --clean: denoised clips");
   cmd->add_option("--labels", labels, "With --clean: names of the denoised clips")->delimiter(',');
   cmd->add_option("--joints", joints, "With --clean: body joints (default: the clean clip's moving joints)")->delimiter(',');
+  cmd->add_flag("--seams", seams, "Instead of a protocol: denoise every test clip whole and compare the accel error within 5 frames of a window seam with elsewhere");
   cmd->add_option("--protocol", o.protocol, "paper | extended")->capture_default_str();
   cmd->add_option("--methods", methods, "Comma-separated methods; a method without parameters is tuned on validation")->capture_default_str();
   cmd->add_option("--seed", o.seed, "Seed of the window draw and the noise")->capture_default_str();
   cmd->add_option("--windows", o.windows, "Windows per table")->capture_default_str();
   cmd->add_option("--length", o.length, "Frames per window")->capture_default_str();
+  cmd->add_option("--tune-windows", o.tune_windows, "Validation windows of the grid search (0: as many as --windows)")->capture_default_str();
   cmd->add_option("--tune", o.tune_metric, "Metric the validation grid minimises: mse | mpjpe")->capture_default_str();
   cmd->add_option("--json", json_out, "Write the tables as JSON");
   cmd->add_option("--csv", csv_out, "Write the tables as CSV");
@@ -72,9 +76,17 @@ void add_eval(CLI::App& app) {
     if (o.data.empty()) throw InputError("--data", "needed (or --clean with --noisy and --denoised)");
     o.methods = split_methods(methods);
     if (o.methods.empty()) throw InputError("--methods", "no method given");
+    if (o.tune_windows < 0) throw InputError("--tune-windows", "expected 0 or more windows");
     if (o.windows < 1 || o.length < 3) throw InputError("--windows/--length", "need at least 1 window of 3 frames");
     o.context = method_context(models);
     o.quiet = globals().quiet;
+    if (seams) {
+      const auto rows = run_seam_evaluation(o);
+      const std::string md = seam_markdown(rows);
+      fmt::print("{}", md);
+      if (!md_out.empty()) write_file_atomically(md_out, md);
+      return;
+    }
     const auto tables = run_evaluation(o);
     std::string md;
     for (const auto& t : tables) md += markdown_table(t) + "\n";

@@ -32,6 +32,9 @@ class Denoiser {
   virtual std::vector<std::string> required_joints() const { return {}; }
   /// Frame rate the method expects (learned methods); 0: any.
   virtual double required_fps() const { return 0.0; }
+  /// Frames per window of methods that run a clip as cross-faded windows with a third of
+  /// overlap (denoise/windowing.hpp); 0: the method sees the whole track at once.
+  virtual int window_frames() const { return 0; }
 };
 
 struct DenoiseMotionOptions {

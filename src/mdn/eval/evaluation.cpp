@@ -74,6 +74,7 @@ std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
     table.title = titles[t];
     table.spec = specs[t];
     WindowSetSpec val_spec = specs[t];
+    if (o.tune_windows > 0) val_spec.windows = o.tune_windows;
     const WindowSet vset = build_window_set(val, joints, val_spec);
     const WindowSet tset = build_window_set(test, joints, specs[t]);
     long steps = 0;

@@ -36,6 +36,7 @@ struct EvalOptions {
   MethodContext context;
   bool quiet = false;
   std::string tune_metric = "mse";
+  int tune_windows = 0;  // validation windows of the grid search (0: as many as the test table)
 };
 
 std::vector<WindowSetSpec> protocol_specs(const std::string& protocol, unsigned long long seed, int windows, int length,

@@ -25,6 +25,7 @@ class LatentMethod : public Denoiser {
   std::string name() const override { return name_; }
   std::vector<std::string> required_joints() const override { return joint_names(prior_->skeleton, prior_->body_joints); }
   double required_fps() const override { return prior_->fps; }
+  int window_frames() const override { return window_; }
   PoseMatrix denoise(const PoseMatrix& noisy, double fps) override {
     if (noisy.cols() != prior_->vae->config().input_dim)
       throw std::invalid_argument(name_ + ": the pose has " + std::to_string(noisy.cols()) + " values per frame, the prior expects " +
@@ -190,30 +191,24 @@ DictionaryResult dictionary_fast(const Prior& prior, const PoseMatrix& yin, cons
     torch::NoGradGuard ng;
     return smooth(Wx).item<double>() + penalty(Wx);
   };
-  // Stage 1: L-BFGS on the objective with the amplitude norm smoothed (sqrt(c^2 + s^2 + eps^2)),
-  // in the coordinates V = R W of an orthonormal basis (B = Q R): the sinusoids of a short window
-  // are far from orthogonal, and the data term is much better conditioned in V. Stage 2:
-  // monotone FISTA on the exact objective from there (its prox keeps zero amplitudes exact).
+  // Stage 1: L-BFGS on the objective with the amplitude norm smoothed (sqrt(c^2 + s^2 + eps^2)).
+  // Stage 2: monotone FISTA on the exact objective from there (its prox keeps zero amplitudes exact).
   {
-    const auto qr = torch::linalg::qr(B);
-    const auto Q = std::get<0>(qr), R = std::get<1>(qr);
-    auto Vv = torch::matmul(R, W).set_requires_grad(true);
-    torch::optim::LBFGS lbfgs({Vv}, torch::optim::LBFGSOptions(1.0).max_iter(std::max(1, iterations)).history_size(20).line_search_fn("strong_wolfe")
+    auto Wv = W.clone().set_requires_grad(true);
+    torch::optim::LBFGS lbfgs({Wv}, torch::optim::LBFGSOptions(1.0).max_iter(std::max(1, iterations)).history_size(20).line_search_fn("strong_wolfe")
                                         .tolerance_grad(1e-10).tolerance_change(1e-14));
     const double eps2 = 1e-8;
     auto closure = [&]() {
       lbfgs.zero_grad();
-      const auto Wx = torch::linalg::solve_triangular(R, Vv, true, true, false);
-      const auto c = Wx.narrow(0, 0, H), sn = Wx.narrow(0, H, H);
+      const auto c = Wv.narrow(0, 0, H), sn = Wv.narrow(0, H, H);
       ++r.decoder_passes;
-      auto loss = (vae->decode(torch::matmul(Q, Vv)) - y).pow(2).sum() + beta * torch::sqrt(c * c + sn * sn + eps2).sum();
+      auto loss = (vae->decode(torch::matmul(B, Wv)) - y).pow(2).sum() + beta * torch::sqrt(c * c + sn * sn + eps2).sum();
       loss.backward();
       return loss;
     };
     lbfgs.step(closure);
     torch::NoGradGuard ng;
-    const auto Wl = torch::linalg::solve_triangular(R, Vv.detach(), true, true, false);
-    if (objective(Wl) < objective(W)) W = Wl.clone();
+    if (objective(Wv.detach()) < objective(W)) W = Wv.detach().clone();
   }
   double Fx = objective(W);
   torch::Tensor X = W, Yk = W;
@@ -252,7 +247,8 @@ DictionaryResult dictionary_fast(const Prior& prior, const PoseMatrix& yin, cons
 void register_latent_methods(MethodRegistry& reg) {
   for (const std::string kind : {"nearest", "linear", "quadratic", "cubic"}) {
     const std::vector<std::pair<std::string, std::string>> p = {{"step", "10"}};
-    reg.add({"latent-interp-" + kind, "latent", "Encode, keep 1 latent code in `step`, " + kind + " interpolation, decode (paper 4.1)", p, {},
+    reg.add({"latent-interp-" + kind, "latent", "Encode, keep 1 latent code in `step`, " + kind + " interpolation, decode (paper 4.1; step=10 is the paper's)", p,
+             {"step=1", "step=2", "step=3", "step=5", "step=10"},
              [kind, p](const MethodSpec& s, const MethodContext& c) {
                const int step = s.integer("step", 10);
                if (step < 1) throw std::invalid_argument("method '" + s.name + "': step must be at least 1");
@@ -276,7 +272,7 @@ void register_latent_methods(MethodRegistry& reg) {
     const std::vector<std::pair<std::string, std::string>> p = {{"mode", "fast"}, {"harmonics", "16"}, {"f0", "0.25"}, {"beta", "0.02"},
                                                                  {"iterations", "0"}, {"lr", "0.001"}};
     reg.add({"sinusoid-dict", "latent",
-             "Sparse sinusoidal dictionary over the latent trajectory (4.3); mode paper (Adam, 2000 it.) or fast (warm start + FISTA)", p,
+             "Sparse sinusoidal dictionary over the latent trajectory (4.3); mode paper (Adam, 2000 it.) or fast (warm start, L-BFGS, FISTA)", p,
              {"harmonics=8:beta=0.02", "harmonics=12:beta=0.02", "harmonics=16:beta=0.02", "harmonics=12:beta=1", "harmonics=16:beta=1"},
              [p](const MethodSpec& s, const MethodContext& c) {
                const std::string mode = s.string("mode", "fast");
@@ -287,7 +283,7 @@ void register_latent_methods(MethodRegistry& reg) {
                check_band(spec);
                const double beta = s.number("beta", 0.02), lr = s.number("lr", 0.001);
                int it = s.integer("iterations", 0);
-               if (it <= 0) it = mode == "paper" ? 2000 : 40;
+               if (it <= 0) it = mode == "paper" ? 2000 : 200;
                if (beta < 0 || !(lr > 0)) throw std::invalid_argument("method 'sinusoid-dict': beta >= 0 and lr > 0");
                return std::make_unique<SinusoidDictionary>(prior_of(c), "sinusoid-dict" + param_text(s, p), spec, beta, it, lr, mode == "paper");
              }});

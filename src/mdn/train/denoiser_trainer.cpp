@@ -84,7 +84,7 @@ class WindowSampler {
 NoiseSpec draw_noise(const DenoiserTrainOptions& o, double sigma_hi, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(0, 1);
   NoiseSpec n;
-  n.sigma = o.sigma_min + (sigma_hi - o.sigma_min) * u(rng);
+  n.sigma = o.sigma_draw == "log" ? o.sigma_min * std::pow(sigma_hi / o.sigma_min, u(rng)) : o.sigma_min + (sigma_hi - o.sigma_min) * u(rng);
   if (o.noise == "gaussian") return n;
   const double r = u(rng);
   const double g = o.gaussian_share, rest = (1 - g) / 3;
@@ -150,6 +150,8 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
   torch::manual_seed(o.seed);
   std::mt19937_64 rng(o.seed * 7919 + 1);
   if (o.optimizer != "sgd" && o.optimizer != "adam") throw InputError("--optimizer", "expected sgd or adam, found '" + o.optimizer + "'");
+  if (o.sigma_draw != "uniform" && o.sigma_draw != "log") throw InputError("--sigma-draw", "expected uniform or log, found '" + o.sigma_draw + "'");
+  if (o.sigma_draw == "log" && !(o.sigma_min > 0)) throw InputError("--sigma-min", "must be positive with --sigma-draw log");
   if (!(o.gaussian_share >= 0 && o.gaussian_share <= 1)) throw InputError("--gaussian-share", "expected a fraction in [0, 1]");
   if (o.noise != "mixture" && o.noise != "gaussian") throw InputError("--noise", "expected mixture or gaussian, found '" + o.noise + "'");
   if (o.epochs < 1 || o.steps < 1 || o.batch < 1) throw InputError("--epochs/--steps/--batch", "must be positive");
@@ -332,7 +334,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
       m.sidecar["command"] = o.command_line;
       m.sidecar["training"] = {{"optimizer", o.optimizer}, {"lr", o.lr}, {"momentum", o.momentum}, {"decoder_lr", o.decoder_lr},
                                {"schedule", o.schedule}, {"batch", o.batch}, {"steps", o.steps}, {"epochs", o.epochs}, {"best_epoch", best_epoch},
-                               {"seed", o.seed}, {"threads", o.threads}, {"noise", o.noise}, {"gaussian_share", o.gaussian_share}, {"sigma_min", o.sigma_min}, {"sigma_max", o.sigma_max},
+                               {"seed", o.seed}, {"threads", o.threads}, {"noise", o.noise}, {"gaussian_share", o.gaussian_share}, {"sigma_draw", o.sigma_draw}, {"sigma_min", o.sigma_min}, {"sigma_max", o.sigma_max},
                                {"curriculum", o.curriculum}, {"augment", o.augment}, {"weights", {{"pos", o.w_pos}, {"acc", o.w_acc}, {"amp", o.w_amp}}}};
       m.sidecar["data"] = {{"folder", o.data}, {"fps", data.fps}, {"train_clips", data.train_clips}, {"validation_clips", data.validation_clips}};
       m.sidecar["metrics"] = {{"validation_mse", v.mse}, {"validation_mpjpe_mm", v.mpjpe_mm}, {"validation_accel", v.accel}};

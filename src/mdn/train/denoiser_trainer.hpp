@@ -34,6 +34,7 @@ struct DenoiserTrainOptions {
   std::string schedule = "cosine";
   double w_pos = 5.0, w_acc = 20.0, w_amp = 0.0;
   std::string noise = "mixture";  // mixture | gaussian
+  std::string sigma_draw = "uniform";  // uniform | log: how sigma is drawn in [sigma_min, current sigma_max]
   double gaussian_share = 0.55;     // mixture: fraction of windows with i.i.d. Gaussian noise; the rest split evenly
   double sigma_min = 0.01, sigma_start = 0.05, sigma_max = 0.25, curriculum = 0.2;
   bool augment = true;  // speed, time reversal and left/right mirroring of the training windows

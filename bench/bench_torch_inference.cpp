@@ -1,0 +1,92 @@
+// Inference speed on one thread. (1) The paper's lstm-sinusoid at the shipped sizes and at the
+// paper's sizes (hidden 512, 3 layers, 84 harmonics), run by our LibTorch code and, in the same
+// run, by the PyTorch reference script bench/torch_reference_lstm_sinusoid.py (same layers, same
+// sizes, random weights; counter `pytorch_fps`, 0 when /usr/bin/python3 with torch is absent).
+// (2) The shipped default model (models/mdn-denoiser.pt) on a whole 1800-frame track through
+// the windowed, cross-faded, test-time-augmented path users run; frames per second as items/s.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "mdn/nn/denoiser_model.hpp"
+#include "mdn/nn/torch_threads.hpp"
+
+using namespace mdn;
+
+namespace {
+
+struct Sizes {
+  int hidden, layers, fc, harmonics;
+  double f0;
+};
+const Sizes kSizes[] = {{128, 3, 256, 16, 0.25}, {512, 3, 512, 84, 0.17}};
+
+double pytorch_fps(const Sizes& s, int batch) {
+  const std::string script = std::string(MDN_SOURCE_DIR) + "/bench/torch_reference_lstm_sinusoid.py";
+  const std::string cmd = "/usr/bin/python3 " + script + " --hidden " + std::to_string(s.hidden) + " --layers " + std::to_string(s.layers) +
+                          " --fc " + std::to_string(s.fc) + " --harmonics " + std::to_string(s.harmonics) + " --f0 " + std::to_string(s.f0) +
+                          " --batch " + std::to_string(batch) + " --reps 3 2>/dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return 0;
+  char buf[512] = {0};
+  std::string out;
+  while (fgets(buf, sizeof buf, p)) out += buf;
+  pclose(p);
+  const auto k = out.find("\"frames_per_second\": ");
+  return k == std::string::npos ? 0.0 : std::stod(out.substr(k + 21));
+}
+
+void BM_LstmSinusoidInference(benchmark::State& state) {
+  set_torch_threads(1);
+  const Sizes& s = kSizes[state.range(0)];
+  const int batch = 64;
+  DenoiserNetConfig c;
+  c.arch = "lstm-sinusoid";
+  c.hidden = s.hidden;
+  c.layers = s.layers;
+  c.fc = s.fc;
+  c.sinusoid.harmonics = s.harmonics;
+  c.sinusoid.f0 = s.f0;
+  VaeConfig vc;
+  vc.input_dim = 48;
+  vc.latent = 28;
+  vc.hidden = 512;
+  vc.blocks = 3;
+  vc.linear_path = true;
+  DenoiserNet net(c, Vae(vc));
+  net->eval();
+  torch::NoGradGuard ng;
+  const auto x = 0.3 * torch::randn({batch, 60, 48});
+  net->forward(x);
+  for (auto _ : state) benchmark::DoNotOptimize(net->forward(x).first);
+  state.SetItemsProcessed(state.iterations() * batch * 60);
+  state.counters["pytorch_fps"] = pytorch_fps(s, batch);
+  state.SetLabel(s.hidden == 128 ? "shipped sizes" : "paper sizes");
+}
+BENCHMARK(BM_LstmSinusoidInference)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_DefaultModelWholeTrack(benchmark::State& state) {
+  set_torch_threads(1);
+  const std::string path = std::string(MDN_SOURCE_DIR) + "/models/mdn-denoiser.pt";
+  if (!std::ifstream(path)) {
+    state.SkipWithError("models/mdn-denoiser.pt is absent");
+    return;
+  }
+  auto model = DenoiserModel::load(path);
+  model.tta = state.range(0) != 0;
+  const int T = 1800;
+  const int D = static_cast<int>(model.net->config().input_dim);
+  PoseMatrix y(T, D);
+  for (int t = 0; t < T; ++t)
+    for (int d = 0; d < D; ++d) y(t, d) = 0.4 * std::sin(0.05 * t * (1 + d % 5) + d) + 0.05 * std::cos(1.3 * t + d);
+  for (auto _ : state) benchmark::DoNotOptimize(model.denoise(y));
+  state.SetItemsProcessed(state.iterations() * T);
+  state.SetLabel(model.tta ? "with test-time augmentation" : "single pass");
+}
+BENCHMARK(BM_DefaultModelWholeTrack)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,121 @@
+#include "mdn/eval/seam_analysis.hpp"
+
+#include <algorithm>
+#include <random>
+
+#include "mdn/data/pose_vector.hpp"
+#include "mdn/denoise/windowing.hpp"
+#include "mdn/eval/metrics.hpp"
+
+namespace mdn {
+
+namespace {
+
+// Per interior frame f (1..N-2): mean over joints of |d2 estimate - d2 clean| at f.
+std::vector<double> accel_error_per_frame(const Eigen::MatrixX3d& pe, const Eigen::MatrixX3d& pc, int frames, int joints) {
+  std::vector<double> e(frames, 0.0);
+  for (int f = 1; f + 1 < frames; ++f) {
+    double s = 0;
+    for (int j = 0; j < joints; ++j) {
+      const auto d2 = [&](const Eigen::MatrixX3d& p) {
+        return Eigen::RowVector3d(p.row((f + 1) * joints + j) - 2 * p.row(f * joints + j) + p.row((f - 1) * joints + j));
+      };
+      s += (d2(pe) - d2(pc)).norm();
+    }
+    e[f] = s / joints;
+  }
+  return e;
+}
+
+}  // namespace
+
+SeamFigures seam_accel(Denoiser& method, const std::vector<Clip>& clips, const std::vector<int>& joints, const NoiseSpec& noise,
+                       unsigned long long seed, int radius, int nominal_window) {
+  SeamFigures out;
+  out.method = method.name();
+  out.window = method.window_frames() > 0 ? method.window_frames() : nominal_window;
+  const int T = out.window;
+  double sum_near = 0, sum_else = 0;
+  for (size_t c = 0; c < clips.size(); ++c) {
+    const Motion& m = clips[c].motion;
+    const int N = m.num_frames(), J = m.num_joints();
+    if (N <= T + 2 * radius) continue;  // no seam with frames on both sides
+    const PoseMatrix clean = body_pose(m, joints);
+    PoseMatrix noisy = clean;
+    std::mt19937_64 rng(seed * 1000003ULL + 29 + c);
+    add_noise(noisy, m.fps(), noise, rng);
+    const PoseMatrix est = method.denoise(noisy, m.fps());
+    const auto e = accel_error_per_frame(positions_mm(m, joints, est), positions_mm(m, joints, clean), N, J);
+    std::vector<bool> near(N, false);
+    {
+      const auto starts = window_starts(N, T, T / 3);
+      std::vector<int> edges;
+      for (size_t i = 0; i < starts.size(); ++i) {
+        if (i > 0) edges.push_back(starts[i]);
+        if (i + 1 < starts.size()) edges.push_back(starts[i] + T);
+      }
+      for (int edge : edges)
+        for (int f = std::max(0, edge - radius); f < std::min(N, edge + radius); ++f) near[f] = true;
+    }
+    double cn = 0, ce = 0;
+    long kn = 0, ke = 0;
+    for (int f = radius; f + radius < N; ++f) (near[f] ? (cn += e[f], ++kn) : (ce += e[f], ++ke));
+    sum_near += cn;
+    sum_else += ce;
+    out.frames_near += kn;
+    out.frames_elsewhere += ke;
+    if (kn > 0 && ke > 0 && ce > 0) out.worst_clip_ratio = std::max(out.worst_clip_ratio, (cn / kn) / (ce / ke));
+    ++out.clips;
+  }
+  out.accel_near = out.frames_near ? sum_near / out.frames_near : 0.0;
+  out.accel_elsewhere = out.frames_elsewhere ? sum_else / out.frames_elsewhere : 0.0;
+  return out;
+}
+
+}  // namespace mdn
+
+#include <fmt/format.h>
+
+#include "mdn/denoise/registry.hpp"
+#include "mdn/eval/evaluation.hpp"
+#include "mdn/io/input_error.hpp"
+#include "mdn/util/progress.hpp"
+
+namespace mdn {
+
+std::vector<SeamFigures> run_seam_evaluation(const EvalOptions& o) {
+  std::vector<ClipRef> train_refs, test_refs;
+  for (const auto& r : scan_clips(o.data)) (r.split == Split::Test ? test_refs : train_refs).push_back(r);
+  if (test_refs.empty()) throw InputError(o.data, "no clip falls in the test split");
+  const auto train = load_clips(train_refs, DatasetOptions{});
+  const auto test = load_clips(test_refs, DatasetOptions{});
+  const std::vector<int> joints = train.empty() ? select_moving_joints(test) : select_moving_joints(train);
+  std::vector<SeamFigures> rows;
+  Progress bar("seams", static_cast<long>(o.methods.size()), o.quiet);
+  for (const auto& m : o.methods) {
+    MethodSpec spec;
+    std::unique_ptr<Denoiser> d;
+    try {
+      spec = MethodSpec::parse(m);
+      d = method_registry().make(spec, o.context);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--methods", e.what());
+    }
+    rows.push_back(seam_accel(*d, test, joints, NoiseSpec{}, o.seed));
+    bar.update(static_cast<long>(rows.size()), m);
+  }
+  bar.finish();
+  return rows;
+}
+
+std::string seam_markdown(const std::vector<SeamFigures>& rows) {
+  std::string s =
+      "| method | window | clips | frames near seams | accel near seams | accel elsewhere | ratio | worst clip ratio |\n"
+      "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows)
+    s += fmt::format("| {} | {} | {} | {} | {:.2f} | {:.2f} | {:.3f} | {:.3f} |\n", r.method, r.window, r.clips, r.frames_near, r.accel_near,
+                     r.accel_elsewhere, r.accel_elsewhere > 0 ? r.accel_near / r.accel_elsewhere : 0.0, r.worst_clip_ratio);
+  return s;
+}
+
+}  // namespace mdn

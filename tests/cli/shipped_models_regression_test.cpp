@@ -1,0 +1,56 @@
+// ACL-style regression of the shipped models: each entry of models/regression.json names a model,
+// the command that measures it on the test split (`mdn eval` on the paper protocol, or `mdn
+// eval-prior`), and the largest figures it may show. A retrained or edited model that measures
+// worse fails here. Skipped when the shared data is absent.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "support/test_support.hpp"
+
+using namespace mdn::test;
+
+namespace {
+
+const std::string kModels = std::string(MDN_SOURCE_DIR) + "/models";
+
+nlohmann::json regression_entries() { return nlohmann::json::parse(read_text(kModels + "/regression.json")); }
+
+void check_limits(const std::string& model, const nlohmann::json& figures, const nlohmann::json& limits) {
+  for (const auto& [key, limit] : limits.items()) {
+    ASSERT_TRUE(figures.contains(key)) << model << ": no figure " << key;
+    EXPECT_LE(figures[key].get<double>(), limit.get<double>()) << model << ": " << key << " regressed";
+  }
+}
+
+}  // namespace
+
+TEST(ShippedModels, RegressionFileNamesEveryShippedModel) {
+  const auto entries = regression_entries();
+  for (const char* m : {"cmu_prior.pt", "lstm-sinusoid.pt", "mdn-denoiser.pt"}) {
+    ASSERT_TRUE(entries.contains(m)) << m;
+    EXPECT_TRUE(file_exists(kModels + "/" + m)) << m;
+  }
+}
+
+TEST(ShippedModels, TestSplitFiguresStayWithinTheirThresholds) {
+  MDN_REQUIRE_DATA(data);
+  const std::string tmp = temp_dir("regression");
+  for (const auto& [model, entry] : regression_entries().items()) {
+    const std::string path = kModels + "/" + model, json = tmp + "/" + model + ".json";
+    RunResult r;
+    if (entry.at("measure") == "eval-prior") {
+      r = run_mdn({"-q", "eval-prior", "--model", path, "--data", data + "/cmu", "--json", json});
+    } else {
+      r = run_mdn({"-q", "eval", "--data", data + "/cmu", "--protocol", "paper", "--methods", entry.at("method").get<std::string>(),
+                   "--model", path, "--json", json});
+    }
+    ASSERT_EQ(r.exit_code, 0) << model << ": " << r.err;
+    const auto out = nlohmann::json::parse(read_text(json));
+    nlohmann::json figures;
+    for (const auto& row : out.at("rows"))
+      if (entry.at("measure") == "eval-prior" ? (row.at("split") == "test" && row.at("model") == path) : true) figures = row;
+    ASSERT_FALSE(figures.is_null()) << model << ": no test row in " << json;
+    check_limits(model, figures, entry.at("max"));
+  }
+}
