@@ -36,7 +36,8 @@ TEST(ShippedModels, RegressionFileNamesEveryShippedModel) {
 TEST(ShippedModels, TestSplitFiguresStayWithinTheirThresholds) {
   MDN_REQUIRE_DATA(data);
   const std::string tmp = temp_dir("regression");
-  for (const auto& [model, entry] : regression_entries().items()) {
+  const auto entries = regression_entries();
+  for (const auto& [model, entry] : entries.items()) {
     const std::string path = kModels + "/" + model, json = tmp + "/" + model + ".json";
     RunResult r;
     if (entry.at("measure") == "eval-prior") {

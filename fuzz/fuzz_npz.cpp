@@ -1,0 +1,17 @@
+// NPZ (zip of .npy members) parser on arbitrary bytes, with a small inflate limit.
+#include <string_view>
+
+#include "mdn/io/input_error.hpp"
+#include "mdn/io/npy.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  mdn::ReadLimits limits;
+  limits.max_member_bytes = 1 << 24;
+  limits.max_values = 1 << 22;
+  try {
+    const auto z = mdn::parse_npz(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.npz", limits);
+    (void)z;
+  } catch (const mdn::InputError&) {
+  }
+  return 0;
+}
