@@ -19,6 +19,7 @@ void add_train_denoiser(CLI::App& app) {
   cmd->add_option("--recipe", recipe, "paper: SGD Nesterov 0.9, lr 0.1, Gaussian noise with curriculum, L1 amplitudes");
   cmd->add_option("--window", o.net.window, "Frames per window")->capture_default_str();
   cmd->add_option("--hidden", o.net.hidden, "Recurrent hidden size")->capture_default_str();
+  cmd->add_option("--base-sigma", o.net.base_sigma, "bigru/mixer: Gaussian sigma (frames) of the base the correction is added to (0: the noisy input)")->capture_default_str();
   cmd->add_option("--layers", o.net.layers, "Recurrent layers")->capture_default_str();
   cmd->add_option("--fc", o.net.fc, "lstm-sinusoid: fully connected width")->capture_default_str();
   cmd->add_option("--harmonics", o.net.sinusoid.harmonics, "lstm-sinusoid: harmonics Nh")->capture_default_str();

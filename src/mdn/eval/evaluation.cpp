@@ -73,6 +73,7 @@ std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
     EvalTable table;
     table.title = titles[t];
     table.spec = specs[t];
+    table.tune_metric = o.tune_metric;
     WindowSetSpec val_spec = specs[t];
     if (o.tune_windows > 0) val_spec.windows = o.tune_windows;
     const WindowSet vset = build_window_set(val, joints, val_spec);
@@ -101,6 +102,7 @@ std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
         }
       }
       std::string chosen;
+      std::vector<std::pair<std::string, double>> scores;
       MethodSpec use = ms;
       if (ms.params.empty() && !info->grid.empty()) {
         double best = 1e300;
@@ -109,6 +111,7 @@ std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
           auto d = reg.make(cand, o.context);
           const MethodRow r = evaluate_method(*d, vset);
           const double score = o.tune_metric == "mpjpe" ? r.mpjpe_mm : r.mse;
+          scores.emplace_back(g, score);
           if (score < best) {
             best = score;
             use = cand;
@@ -125,6 +128,7 @@ std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
       }
       MethodRow row = evaluate_method(*d, tset);
       row.chosen_on_validation = chosen;
+      row.validation_scores = scores;
       table.rows.push_back(row);
       bar.update(++step, ms.name);
       bar.log(fmt::format("  {:<40} MSE {:.5f}  MPJPE {:.1f} mm  accel {:.2f}  {:.2f} ms/clip", row.method, row.mse, row.mpjpe_mm, row.accel,
@@ -159,10 +163,16 @@ std::string markdown_table(const EvalTable& t) {
   for (const auto& r : t.rows)
     if (!r.chosen_on_validation.empty()) any = true;
   if (any) {
-    s += "\nParameters chosen on the validation split (lowest MSE):";
+    s += "\nParameters chosen on the validation split (lowest " + std::string(t.tune_metric == "mpjpe" ? "MPJPE" : "MSE") + "):";
     for (const auto& r : t.rows)
       if (!r.chosen_on_validation.empty()) s += " `" + r.chosen_on_validation + "`";
-    s += "\n";
+    s += "\n\nValidation grid:\n\n";
+    for (const auto& r : t.rows) {
+      if (r.validation_scores.empty()) continue;
+      std::string line;
+      for (const auto& [g, v] : r.validation_scores) line += fmt::format("{}`{}` {:.5g}", line.empty() ? "" : ", ", g, v);
+      s += "- " + r.method.substr(0, r.method.find(':')) + ": " + line + "\n";
+    }
   }
   return s;
 }
@@ -178,7 +188,7 @@ nlohmann::json tables_json(const std::vector<EvalTable>& tables, const EvalOptio
     for (const auto& r : t.rows)
       rows.push_back({{"method", r.method}, {"mse", r.mse}, {"grad", r.grad}, {"lap", r.lap}, {"mpjpe_mm", r.mpjpe_mm},
                       {"accel", r.accel}, {"ms_per_clip", r.ms_per_clip}, {"mpjpe_p95_mm", r.mpjpe_p95}, {"mpjpe_max_mm", r.mpjpe_max},
-                      {"chosen_on_validation", r.chosen_on_validation}});
+                      {"chosen_on_validation", r.chosen_on_validation}, {"validation_scores", r.validation_scores}});
     ts.push_back({{"title", t.title}, {"noise", describe(t.spec.noise)}, {"windows", t.spec.windows}, {"length", t.spec.length}, {"rows", rows}});
   }
   out["tables"] = ts;

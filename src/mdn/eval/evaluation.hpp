@@ -24,6 +24,7 @@ struct EvalTable {
   std::string title;
   WindowSetSpec spec;
   std::vector<MethodRow> rows;
+  std::string tune_metric = "mse";
 };
 
 struct EvalOptions {

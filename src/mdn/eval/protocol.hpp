@@ -9,6 +9,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mdn/data/dataset.hpp"
@@ -44,6 +45,7 @@ WindowSet build_window_set(const std::vector<Clip>& clips, const std::vector<int
 struct MethodRow {
   std::string method;
   std::string chosen_on_validation;  // parameters picked on validation ("" when given or none)
+  std::vector<std::pair<std::string, double>> validation_scores;  // each grid candidate and its validation score
   double mse = 0, grad = 0, lap = 0, mpjpe_mm = 0, accel = 0, ms_per_clip = 0;
   double mpjpe_p95 = 0, mpjpe_max = 0;
 };

@@ -191,29 +191,54 @@ DictionaryResult dictionary_fast(const Prior& prior, const PoseMatrix& yin, cons
     torch::NoGradGuard ng;
     return smooth(Wx).item<double>() + penalty(Wx);
   };
-  // Stage 1: L-BFGS on the objective with the amplitude norm smoothed (sqrt(c^2 + s^2 + eps^2)).
-  // Stage 2: monotone FISTA on the exact objective from there (its prox keeps zero amplitudes exact).
+  // Stage 1: Levenberg-Marquardt. The residual is decode(B W) - y with z_t = B_t W, so the
+  // Jacobian in W is the decoder's Jacobian J_t (forward mode, one call) times the basis row,
+  // and the Gauss-Newton matrix is sum_t (B_t B_t^T) (x) (J_t^T J_t), [K L, K L]. The group norms
+  // of the amplitude pairs enter by iteratively reweighted least squares (weight beta / |(c, s)|).
+  // Stage 2: monotone FISTA on the exact objective from there (its prox makes small groups zero).
   {
-    auto Wv = W.clone().set_requires_grad(true);
-    torch::optim::LBFGS lbfgs({Wv}, torch::optim::LBFGSOptions(1.0).max_iter(std::max(1, iterations)).history_size(20).line_search_fn("strong_wolfe")
-                                        .tolerance_grad(1e-10).tolerance_change(1e-14));
-    const double eps2 = 1e-8;
-    auto closure = [&]() {
-      lbfgs.zero_grad();
-      const auto c = Wv.narrow(0, 0, H), sn = Wv.narrow(0, H, H);
-      ++r.decoder_passes;
-      auto loss = (vae->decode(torch::matmul(B, Wv)) - y).pow(2).sum() + beta * torch::sqrt(c * c + sn * sn + eps2).sum();
-      loss.backward();
-      return loss;
-    };
-    lbfgs.step(closure);
-    torch::NoGradGuard ng;
-    if (objective(Wv.detach()) < objective(W)) W = Wv.detach().clone();
+    const int K = 2 * H + 1, L = vae->config().latent;
+    double F = objective(W), mu = 1e-3;
+    for (int it = 0; it < std::max(1, iterations); ++it) {
+      torch::NoGradGuard ng;
+      const auto [x, J] = vae->decode_with_jacobian(torch::matmul(B, W));
+      r.decoder_passes += L + 1;
+      const auto res = x - y;                                                  // [T, D]
+      const auto gz = torch::matmul(J.transpose(1, 2), res.unsqueeze(-1)).squeeze(-1);  // [T, L]
+      const auto G = torch::matmul(J.transpose(1, 2), J);                     // [T, L, L]
+      auto Hm = torch::einsum("tk,tm,tab->kamb", {B, B, G}).reshape({K * L, K * L}) * 2;
+      auto g = (torch::matmul(B.t(), gz) * 2).reshape({K * L});
+      // IRLS of the penalty on rows 0..2H-1 (bias row K-1 has none).
+      const auto c = W.narrow(0, 0, H), s = W.narrow(0, H, H);
+      const auto w = beta / torch::sqrt(c * c + s * s + 1e-12);                // [H, L]
+      const auto wfull = torch::cat({w, w, torch::zeros({1, L})}, 0).reshape({K * L});
+      g = g + wfull * W.reshape({K * L});
+      Hm = Hm + torch::diag(wfull);
+      const auto dH = torch::diag(Hm).clamp_min(1e-9);
+      bool accepted = false;
+      for (int tries = 0; tries < 8 && !accepted; ++tries) {
+        const auto A = Hm + torch::diag(mu * dH);
+        const auto step = torch::linalg::solve(A, -g.unsqueeze(1), true).reshape({K, L});
+        const auto Wn = W + step;
+        const double Fn = objective(Wn);
+        if (std::isfinite(Fn) && Fn < F) {
+          const double rel = (F - Fn) / std::max(1e-12, F);
+          W = Wn;
+          F = Fn;
+          mu = std::max(1e-7, mu / 3);
+          accepted = true;
+          if (rel < 1e-7) it = iterations;  // converged
+        } else {
+          mu *= 4;
+        }
+      }
+      if (!accepted) break;
+    }
   }
   double Fx = objective(W);
   torch::Tensor X = W, Yk = W;
   double t = 1.0, step = 1e-2;
-  for (int it = 0; it < 10; ++it) {
+  for (int it = 0; it < 5; ++it) {
     auto Yv = Yk.detach().clone().set_requires_grad(true);
     const auto gy = smooth(Yv);
     const auto grad = torch::autograd::grad({gy}, {Yv})[0];
@@ -272,7 +297,7 @@ void register_latent_methods(MethodRegistry& reg) {
     const std::vector<std::pair<std::string, std::string>> p = {{"mode", "fast"}, {"harmonics", "16"}, {"f0", "0.25"}, {"beta", "0.02"},
                                                                  {"iterations", "0"}, {"lr", "0.001"}};
     reg.add({"sinusoid-dict", "latent",
-             "Sparse sinusoidal dictionary over the latent trajectory (4.3); mode paper (Adam, 2000 it.) or fast (warm start, L-BFGS, FISTA)", p,
+             "Sparse sinusoidal dictionary over the latent trajectory (4.3); mode paper (Adam, 2000 it.) or fast (warm start, Levenberg-Marquardt, FISTA; iterations 0 = 3 LM steps)", p,
              {"harmonics=8:beta=0.02", "harmonics=12:beta=0.02", "harmonics=16:beta=0.02", "harmonics=12:beta=1", "harmonics=16:beta=1"},
              [p](const MethodSpec& s, const MethodContext& c) {
                const std::string mode = s.string("mode", "fast");
@@ -283,7 +308,7 @@ void register_latent_methods(MethodRegistry& reg) {
                check_band(spec);
                const double beta = s.number("beta", 0.02), lr = s.number("lr", 0.001);
                int it = s.integer("iterations", 0);
-               if (it <= 0) it = mode == "paper" ? 2000 : 200;
+               if (it <= 0) it = mode == "paper" ? 2000 : 3;
                if (beta < 0 || !(lr > 0)) throw std::invalid_argument("method 'sinusoid-dict': beta >= 0 and lr > 0");
                return std::make_unique<SinusoidDictionary>(prior_of(c), "sinusoid-dict" + param_text(s, p), spec, beta, it, lr, mode == "paper");
              }});

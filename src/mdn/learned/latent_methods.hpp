@@ -11,9 +11,11 @@
 //    harmonics plus a bias; the objective is ||f(z) - y||^2 + beta sum |a_i| (squared error
 //    summed over frames and components). Mode "paper": the paper's procedure (amplitudes and
 //    biases from N(0, 0.03), phases uniform, Adam at 1e-3 for 2000 iterations). Mode "fast":
-//    the trajectory is linear in (a cos phi, a sin phi), so start from the group-lasso fit of the
-//    posterior means and refine through the decoder by monotone accelerated proximal gradient
-//    (FISTA with backtracking; the prox of the amplitude penalty is a group soft-threshold).
+//    the trajectory is linear in (a cos phi, a sin phi) = W, so start from the least-squares fit
+//    of the posterior means, run `iterations` (default 3) Levenberg-Marquardt steps on W through the
+//    decoder's forward-mode Jacobian (the amplitude norms by reweighted least squares), then 5
+//    monotone FISTA steps on the exact objective (the prox of the amplitude penalty, a group
+//    soft-threshold, makes small harmonics exactly zero).
 // Whole clips go through windows of `window` frames with cross-faded overlaps.
 #pragma once
 

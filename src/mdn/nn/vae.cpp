@@ -45,6 +45,38 @@ torch::Tensor VaeImpl::decode(const torch::Tensor& z) {
   return x * scale + mean;
 }
 
+std::pair<torch::Tensor, torch::Tensor> VaeImpl::decode_with_jacobian(const torch::Tensor& z) {
+  torch::NoGradGuard ng;
+  const int64_t T = z.size(0), L = z.size(1);
+  auto h = z;
+  // Tangents as rows, [T, L directions, width]: each layer is then one large matrix product.
+  auto tan = torch::eye(L, z.options()).unsqueeze(0).expand({T, L, L});
+  auto lrelu_mask = [](const torch::Tensor& pre) { return torch::where(pre > 0, torch::ones_like(pre), torch::full_like(pre, 0.01)); };
+  torch::Tensor pre;
+  for (const auto& child : dec->children()) {
+    if (auto* lin = child->as<torch::nn::Linear>()) {
+      pre = lin->forward(h);
+      h = pre;
+      tan = torch::matmul(tan, lin->weight.t());
+    } else if (auto* block = child->as<ResidualBlock>()) {
+      auto fc = block->linear();
+      const auto p = fc->forward(h);
+      tan = tan + lrelu_mask(p).unsqueeze(1) * torch::matmul(tan, fc->weight.t());
+      h = h + torch::leaky_relu(p, 0.01);
+    } else {  // the only functional layers of the decoder are leaky ReLUs after a Linear
+      tan = lrelu_mask(pre).unsqueeze(1) * tan;
+      h = torch::leaky_relu(h, 0.01);
+    }
+  }
+  auto x = dec_out->forward(h);
+  auto J = torch::matmul(tan, dec_out->weight.t()).transpose(1, 2);  // [T, D, L]
+  if (config_.linear_path) {
+    x = x + dec_linear->forward(z);
+    J = J + dec_linear->weight.unsqueeze(0);
+  }
+  return {x * scale + mean, (J * scale).contiguous()};
+}
+
 void VaeImpl::initialise(const torch::Tensor& m, double s, const torch::Tensor& encoder, const torch::Tensor& decoder) {
   torch::NoGradGuard ng;
   mean.copy_(m);

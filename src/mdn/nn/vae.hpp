@@ -27,6 +27,7 @@ class ResidualBlockImpl : public torch::nn::Module {
  public:
   explicit ResidualBlockImpl(int width);
   torch::Tensor forward(const torch::Tensor& x);
+  torch::nn::Linear linear() const { return fc; }
 
  private:
   torch::nn::Linear fc{nullptr};
@@ -42,6 +43,9 @@ class VaeImpl : public torch::nn::Module {
   std::pair<torch::Tensor, torch::Tensor> encode(const torch::Tensor& pose);
   /// Poses [..., D] of latent codes [..., latent].
   torch::Tensor decode(const torch::Tensor& z);
+  /// Poses [T, D] of codes [T, latent] and the decoder's Jacobian at each, [T, D, latent]
+  /// (forward-mode through the layers: about `latent` forward passes; no autograd graph).
+  std::pair<torch::Tensor, torch::Tensor> decode_with_jacobian(const torch::Tensor& z);
 
   /// Sets the normalisation and, with the linear path, its initialisation: latent = encoder
   /// (pose - mean), pose = mean + decoder latent, in radians (`encoder` latent x D, `decoder` D x latent).
