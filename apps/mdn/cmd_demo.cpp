@@ -72,8 +72,8 @@ void add_demo(CLI::App& app) {
     const std::string sample = shared_data() + "/cmu/02/02_05.bvh";
     if (fs::exists(sample)) {
       clean = prepare_motion(read_bvh(sample), DatasetOptions{});
-      notes.push_back("Sample: " + fs::weakly_canonical(sample).string() + " (CMU subject 02, test split), 30 fps, first " +
-                      fmt::format("{:g}", seconds) + " s. The data used in this project was obtained from mocap.cs.cmu.edu.");
+      notes.push_back("Sample: " + fs::weakly_canonical(sample).string() + " (CMU subject 02, test split), 30 fps, " +
+                      fmt::format("{:g}", seconds) + " s from 1 s in (past the exporter's lead-in from the T-pose). The data used in this project was obtained from mocap.cs.cmu.edu.");
     } else {
 #ifdef MDN_WITH_TORCH
       clean = synthesised_clip(models);
@@ -83,8 +83,11 @@ void add_demo(CLI::App& app) {
       throw InputError(sample, "the shared data is absent and this build has no prior to synthesise a sample");
 #endif
     }
-    const int T = std::min(clean.num_frames(), static_cast<int>(std::lround(seconds * clean.fps())));
-    clean = clean.slice(0, T);
+    // cgspeed's CMU files blend from the reference T-pose into the take over their first frames
+    // (joints turning at ~1000 deg/s); the demo starts one second in, past that lead-in.
+    const int lead = fs::exists(sample) ? std::min(static_cast<int>(std::lround(clean.fps())), clean.num_frames() / 4) : 0;
+    const int T = std::min(clean.num_frames() - lead, static_cast<int>(std::lround(seconds * clean.fps())));
+    clean = clean.slice(lead, lead + T);
     clean.drop_source();
     NoiseSpec noise;  // the paper's: i.i.d. N(0, 0.1) on the body pose
     std::vector<std::string> methods;

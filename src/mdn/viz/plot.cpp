@@ -122,7 +122,7 @@ void draw_panel(cairo_t* cr, const Panel& p, double W, double H, bool legend) {
     const size_t S = std::max<size_t>(1, p.series.size());
     const double group = pw / p.categories.size(), bw = 0.8 * group / S;
     for (size_t s = 0; s < p.series.size(); ++s) {
-      set_colour(cr, colours[s % colours.size()], 0.85);
+      set_colour(cr, colours[(p.series[s].colour >= 0 ? static_cast<size_t>(p.series[s].colour) : s) % colours.size()], 0.85);
       for (size_t k = 0; k < p.series[s].y.size() && k < p.categories.size(); ++k) {
         const double x0 = l + k * group + 0.1 * group + s * bw;
         cairo_rectangle(cr, x0, Y(p.series[s].y[k]), bw, Y(0) - Y(p.series[s].y[k]));
@@ -131,7 +131,7 @@ void draw_panel(cairo_t* cr, const Panel& p, double W, double H, bool legend) {
     }
   } else {
     for (size_t s = 0; s < p.series.size(); ++s) {
-      set_colour(cr, colours[s % colours.size()]);
+      set_colour(cr, colours[(p.series[s].colour >= 0 ? static_cast<size_t>(p.series[s].colour) : s) % colours.size()]);
       cairo_set_line_width(cr, s == 0 ? 2.0 : 1.3);
       bool pen = false;
       for (size_t k = 0; k < p.series[s].x.size() && k < p.series[s].y.size(); ++k) {
@@ -164,7 +164,7 @@ void draw_panel(cairo_t* cr, const Panel& p, double W, double H, bool legend) {
   if (legend && p.series.size() > 1) {
     double y = t + 14;
     for (size_t s = 0; s < p.series.size(); ++s) {
-      set_colour(cr, colours[s % colours.size()]);
+      set_colour(cr, colours[(p.series[s].colour >= 0 ? static_cast<size_t>(p.series[s].colour) : s) % colours.size()]);
       cairo_rectangle(cr, l + pw - 150, y - 8, 10, 10);
       cairo_fill(cr);
       set_colour(cr, "#222222");

@@ -13,6 +13,7 @@ namespace mdn {
 struct Series {
   std::string label;
   std::vector<double> x, y;  // lines: x and y; bars: y only (one value per category)
+  int colour = -1;           // index into series_colours(); -1: the series' position
 };
 
 struct Panel {

@@ -111,7 +111,8 @@ ReportOutput write_report(const ReportInput& in, const std::string& folder) {
   bp.title = "MPJPE per joint";
   bp.ylabel = "mm";
   for (int j = 0; j < sk.num_joints(); ++j) bp.categories.push_back(sk.joint(j).name);
-  for (const auto& r : out.rows) bp.series.push_back({r.row.method, {}, r.metrics.per_joint_mpjpe});
+  for (size_t i = 0; i < out.rows.size(); ++i)  // colours as in the curves, where the clean clip comes first
+    bp.series.push_back({out.rows[i].row.method, {}, out.rows[i].metrics.per_joint_mpjpe, static_cast<int>(i) + 1});
   bars.panels.push_back(bp);
   save_figure(bars, folder + "/mpjpe_per_joint.png");
 
