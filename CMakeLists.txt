@@ -11,6 +11,10 @@ option(MDN_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(MDN_BUILD_FUZZ "Build libFuzzer targets (clang only)" OFF)
 option(MDN_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 
+if(MDN_BUILD_FUZZ)  # coverage instrumentation in the libraries too, or the fuzzer is blind inside the parsers
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(MDN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 secs="${1:-60}"; shift || true
 targets=("$@"); [ ${#targets[@]} -gt 0 ] || targets=(fuzz_bvh fuzz_npy fuzz_npz fuzz_sidecar_json)
 cmake --preset fuzz > /dev/null
-cmake --build --preset fuzz
+cmake --build --preset fuzz --target fuzz_bvh fuzz_npy fuzz_npz fuzz_sidecar_json
 data="${MDN_DATA:-../shared/data}"
 work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
 mkdir -p build/fuzz/findings

@@ -346,8 +346,11 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
     std::ostringstream rs;
     rs << rng;
     rec.state = {{"best", best}, {"best_epoch", best_epoch}, {"since_best", since_best}, {"history", history}, {"seconds", seconds}, {"rng", rs.str()}};
-    save_checkpoint(ckpt, rec, *net, *opt);
+    // history.json first: the checkpoint's seal is the last act of an epoch, so a sealed epoch is
+    // always in history.json (after a kill, it may list one epoch more; --resume rewrites it).
+    std::filesystem::create_directories(ckpt);
     write_json_file((std::filesystem::path(ckpt) / "history.json").string(), history);
+    save_checkpoint(ckpt, rec, *net, *opt);
     ++run_epochs;
     if (o.patience > 0 && since_best >= o.patience) {
       bar.log(fmt::format("no improvement for {} epochs: stopping (best epoch {})", o.patience, best_epoch));

@@ -243,8 +243,11 @@ PriorTrainResult train_prior(const PriorTrainOptions& o) {
     const double seconds = seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rec.state = {{"best", best}, {"best_epoch", best_epoch}, {"since_best", since_best}, {"plateau", plateau}, {"history", history},
                  {"seconds", seconds}};
-    save_checkpoint(ckpt, rec, *vae, *opt);
+    // history.json first: the checkpoint's seal is the last act of an epoch, so a sealed epoch is
+    // always in history.json (after a kill, it may list one epoch more; --resume rewrites it).
+    std::filesystem::create_directories(ckpt);
     write_json_file((std::filesystem::path(ckpt) / "history.json").string(), history);
+    save_checkpoint(ckpt, rec, *vae, *opt);
     ++epochs_this_run;
     if (o.patience > 0 && since_best >= o.patience) {
       bar.log(fmt::format("no improvement for {} epochs: stopping (best epoch {})", o.patience, best_epoch));
