@@ -108,6 +108,7 @@ void add_demo(CLI::App& app) {
     in.clean = clean;
     in.noisy = noisy;
     in.joints = joints;
+    in.notes = notes;
     Progress bar("demo", static_cast<long>(methods.size()), globals().quiet);
     for (size_t i = 0; i < methods.size(); ++i) {
       bar.update(static_cast<long>(i), methods[i]);
@@ -133,7 +134,7 @@ void add_demo(CLI::App& app) {
     if (!best) best = filter;
     const auto& nz = r.rows.front().row;
     fmt::print("report: {}\n", fs::absolute(r.html_path).string());
-    fmt::print("best: {}: MPJPE {:.1f} mm ({:+.0f}% vs noisy, {:+.0f}% vs {}), MSE {:.5f} ({:+.0f}% vs noisy, {:+.0f}% vs {}); {:.0f} s in all\n",
+    fmt::print("best learned: {}: MPJPE {:.1f} mm ({:+.0f}% vs noisy, {:+.0f}% vs {}), MSE {:.5f} ({:+.0f}% vs noisy, {:+.0f}% vs {}); {:.0f} s in all\n",
                best->row.method, best->row.mpjpe_mm, 100 * (best->row.mpjpe_mm / nz.mpjpe_mm - 1), 100 * (best->row.mpjpe_mm / filter->row.mpjpe_mm - 1),
                filter->row.method, best->row.mse, 100 * (best->row.mse / nz.mse - 1), 100 * (best->row.mse / filter->row.mse - 1), filter->row.method,
                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());

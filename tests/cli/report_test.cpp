@@ -39,3 +39,16 @@ TEST(Report, NumbersEqualEvalCleanAndEveryPartIsWritten) {
   EXPECT_NE(html.find("data:image/gif;base64,"), std::string::npos);
   EXPECT_NE(html.find("data:image/png;base64,"), std::string::npos);
 }
+
+TEST(Demo, WritesTheReportWithItsNotesAndPrintsTheSummary) {
+  const std::string d = temp_dir("demo");
+  const RunResult r = run_mdn({"demo", "--out", d + "/demo", "--seconds", "3"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("best learned: "), std::string::npos) << r.out;
+  const std::string html = read_text(d + "/demo/report.html");
+  EXPECT_NE(html.find("Noise: the paper's"), std::string::npos);
+  // Where the sample came from is said on the page: a real clip, or a synthesised one.
+  EXPECT_TRUE(html.find("Sample: ") != std::string::npos || html.find("synthesised") != std::string::npos);
+  const auto m = nlohmann::json::parse(read_text(d + "/demo/metrics.json"));
+  EXPECT_GE(m["rows"].size(), 3u);
+}
