@@ -131,11 +131,12 @@ void add_demo(CLI::App& app) {
     const ClipComparison* filter = &r.rows.back();
     for (size_t i = 1; i + 1 < r.rows.size(); ++i)
       if (!best || r.rows[i].row.mpjpe_mm < best->row.mpjpe_mm) best = &r.rows[i];
+    const bool learned = best != nullptr;
     if (!best) best = filter;
     const auto& nz = r.rows.front().row;
     fmt::print("report: {}\n", fs::absolute(r.html_path).string());
-    fmt::print("best learned: {}: MPJPE {:.1f} mm ({:+.0f}% vs noisy, {:+.0f}% vs {}), MSE {:.5f} ({:+.0f}% vs noisy, {:+.0f}% vs {}); {:.0f} s in all\n",
-               best->row.method, best->row.mpjpe_mm, 100 * (best->row.mpjpe_mm / nz.mpjpe_mm - 1), 100 * (best->row.mpjpe_mm / filter->row.mpjpe_mm - 1),
+    fmt::print("{}: {}: MPJPE {:.1f} mm ({:+.0f}% vs noisy, {:+.0f}% vs {}), MSE {:.5f} ({:+.0f}% vs noisy, {:+.0f}% vs {}); {:.0f} s in all\n",
+               learned ? "best learned" : "best (no learned method in this build)", best->row.method, best->row.mpjpe_mm, 100 * (best->row.mpjpe_mm / nz.mpjpe_mm - 1), 100 * (best->row.mpjpe_mm / filter->row.mpjpe_mm - 1),
                filter->row.method, best->row.mse, 100 * (best->row.mse / nz.mse - 1), 100 * (best->row.mse / filter->row.mse - 1), filter->row.method,
                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   });

@@ -44,11 +44,12 @@ TEST(Demo, WritesTheReportWithItsNotesAndPrintsTheSummary) {
   const std::string d = temp_dir("demo");
   const RunResult r = run_mdn({"demo", "--out", d + "/demo", "--seconds", "3"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("best learned: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("best"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("vs noisy"), std::string::npos) << r.out;
   const std::string html = read_text(d + "/demo/report.html");
   EXPECT_NE(html.find("Noise: the paper's"), std::string::npos);
   // Where the sample came from is said on the page: a real clip, or a synthesised one.
   EXPECT_TRUE(html.find("Sample: ") != std::string::npos || html.find("synthesised") != std::string::npos);
   const auto m = nlohmann::json::parse(read_text(d + "/demo/metrics.json"));
-  EXPECT_GE(m["rows"].size(), 3u);
+  EXPECT_GE(m["rows"].size(), 2u);  // noisy and at least the best classical filter (and the learned methods of a LibTorch build)
 }

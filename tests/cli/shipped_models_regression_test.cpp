@@ -35,6 +35,7 @@ TEST(ShippedModels, RegressionFileNamesEveryShippedModel) {
 
 TEST(ShippedModels, TestSplitFiguresStayWithinTheirThresholds) {
   MDN_REQUIRE_DATA(data);
+  if (run_mdn({"methods"}).out.find("mdn-denoiser") == std::string::npos) GTEST_SKIP() << "this mdn was built without LibTorch";
   const std::string tmp = temp_dir("regression");
   const auto entries = regression_entries();
   for (const auto& [model, entry] : entries.items()) {
