@@ -65,11 +65,9 @@ Setup& setup() {
   return s;
 }
 
-void BM_BiGruForwardBackward(benchmark::State& state) {
+// Forward + backward of a batch of 64 windows through a network built from `c`.
+void run_forward_backward(benchmark::State& state, const DenoiserNetConfig& c) {
   setup();
-  DenoiserNetConfig c;
-  c.arch = "bigru";
-  c.hidden = static_cast<int>(state.range(0));
   DenoiserNet net(c, Vae(nullptr));
   const auto x = 0.3 * torch::randn({64, 60, 48});
   for (auto _ : state) {
@@ -78,22 +76,22 @@ void BM_BiGruForwardBackward(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * 64 * 60);
 }
+
+void BM_BiGruForwardBackward(benchmark::State& state) {
+  DenoiserNetConfig c;
+  c.arch = "bigru";
+  c.hidden = static_cast<int>(state.range(0));
+  run_forward_backward(state, c);
+}
 BENCHMARK(BM_BiGruForwardBackward)->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond);
 
 void BM_MixerForwardBackward(benchmark::State& state) {
-  setup();
   DenoiserNetConfig c;
   c.arch = "mixer";
   c.hidden = static_cast<int>(state.range(0));
   c.layers = 4;
   c.fc = 128;
-  DenoiserNet net(c, Vae(nullptr));
-  const auto x = 0.3 * torch::randn({64, 60, 48});
-  for (auto _ : state) {
-    auto [y, aux] = net->forward(x);
-    y.pow(2).mean().backward();
-  }
-  state.SetItemsProcessed(state.iterations() * 64 * 60);
+  run_forward_backward(state, c);
 }
 BENCHMARK(BM_MixerForwardBackward)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
 

@@ -66,14 +66,20 @@ std::pair<int, int> gif_size(const std::string& path) {
   return {h[6] | (h[7] << 8), h[8] | (h[9] << 8)};
 }
 
-}  // namespace
-
-TEST(Render, FilmstripAndGifHaveTheRequestedSizes) {
-  const std::string d = test::temp_dir("render");
+// Five filmstrip frames of 120 x 160 pixels.
+RenderOptions strip_options() {
   RenderOptions o;
   o.strip_frames = 5;
   o.panel_width = 120;
   o.panel_height = 160;
+  return o;
+}
+
+}  // namespace
+
+TEST(Render, FilmstripAndGifHaveTheRequestedSizes) {
+  const std::string d = test::temp_dir("render");
+  RenderOptions o = strip_options();
   const std::vector<Motion> clips = {moving_chain(40), moving_chain(30)};
   render_png(clips, d + "/strip.png", o);
   const Image im = read_png(d + "/strip.png");
@@ -87,10 +93,7 @@ TEST(Render, FilmstripAndGifHaveTheRequestedSizes) {
 
 TEST(Render, TwoClipsMatchWhereTheyAgreeAndDifferWhereTheyDiffer) {
   const std::string d = test::temp_dir("render_diff");
-  RenderOptions o;
-  o.strip_frames = 5;  // frames 0, 10, 20, 29, 39 of 40
-  o.panel_width = 120;
-  o.panel_height = 160;
+  RenderOptions o = strip_options();  // frames 0, 10, 20, 29, 39 of 40
   o.labels = {"same", "same"};
   render_png({moving_chain(40), moving_chain(40, 20)}, d + "/pair.png", o);
   const Image im = read_png(d + "/pair.png");
