@@ -19,6 +19,7 @@ void add_train_denoiser(CLI::App& app) {
   cmd->add_option("--recipe", recipe, "paper: SGD Nesterov 0.9, lr 0.1, Gaussian noise with curriculum, L1 amplitudes");
   cmd->add_option("--window", o.net.window, "Frames per window")->capture_default_str();
   cmd->add_option("--hidden", o.net.hidden, "Recurrent hidden size")->capture_default_str();
+  cmd->add_flag("--gate", o.net.gate, "bigru: gated pass-through of the noisy input and a speed input (see denoiser_nets.hpp)");
   cmd->add_option("--base-sigma", o.net.base_sigma, "bigru/mixer: Gaussian sigma (frames) of the base the correction is added to (0: the noisy input)")->capture_default_str();
   cmd->add_option("--layers", o.net.layers, "Recurrent layers")->capture_default_str();
   cmd->add_option("--fc", o.net.fc, "lstm-sinusoid: fully connected width")->capture_default_str();
@@ -38,6 +39,7 @@ void add_train_denoiser(CLI::App& app) {
   cmd->add_option("--w-amp", o.w_amp, "Weight of the L1 on amplitudes (beta2 of equation 7)")->capture_default_str();
   cmd->add_option("--noise", o.noise, "mixture | gaussian")->capture_default_str();
   cmd->add_option("--gaussian-share", o.gaussian_share, "mixture: fraction of windows with i.i.d. Gaussian noise (the rest: correlated, spikes, dropout)")->capture_default_str();
+  cmd->add_option("--mixture-jitter", o.mixture_jitter, "mixture: sigma of the light Gaussian on spikes/dropout windows, uniform in [0, 0.05] or log-uniform in [--sigma-min, 0.05]")->capture_default_str();
   cmd->add_option("--sigma-draw", o.sigma_draw, "uniform | log: how the Gaussian sigma is drawn between --sigma-min and the current largest")->capture_default_str();
   cmd->add_option("--sigma-min", o.sigma_min, "Smallest Gaussian sigma drawn")->capture_default_str();
   cmd->add_option("--sigma-start", o.sigma_start, "Largest sigma at the start of the curriculum")->capture_default_str();

@@ -41,6 +41,16 @@ std::string temp_dir(const std::string& tag) {
   return p.string();
 }
 
+std::string small_cmu_data(const std::string& data) {
+  const std::string d = temp_dir("cmudata");
+  for (const char* c : {"06/06_01.bvh", "06/06_02.bvh", "06/06_03.bvh", "06/06_10.bvh", "06/06_11.bvh", "06/06_12.bvh", "07/07_01.bvh",
+                        "08/08_01.bvh"}) {
+    const fs::path src = fs::path(data) / "cmu" / c;
+    fs::create_symlink(src, fs::path(d) / src.filename());
+  }
+  return d;
+}
+
 static std::string quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) {

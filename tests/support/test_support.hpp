@@ -17,6 +17,9 @@ namespace mdn::test {
 std::optional<std::string> data_dir();
 /// A test-local empty folder under the system temp dir, removed at exit.
 std::string temp_dir(const std::string& tag);
+/// A folder of symbolic links to eight CMU clips of the shared data `data`, enough for the split:
+/// train 06_01-03 and 06_10-12, validation 07_01, test 08_01.
+std::string small_cmu_data(const std::string& data);
 
 struct RunResult {
   int exit_code = -1;

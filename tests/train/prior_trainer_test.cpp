@@ -21,17 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Train 06_01-03 and 06_10-12, validation 07_01, test 08_01, linked from the shared data.
-std::string small_data(const std::string& data) {
-  const std::string d = temp_dir("priordata");
-  for (const char* c : {"06/06_01.bvh", "06/06_02.bvh", "06/06_03.bvh", "06/06_10.bvh", "06/06_11.bvh", "06/06_12.bvh", "07/07_01.bvh",
-                        "08/08_01.bvh"}) {
-    const fs::path src = fs::path(data) / "cmu" / c;
-    fs::create_symlink(src, fs::path(d) / src.filename());
-  }
-  return d;
-}
-
 std::vector<std::string> train_args(const std::string& data, const std::string& out, int epochs) {
   return {"-q", "train-prior", "--data", data, "--out", out, "--epochs", std::to_string(epochs), "--batch", "128", "--hidden", "256",
           "--optimizer", "adam", "--seed", "5", "--threads", "1"};
@@ -45,7 +34,7 @@ nlohmann::json history(const std::string& out) {
 
 TEST(PriorTraining, ResumeAfterAKillReproducesTheUninterruptedRun) {
   MDN_REQUIRE_DATA(data);
-  const std::string d = small_data(data), out = temp_dir("prior_out");
+  const std::string d = small_cmu_data(data), out = temp_dir("prior_out");
   const RunResult full = run_mdn(train_args(d, out + "/full.pt", 3));
   ASSERT_EQ(full.exit_code, 0) << full.err;
   const auto h_full = history(out + "/full.pt");
@@ -81,7 +70,7 @@ TEST(PriorTraining, ResumeAfterAKillReproducesTheUninterruptedRun) {
 
 TEST(PriorTraining, RandomKillsNeverLeaveAnUnusableCheckpoint) {
   MDN_REQUIRE_DATA(data);
-  const std::string d = small_data(data), out = temp_dir("prior_kill");
+  const std::string d = small_cmu_data(data), out = temp_dir("prior_kill");
   std::string cmd = "'" MDN_BINARY "'";
   for (const auto& a : train_args(d, out + "/p.pt", 4)) cmd += " '" + a + "'";
   cmd += " --resume";

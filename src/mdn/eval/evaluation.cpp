@@ -47,24 +47,32 @@ struct Candidate {
 
 }  // namespace
 
+SplitClips load_split_clips(const std::string& data, bool with_validation, bool quiet) {
+  std::vector<ClipRef> train_refs, val_refs, test_refs;
+  for (const auto& r : scan_clips(data)) (r.split == Split::Train ? train_refs : r.split == Split::Validation ? val_refs : test_refs).push_back(r);
+  if (test_refs.empty()) throw InputError(data, "no clip falls in the test split");
+  if (with_validation && val_refs.empty()) throw InputError(data, "no clip falls in the validation split");
+  if (!with_validation) val_refs.clear();
+  Progress load("loading clips", static_cast<long>(train_refs.size() + val_refs.size() + test_refs.size()), quiet);
+  long done = 0;
+  auto tick = [&](int, int) { load.update(++done); };
+  SplitClips s;
+  const DatasetOptions dopt;
+  s.train = load_clips(train_refs, dopt, tick);
+  s.validation = load_clips(val_refs, dopt, tick);
+  s.test = load_clips(test_refs, dopt, tick);
+  load.finish();
+  s.joints = s.train.empty() ? select_moving_joints(s.test) : select_moving_joints(s.train);
+  return s;
+}
+
 std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
   std::vector<std::string> titles;
   const auto specs = protocol_specs(o.protocol, o.seed, o.windows, o.length, &titles);
-  auto refs = scan_clips(o.data);
-  std::vector<ClipRef> train_refs, val_refs, test_refs;
-  for (const auto& r : refs) (r.split == Split::Train ? train_refs : r.split == Split::Validation ? val_refs : test_refs).push_back(r);
-  if (test_refs.empty()) throw InputError(o.data, "no clip falls in the test split");
-  if (val_refs.empty()) throw InputError(o.data, "no clip falls in the validation split");
-  DatasetOptions dopt;
-  long total = static_cast<long>(refs.size());
-  Progress load("loading clips", total, o.quiet);
-  long done = 0;
-  auto tick = [&](int, int) { load.update(++done); };
-  const auto train = load_clips(train_refs, dopt, tick);
-  const auto val = load_clips(val_refs, dopt, tick);
-  const auto test = load_clips(test_refs, dopt, tick);
-  load.finish();
-  const std::vector<int> joints = train.empty() ? select_moving_joints(test) : select_moving_joints(train);
+  const SplitClips clips = load_split_clips(o.data, true, o.quiet);
+  const auto& val = clips.validation;
+  const auto& test = clips.test;
+  const std::vector<int>& joints = clips.joints;
 
   std::vector<EvalTable> tables;
   const MethodRegistry& reg = method_registry();

@@ -40,6 +40,16 @@ struct EvalOptions {
   int tune_windows = 0;  // validation windows of the grid search (0: as many as the test table)
 };
 
+/// The clips of a data folder by the PROTOCOL.md subject split, prepared as the dataset prepares
+/// them, and the body joints every table measures (the moving joints of the training clips, of
+/// the test clips when there are none). InputError when the test split, or the validation split
+/// where `with_validation`, is empty; validation is left unloaded otherwise.
+struct SplitClips {
+  std::vector<Clip> train, validation, test;
+  std::vector<int> joints;
+};
+SplitClips load_split_clips(const std::string& data, bool with_validation, bool quiet);
+
 std::vector<WindowSetSpec> protocol_specs(const std::string& protocol, unsigned long long seed, int windows, int length,
                                           std::vector<std::string>* titles);
 

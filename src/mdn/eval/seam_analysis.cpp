@@ -1,11 +1,17 @@
 #include "mdn/eval/seam_analysis.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <random>
 
 #include "mdn/data/pose_vector.hpp"
+#include "mdn/denoise/registry.hpp"
 #include "mdn/denoise/windowing.hpp"
+#include "mdn/eval/evaluation.hpp"
 #include "mdn/eval/metrics.hpp"
+#include "mdn/io/input_error.hpp"
+#include "mdn/util/progress.hpp"
 
 namespace mdn {
 
@@ -72,24 +78,11 @@ SeamFigures seam_accel(Denoiser& method, const std::vector<Clip>& clips, const s
   return out;
 }
 
-}  // namespace mdn
-
-#include <fmt/format.h>
-
-#include "mdn/denoise/registry.hpp"
-#include "mdn/eval/evaluation.hpp"
-#include "mdn/io/input_error.hpp"
-#include "mdn/util/progress.hpp"
-
-namespace mdn {
 
 std::vector<SeamFigures> run_seam_evaluation(const EvalOptions& o) {
-  std::vector<ClipRef> train_refs, test_refs;
-  for (const auto& r : scan_clips(o.data)) (r.split == Split::Test ? test_refs : train_refs).push_back(r);
-  if (test_refs.empty()) throw InputError(o.data, "no clip falls in the test split");
-  const auto train = load_clips(train_refs, DatasetOptions{});
-  const auto test = load_clips(test_refs, DatasetOptions{});
-  const std::vector<int> joints = train.empty() ? select_moving_joints(test) : select_moving_joints(train);
+  const SplitClips clips = load_split_clips(o.data, false, o.quiet);
+  const auto& test = clips.test;
+  const std::vector<int>& joints = clips.joints;
   std::vector<SeamFigures> rows;
   Progress bar("seams", static_cast<long>(o.methods.size()), o.quiet);
   for (const auto& m : o.methods) {

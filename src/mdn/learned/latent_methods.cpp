@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "mdn/denoise/registry.hpp"
@@ -310,7 +311,13 @@ void register_latent_methods(MethodRegistry& reg) {
                int it = s.integer("iterations", 0);
                if (it <= 0) it = mode == "paper" ? 2000 : 3;
                if (beta < 0 || !(lr > 0)) throw std::invalid_argument("method 'sinusoid-dict': beta >= 0 and lr > 0");
-               return std::make_unique<SinusoidDictionary>(prior_of(c), "sinusoid-dict" + param_text(s, p), spec, beta, it, lr, mode == "paper");
+               auto shown = p;  // the name states the iterations actually run
+               for (auto& [k, v] : shown)
+                 if (k == "iterations") v = std::to_string(it);
+               MethodSpec named = s;
+               named.params.erase(std::remove_if(named.params.begin(), named.params.end(), [](const auto& kv) { return kv.first == "iterations"; }),
+                                  named.params.end());
+               return std::make_unique<SinusoidDictionary>(prior_of(c), "sinusoid-dict" + param_text(named, shown), spec, beta, it, lr, mode == "paper");
              }});
   }
 }

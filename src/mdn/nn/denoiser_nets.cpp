@@ -7,6 +7,7 @@ namespace mdn {
 nlohmann::json DenoiserNetConfig::to_json() const {
   return {{"arch", arch},     {"input_dim", input_dim}, {"window", window}, {"hidden", hidden},
           {"layers", layers}, {"fc", fc},               {"latent", latent},  {"base_sigma", base_sigma},
+          {"gate", gate},
           {"sinusoid", {{"harmonics", sinusoid.harmonics}, {"f0", sinusoid.f0}, {"fs", sinusoid.fs}}}};
 }
 
@@ -20,6 +21,7 @@ DenoiserNetConfig DenoiserNetConfig::from_json(const nlohmann::json& j) {
   c.fc = j.value("fc", 512);
   c.latent = j.value("latent", 28);
   c.base_sigma = j.value("base_sigma", 0.0);
+  c.gate = j.value("gate", false);
   if (j.contains("sinusoid")) {
     c.sinusoid.harmonics = j["sinusoid"].at("harmonics").get<int>();
     c.sinusoid.f0 = j["sinusoid"].at("f0").get<double>();
@@ -69,10 +71,17 @@ DenoiserNetImpl::DenoiserNetImpl(const DenoiserNetConfig& c, Vae source) : confi
       auto k = torch::exp(-0.5 * torch::pow(torch::arange(-R, R + 1, torch::kFloat32) / c.base_sigma, 2));
       smoothing = register_buffer("smoothing", (k / k.sum()).reshape({1, 1, -1}));
     }
-    gru = register_module("gru", torch::nn::GRU(torch::nn::GRUOptions(base ? 2 * D : D, H).num_layers(c.layers).bidirectional(true).batch_first(true)));
+    if (c.gate && !base) throw std::invalid_argument("the gate needs bigru with a base (base_sigma > 0)");
+    const int in = base ? 2 * D + (c.gate ? 1 : 0) : D;
+    gru = register_module("gru", torch::nn::GRU(torch::nn::GRUOptions(in, H).num_layers(c.layers).bidirectional(true).batch_first(true)));
     out = register_module("out", torch::nn::Linear(2 * H, c.arch == "bigru" ? D : c.latent));
     if (c.arch == "bigru-prior") residual = register_module("residual", torch::nn::Linear(2 * H, D));
+    if (c.gate) gate_out = register_module("gate_out", torch::nn::Linear(2 * H, D));
     torch::NoGradGuard ng;
+    if (c.gate) {  // starts nearly closed (g = sigmoid(-3) = 0.047): close to the plain base, as ungated
+      gate_out->weight.zero_();
+      gate_out->bias.fill_(-3.0);
+    }
     if (c.arch == "bigru") {  // start as the identity: the correction is learned from zero
       out->weight.zero_();
       out->bias.zero_();
@@ -164,8 +173,18 @@ std::pair<torch::Tensor, torch::Tensor> DenoiserNetImpl::forward(const torch::Te
   if (config_.arch == "bigru") {
     if (!smoothing.defined()) return {noisy + out->forward(std::get<0>(gru->forward(x))) * std, torch::zeros({}, noisy.options())};
     const auto base = smooth(noisy);
-    const auto h = std::get<0>(gru->forward(torch::cat({x, (base - mean) / std}, -1)));
-    return {base + out->forward(h) * std, torch::zeros({}, noisy.options())};
+    if (!config_.gate) {
+      const auto h = std::get<0>(gru->forward(torch::cat({x, (base - mean) / std}, -1)));
+      return {base + out->forward(h) * std, torch::zeros({}, noisy.options())};
+    }
+    auto step = torch::zeros({B, T, 1}, x.options());
+    if (T > 1) {
+      const auto d = (x.narrow(1, 1, T - 1) - x.narrow(1, 0, T - 1)).abs().mean(-1, true);  // [B, T-1, 1]
+      step = torch::cat({d.narrow(1, 0, 1), d}, 1);  // frame 0 takes the step to frame 1
+    }
+    const auto h = std::get<0>(gru->forward(torch::cat({x, (base - mean) / std, torch::log(step + 1e-4)}, -1)));
+    const auto g = torch::sigmoid(gate_out->forward(h));
+    return {base + g * (noisy - base) + out->forward(h) * std, torch::zeros({}, noisy.options())};
   }
   auto h = std::get<0>(gru->forward(x));  // [B, T, 2H]
   const auto z = out->forward(h);

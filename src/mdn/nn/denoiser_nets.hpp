@@ -11,6 +11,10 @@
 //    (`base_sigma` frames, half-sample reflection at the ends; 0 for none), whose per-frame
 //    output, through a linear layer, is a correction added to that smoothed copy: the network
 //    starts as the Gaussian filter and learns what it gets wrong; any T. No penalty.
+//    With `gate` the estimate is base + g (noisy - base) + correction, g in (0, 1) per frame and
+//    channel from a sigmoid read-out (a clean frame can pass through exactly, an outlier can be
+//    dropped), and the GRU also sees log(1e-4 + mean_d |x_t - x_(t-1)|) of the normalised input
+//    (frozen frames, where the pose does not move at all, and spikes stand out in it).
 //  - "mixer": an MLP-mixer over the window (fixed T): the normalised window and its Gaussian-
 //    smoothed copy embedded per frame to `hidden` channels, then `layers` blocks each mixing
 //    along time (an MLP over the T frames, shared by the channels) and across channels (an MLP
@@ -39,6 +43,7 @@ struct DenoiserNetConfig {
   int fc = 512;          // lstm-sinusoid: width of the two fully connected layers
   int latent = 28;       // lstm-sinusoid / bigru-prior: the prior's latent size
   double base_sigma = 2.0;  // bigru: Gaussian smoothing of the base the correction is added to
+  bool gate = false;        // bigru with a base: gated pass-through of the noisy input, and a speed input
   SinusoidSpec sinusoid;  // lstm-sinusoid
   nlohmann::json to_json() const;
   static DenoiserNetConfig from_json(const nlohmann::json& j);
@@ -61,7 +66,7 @@ class DenoiserNetImpl : public torch::nn::Module {
   DenoiserNetConfig config_;
   torch::nn::LSTM lstm{nullptr};
   torch::nn::GRU gru{nullptr};
-  torch::nn::Linear fc1{nullptr}, fc2{nullptr}, head{nullptr}, out{nullptr}, residual{nullptr}, embed{nullptr};
+  torch::nn::Linear fc1{nullptr}, fc2{nullptr}, head{nullptr}, out{nullptr}, residual{nullptr}, embed{nullptr}, gate_out{nullptr};
   torch::nn::ModuleList time_mlp{nullptr}, channel_mlp{nullptr}, norms{nullptr};
   Vae vae{nullptr};
   torch::Tensor basis, smoothing;  // buffers

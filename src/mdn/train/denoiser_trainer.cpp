@@ -153,6 +153,11 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
   if (o.sigma_draw != "uniform" && o.sigma_draw != "log") throw InputError("--sigma-draw", "expected uniform or log, found '" + o.sigma_draw + "'");
   if (o.sigma_draw == "log" && !(o.sigma_min > 0)) throw InputError("--sigma-min", "must be positive with --sigma-draw log");
   if (!(o.gaussian_share >= 0 && o.gaussian_share <= 1)) throw InputError("--gaussian-share", "expected a fraction in [0, 1]");
+  if (o.net.gate && (o.net.arch != "bigru" || !(o.net.base_sigma > 0)))
+    throw InputError("--gate", "needs --arch bigru with a base (--base-sigma > 0)");
+  if (o.mixture_jitter != "uniform" && o.mixture_jitter != "log")
+    throw InputError("--mixture-jitter", "expected uniform or log, found '" + o.mixture_jitter + "'");
+  if (o.mixture_jitter == "log" && !(o.sigma_min > 0)) throw InputError("--sigma-min", "must be positive with --mixture-jitter log");
   if (o.noise != "mixture" && o.noise != "gaussian") throw InputError("--noise", "expected mixture or gaussian, found '" + o.noise + "'");
   if (o.epochs < 1 || o.steps < 1 || o.batch < 1) throw InputError("--epochs/--steps/--batch", "must be positive");
 
@@ -276,7 +281,8 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
         add_noise(w, space.fps, n, rng);
         if (n.kind == NoiseKind::Spikes || n.kind == NoiseKind::Dropout) {
           NoiseSpec g;
-          g.sigma = 0.05 * std::uniform_real_distribution<double>(0, 1)(rng);
+          const double u = std::uniform_real_distribution<double>(0, 1)(rng);
+          g.sigma = o.mixture_jitter == "log" ? std::min(o.sigma_min, 0.05) * std::pow(0.05 / std::min(o.sigma_min, 0.05), u) : 0.05 * u;
           add_noise(w, space.fps, g, rng);
         }
         noisy[b].copy_(to_tensor(w));
@@ -334,7 +340,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
       m.sidecar["command"] = o.command_line;
       m.sidecar["training"] = {{"optimizer", o.optimizer}, {"lr", o.lr}, {"momentum", o.momentum}, {"decoder_lr", o.decoder_lr},
                                {"schedule", o.schedule}, {"batch", o.batch}, {"steps", o.steps}, {"epochs", o.epochs}, {"best_epoch", best_epoch},
-                               {"seed", o.seed}, {"threads", o.threads}, {"noise", o.noise}, {"gaussian_share", o.gaussian_share}, {"sigma_draw", o.sigma_draw}, {"sigma_min", o.sigma_min}, {"sigma_max", o.sigma_max},
+                               {"seed", o.seed}, {"threads", o.threads}, {"noise", o.noise}, {"gaussian_share", o.gaussian_share}, {"mixture_jitter", o.mixture_jitter}, {"sigma_draw", o.sigma_draw}, {"sigma_min", o.sigma_min}, {"sigma_max", o.sigma_max},
                                {"curriculum", o.curriculum}, {"augment", o.augment}, {"weights", {{"pos", o.w_pos}, {"acc", o.w_acc}, {"amp", o.w_amp}}}};
       m.sidecar["data"] = {{"folder", o.data}, {"fps", data.fps}, {"train_clips", data.train_clips}, {"validation_clips", data.validation_clips}};
       m.sidecar["metrics"] = {{"validation_mse", v.mse}, {"validation_mpjpe_mm", v.mpjpe_mm}, {"validation_accel", v.accel}};

@@ -1,0 +1,86 @@
+// Training a neural denoiser end to end on a few real clips (the gated bigru on the noise
+// mixture): the same seed on one thread gives the same curve; a run stopped after its first
+// epoch and resumed continues exactly as the uninterrupted one; the saved model loads, denoises,
+// and its sidecar records the command, the gate and the noise draw; bad options exit 2.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "mdn/io/skeleton_json.hpp"
+#include "mdn/nn/denoiser_model.hpp"
+#include "support/test_support.hpp"
+
+using namespace mdn;
+using namespace mdn::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> train_args(const std::string& data, const std::string& out, int epochs) {
+  return {"-q",           "train-denoiser", "--data",   data,          "--out",        out,     "--epochs", std::to_string(epochs),
+          "--steps",      "6",              "--batch",  "4",           "--window",     "30",    "--hidden", "16",
+          "--layers",     "1",              "--gate",   "--base-sigma", "1",           "--noise", "mixture",
+          "--mixture-jitter", "log",        "--sigma-draw", "log",     "--sigma-min",  "0.002", "--seed",  "3",
+          "--threads",    "1"};
+}
+
+nlohmann::json history(const std::string& out) {
+  return read_json_file((fs::path(out).replace_extension(".ckpt") / "history.json").string());
+}
+
+}  // namespace
+
+TEST(DenoiserTraining, AStoppedRunResumesToTheUninterruptedCurve) {
+  MDN_REQUIRE_DATA(data);
+  const std::string d = small_cmu_data(data), out = temp_dir("denoiser_out");
+  const RunResult full = run_mdn(train_args(d, out + "/full.pt", 3));
+  ASSERT_EQ(full.exit_code, 0) << full.err;
+  const auto h_full = history(out + "/full.pt");
+  ASSERT_EQ(h_full.size(), 3u);
+  const RunResult again = run_mdn(train_args(d, out + "/again.pt", 3));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(history(out + "/again.pt"), h_full);
+
+  auto first = train_args(d, out + "/stopped.pt", 3);
+  first.insert(first.end(), {"--stop-after", "1"});
+  const RunResult s = run_mdn(first);
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  ASSERT_EQ(history(out + "/stopped.pt").size(), 1u);
+  auto resume = train_args(d, out + "/stopped.pt", 3);
+  resume.push_back("--resume");
+  const RunResult r = run_mdn(resume);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto h = history(out + "/stopped.pt");
+  ASSERT_EQ(h.size(), 3u);
+  for (int e = 1; e < 3; ++e) {
+    EXPECT_EQ(h[e]["loss"], h_full[e]["loss"]) << "epoch " << e + 1;
+    EXPECT_EQ(h[e]["val_mse"], h_full[e]["val_mse"]) << "epoch " << e + 1;
+  }
+
+  const DenoiserModel m = DenoiserModel::load(out + "/stopped.pt");
+  EXPECT_TRUE(m.sidecar.at("config").at("gate").get<bool>());
+  EXPECT_EQ(m.sidecar.at("training").at("mixture_jitter"), "log");
+  EXPECT_NE(m.sidecar.at("command").get<std::string>().find("--gate"), std::string::npos);
+  // The trained model denoises a whole clip of the test split through the command line.
+  const std::string clip = (fs::path(d) / "08_01.bvh").string(), clean = out + "/clean.bvh";
+  const RunResult den = run_mdn({"-q", "denoise", clip, clean, "--method", "neural", "--model", out + "/stopped.pt"});
+  ASSERT_EQ(den.exit_code, 0) << den.err;
+  EXPECT_TRUE(file_exists(clean));
+}
+
+TEST(DenoiserTraining, BadOptionsExitWithCode2) {
+  MDN_REQUIRE_DATA(data);
+  const std::string d = small_cmu_data(data), out = temp_dir("denoiser_bad");
+  auto jitter = train_args(d, out + "/a.pt", 1);
+  jitter[std::find(jitter.begin(), jitter.end(), "--mixture-jitter") - jitter.begin() + 1] = "wide";
+  const RunResult a = run_mdn(jitter);
+  EXPECT_EQ(a.exit_code, 2);
+  EXPECT_NE(a.err.find("--mixture-jitter"), std::string::npos) << a.err;
+  auto gate = train_args(d, out + "/b.pt", 1);
+  gate[std::find(gate.begin(), gate.end(), "--base-sigma") - gate.begin() + 1] = "0";
+  const RunResult b = run_mdn(gate);
+  EXPECT_EQ(b.exit_code, 2) << b.err;
+  EXPECT_NE(b.err.find("gate"), std::string::npos) << b.err;
+  EXPECT_FALSE(file_exists(out + "/a.pt"));
+  EXPECT_FALSE(file_exists(out + "/b.pt"));
+}
