@@ -113,11 +113,13 @@ struct Losses {
   torch::Tensor rot, pos, acc;
 };
 
-Losses losses(const TorchFk& fk, const torch::Tensor& est, const torch::Tensor& clean, const torch::Tensor& clean_pos) {
+// pos: "mse" = mean squared coordinate error (m^2); "mpjpe" = mean joint distance (m), which
+// weighs the small errors on clean frames as the MPJPE metric does.
+Losses losses(const TorchFk& fk, const torch::Tensor& est, const torch::Tensor& clean, const torch::Tensor& clean_pos, const std::string& pos_loss) {
   Losses l;
   l.rot = (est - clean).pow(2).mean();
   const auto pe = fk.positions(est);
-  l.pos = (pe - clean_pos).pow(2).mean();
+  l.pos = pos_loss == "mpjpe" ? ((pe - clean_pos).pow(2).sum(-1) + 1e-10).sqrt().mean() : (pe - clean_pos).pow(2).mean();
   l.acc = (second_difference(pe) - second_difference(clean_pos)).pow(2).mean();
   return l;
 }
@@ -132,7 +134,7 @@ ValFigures validate(DenoiserNet& net, const TorchFk& fk, const torch::Tensor& no
   net->eval();
   ValFigures v;
   const auto est = net->forward(noisy).first;
-  const auto l = losses(fk, est, clean, clean_pos);
+  const auto l = losses(fk, est, clean, clean_pos, o.pos_loss);
   const auto pe = fk.positions(est);
   v.mse = l.rot.item<double>();
   v.mpjpe_mm = 1000 * (pe - clean_pos).norm(2, {-1}).mean().item<double>();
@@ -155,6 +157,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
   if (!(o.gaussian_share >= 0 && o.gaussian_share <= 1)) throw InputError("--gaussian-share", "expected a fraction in [0, 1]");
   if (o.net.gate && (o.net.arch != "bigru" || !(o.net.base_sigma > 0)))
     throw InputError("--gate", "needs --arch bigru with a base (--base-sigma > 0)");
+  if (o.pos_loss != "mse" && o.pos_loss != "mpjpe") throw InputError("--pos-loss", "expected mse or mpjpe, found '" + o.pos_loss + "'");
   if (o.mixture_jitter != "uniform" && o.mixture_jitter != "log")
     throw InputError("--mixture-jitter", "expected uniform or log, found '" + o.mixture_jitter + "'");
   if (o.mixture_jitter == "log" && !(o.sigma_min > 0)) throw InputError("--sigma-min", "must be positive with --mixture-jitter log");
@@ -293,7 +296,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
         cpos = fk.positions(clean);
       }
       auto [est, amp] = net->forward(noisy);
-      const Losses l = losses(fk, est, clean, cpos);
+      const Losses l = losses(fk, est, clean, cpos, o.pos_loss);
       auto loss = l.rot + o.w_pos * l.pos + o.w_acc * l.acc + o.w_amp * amp;
       opt->zero_grad();
       loss.backward();
@@ -341,7 +344,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
       m.sidecar["training"] = {{"optimizer", o.optimizer}, {"lr", o.lr}, {"momentum", o.momentum}, {"decoder_lr", o.decoder_lr},
                                {"schedule", o.schedule}, {"batch", o.batch}, {"steps", o.steps}, {"epochs", o.epochs}, {"best_epoch", best_epoch},
                                {"seed", o.seed}, {"threads", o.threads}, {"noise", o.noise}, {"gaussian_share", o.gaussian_share}, {"mixture_jitter", o.mixture_jitter}, {"sigma_draw", o.sigma_draw}, {"sigma_min", o.sigma_min}, {"sigma_max", o.sigma_max},
-                               {"curriculum", o.curriculum}, {"augment", o.augment}, {"weights", {{"pos", o.w_pos}, {"acc", o.w_acc}, {"amp", o.w_amp}}}};
+                               {"curriculum", o.curriculum}, {"augment", o.augment}, {"pos_loss", o.pos_loss}, {"weights", {{"pos", o.w_pos}, {"acc", o.w_acc}, {"amp", o.w_amp}}}};
       m.sidecar["data"] = {{"folder", o.data}, {"fps", data.fps}, {"train_clips", data.train_clips}, {"validation_clips", data.validation_clips}};
       m.sidecar["metrics"] = {{"validation_mse", v.mse}, {"validation_mpjpe_mm", v.mpjpe_mm}, {"validation_accel", v.accel}};
       m.sidecar["training_seconds"] = seconds;

@@ -33,6 +33,7 @@ struct DenoiserTrainOptions {
   double lr = 1e-3, momentum = 0.9, weight_decay = 0.0, decoder_lr = 1e-4;
   std::string schedule = "cosine";
   double w_pos = 5.0, w_acc = 20.0, w_amp = 0.0;
+  std::string pos_loss = "mse";  // mse | mpjpe: the joint-position term (see losses() in the .cpp)
   std::string noise = "mixture";  // mixture | gaussian
   std::string sigma_draw = "uniform";  // uniform | log: how sigma is drawn in [sigma_min, current sigma_max]
   double gaussian_share = 0.55;     // mixture: fraction of windows with i.i.d. Gaussian noise; the rest split evenly
