@@ -10,6 +10,8 @@
 #include <random>
 #include <sstream>
 
+#include "mdn/io/skeleton_json.hpp"
+
 namespace mdn::test {
 
 namespace fs = std::filesystem;
@@ -39,6 +41,10 @@ std::string temp_dir(const std::string& tag) {
   } cleaner;
   all.push_back(p);
   return p.string();
+}
+
+nlohmann::json training_history(const std::string& model_path) {
+  return read_json_file((fs::path(model_path).replace_extension(".ckpt") / "history.json").string());
 }
 
 std::string small_cmu_data(const std::string& data) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,8 @@ std::string temp_dir(const std::string& tag);
 /// A folder of symbolic links to eight CMU clips of the shared data `data`, enough for the split:
 /// train 06_01-03 and 06_10-12, validation 07_01, test 08_01.
 std::string small_cmu_data(const std::string& data);
+/// A training run's history.json, from the checkpoint folder beside `model_path` (NAME.ckpt).
+nlohmann::json training_history(const std::string& model_path);
 
 struct RunResult {
   int exit_code = -1;

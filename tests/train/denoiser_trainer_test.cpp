@@ -24,10 +24,6 @@ std::vector<std::string> train_args(const std::string& data, const std::string& 
           "--threads",    "1"};
 }
 
-nlohmann::json history(const std::string& out) {
-  return read_json_file((fs::path(out).replace_extension(".ckpt") / "history.json").string());
-}
-
 }  // namespace
 
 TEST(DenoiserTraining, AStoppedRunResumesToTheUninterruptedCurve) {
@@ -35,22 +31,22 @@ TEST(DenoiserTraining, AStoppedRunResumesToTheUninterruptedCurve) {
   const std::string d = small_cmu_data(data), out = temp_dir("denoiser_out");
   const RunResult full = run_mdn(train_args(d, out + "/full.pt", 3));
   ASSERT_EQ(full.exit_code, 0) << full.err;
-  const auto h_full = history(out + "/full.pt");
+  const auto h_full = training_history(out + "/full.pt");
   ASSERT_EQ(h_full.size(), 3u);
   const RunResult again = run_mdn(train_args(d, out + "/again.pt", 3));
   ASSERT_EQ(again.exit_code, 0) << again.err;
-  EXPECT_EQ(history(out + "/again.pt"), h_full);
+  EXPECT_EQ(training_history(out + "/again.pt"), h_full);
 
   auto first = train_args(d, out + "/stopped.pt", 3);
   first.insert(first.end(), {"--stop-after", "1"});
   const RunResult s = run_mdn(first);
   ASSERT_EQ(s.exit_code, 0) << s.err;
-  ASSERT_EQ(history(out + "/stopped.pt").size(), 1u);
+  ASSERT_EQ(training_history(out + "/stopped.pt").size(), 1u);
   auto resume = train_args(d, out + "/stopped.pt", 3);
   resume.push_back("--resume");
   const RunResult r = run_mdn(resume);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto h = history(out + "/stopped.pt");
+  const auto h = training_history(out + "/stopped.pt");
   ASSERT_EQ(h.size(), 3u);
   for (int e = 1; e < 3; ++e) {
     EXPECT_EQ(h[e]["loss"], h_full[e]["loss"]) << "epoch " << e + 1;

@@ -26,10 +26,6 @@ std::vector<std::string> train_args(const std::string& data, const std::string& 
           "--optimizer", "adam", "--seed", "5", "--threads", "1"};
 }
 
-nlohmann::json history(const std::string& out) {
-  return read_json_file((fs::path(out).replace_extension(".ckpt") / "history.json").string());
-}
-
 }  // namespace
 
 TEST(PriorTraining, ResumeAfterAKillReproducesTheUninterruptedRun) {
@@ -37,12 +33,12 @@ TEST(PriorTraining, ResumeAfterAKillReproducesTheUninterruptedRun) {
   const std::string d = small_cmu_data(data), out = temp_dir("prior_out");
   const RunResult full = run_mdn(train_args(d, out + "/full.pt", 3));
   ASSERT_EQ(full.exit_code, 0) << full.err;
-  const auto h_full = history(out + "/full.pt");
+  const auto h_full = training_history(out + "/full.pt");
   ASSERT_EQ(h_full.size(), 3u);
   // Same seed, one thread: the same curve.
   const RunResult again = run_mdn(train_args(d, out + "/again.pt", 3));
   ASSERT_EQ(again.exit_code, 0) << again.err;
-  EXPECT_EQ(history(out + "/again.pt"), h_full);
+  EXPECT_EQ(training_history(out + "/again.pt"), h_full);
   // Killed right after the first checkpoint appears, then resumed.
   std::string cmd = "'" MDN_BINARY "'";
   for (const auto& a : train_args(d, out + "/killed.pt", 3)) cmd += " '" + a + "'";
@@ -50,12 +46,12 @@ TEST(PriorTraining, ResumeAfterAKillReproducesTheUninterruptedRun) {
   const RunResult k = run_shell("(" + cmd + " & pid=$!; for i in $(seq 1 6000); do [ -f '" + seal +
                                 "' ] && break; sleep 0.01; done; kill -9 $pid; wait $pid; exit 0)");
   ASSERT_TRUE(file_exists(seal)) << k.err;
-  ASSERT_EQ(history(out + "/killed.pt").size(), 1u) << "the kill came after the second epoch; the test needs a slower run";
+  ASSERT_EQ(training_history(out + "/killed.pt").size(), 1u) << "the kill came after the second epoch; the test needs a slower run";
   auto resume = train_args(d, out + "/killed.pt", 3);
   resume.push_back("--resume");
   const RunResult r = run_mdn(resume);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto h = history(out + "/killed.pt");
+  const auto h = training_history(out + "/killed.pt");
   ASSERT_EQ(h.size(), 3u);
   for (int e = 1; e < 3; ++e) {
     EXPECT_EQ(h[e]["loss"], h_full[e]["loss"]) << "epoch " << e + 1;
@@ -83,7 +79,7 @@ TEST(PriorTraining, RandomKillsNeverLeaveAnUnusableCheckpoint) {
                                "--optimizer", "adam", "--seed", "5", "--resume"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err.find("unusable checkpoint"), std::string::npos) << r.err;
-  EXPECT_EQ(history(out + "/p.pt").size(), 4u);
+  EXPECT_EQ(training_history(out + "/p.pt").size(), 4u);
   // A checkpoint truncated by hand is detected and the previous one used.
   const auto ckpt = fs::path(out) / "p.ckpt";
   std::vector<fs::path> pts;
