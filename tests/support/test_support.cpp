@@ -47,6 +47,17 @@ nlohmann::json training_history(const std::string& model_path) {
   return read_json_file((fs::path(model_path).replace_extension(".ckpt") / "history.json").string());
 }
 
+void expect_reproducible_training(const std::function<std::vector<std::string>(const std::string&)>& args, const std::string& dir,
+                                  size_t epochs, nlohmann::json* out) {
+  const RunResult full = run_mdn(args(dir + "/full.pt"));
+  ASSERT_EQ(full.exit_code, 0) << full.err;
+  *out = training_history(dir + "/full.pt");
+  ASSERT_EQ(out->size(), epochs);
+  const RunResult again = run_mdn(args(dir + "/again.pt"));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(training_history(dir + "/again.pt"), *out) << "the same seed on one thread must give the same curve";
+}
+
 std::string small_cmu_data(const std::string& data) {
   const std::string d = temp_dir("cmudata");
   for (const char* c : {"06/06_01.bvh", "06/06_02.bvh", "06/06_03.bvh", "06/06_10.bvh", "06/06_11.bvh", "06/06_12.bvh", "07/07_01.bvh",

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +24,11 @@ std::string temp_dir(const std::string& tag);
 std::string small_cmu_data(const std::string& data);
 /// A training run's history.json, from the checkpoint folder beside `model_path` (NAME.ckpt).
 nlohmann::json training_history(const std::string& model_path);
+/// Runs the training command `args(model_path)` twice, to DIR/full.pt and DIR/again.pt, asserts
+/// that both succeed with `epochs` epochs and identical histories, and stores the history in `out`.
+/// Call through ASSERT_NO_FATAL_FAILURE.
+void expect_reproducible_training(const std::function<std::vector<std::string>(const std::string&)>& args, const std::string& dir,
+                                  size_t epochs, nlohmann::json* out);
 
 struct RunResult {
   int exit_code = -1;

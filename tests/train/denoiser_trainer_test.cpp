@@ -29,13 +29,8 @@ std::vector<std::string> train_args(const std::string& data, const std::string& 
 TEST(DenoiserTraining, AStoppedRunResumesToTheUninterruptedCurve) {
   MDN_REQUIRE_DATA(data);
   const std::string d = small_cmu_data(data), out = temp_dir("denoiser_out");
-  const RunResult full = run_mdn(train_args(d, out + "/full.pt", 3));
-  ASSERT_EQ(full.exit_code, 0) << full.err;
-  const auto h_full = training_history(out + "/full.pt");
-  ASSERT_EQ(h_full.size(), 3u);
-  const RunResult again = run_mdn(train_args(d, out + "/again.pt", 3));
-  ASSERT_EQ(again.exit_code, 0) << again.err;
-  EXPECT_EQ(training_history(out + "/again.pt"), h_full);
+  nlohmann::json h_full;
+  ASSERT_NO_FATAL_FAILURE(expect_reproducible_training([&](const std::string& m) { return train_args(d, m, 3); }, out, 3, &h_full));
 
   auto first = train_args(d, out + "/stopped.pt", 3);
   first.insert(first.end(), {"--stop-after", "1"});
