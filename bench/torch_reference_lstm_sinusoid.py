@@ -2,7 +2,12 @@
 """PyTorch reference of the lstm-sinusoid denoiser (paper section 5.1), for the inference-speed
 comparison of bench_torch_inference: the same layers and sizes as src/mdn/nn/denoiser_nets.cpp
 and vae.cpp, random weights, one thread, no gradients. Prints one JSON line with frames/second."""
-import argparse, json, math, time
+import argparse, json, math, os, time
+
+# One thread means one BLAS thread too: torch.set_num_threads(1) does not reach the OpenBLAS
+# pthread pool, which otherwise runs the LSTM's matrix products on every core. It must be set
+# before torch loads OpenBLAS.
+os.environ["OPENBLAS_NUM_THREADS"] = "1"
 
 import torch
 import torch.nn as nn
