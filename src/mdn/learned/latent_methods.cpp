@@ -311,13 +311,11 @@ void register_latent_methods(MethodRegistry& reg) {
                int it = s.integer("iterations", 0);
                if (it <= 0) it = mode == "paper" ? 2000 : 3;
                if (beta < 0 || !(lr > 0)) throw std::invalid_argument("method 'sinusoid-dict': beta >= 0 and lr > 0");
-               auto shown = p;  // the name states the iterations actually run
-               for (auto& [k, v] : shown)
-                 if (k == "iterations") v = std::to_string(it);
-               MethodSpec named = s;
+               MethodSpec named = s;  // the name states the iterations actually run
                named.params.erase(std::remove_if(named.params.begin(), named.params.end(), [](const auto& kv) { return kv.first == "iterations"; }),
                                   named.params.end());
-               return std::make_unique<SinusoidDictionary>(prior_of(c), "sinusoid-dict" + param_text(named, shown), spec, beta, it, lr, mode == "paper");
+               named.params.emplace_back("iterations", std::to_string(it));
+               return std::make_unique<SinusoidDictionary>(prior_of(c), "sinusoid-dict" + param_text(named, p), spec, beta, it, lr, mode == "paper");
              }});
   }
 }

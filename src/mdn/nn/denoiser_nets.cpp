@@ -173,18 +173,18 @@ std::pair<torch::Tensor, torch::Tensor> DenoiserNetImpl::forward(const torch::Te
   if (config_.arch == "bigru") {
     if (!smoothing.defined()) return {noisy + out->forward(std::get<0>(gru->forward(x))) * std, torch::zeros({}, noisy.options())};
     const auto base = smooth(noisy);
-    if (!config_.gate) {
-      const auto h = std::get<0>(gru->forward(torch::cat({x, (base - mean) / std}, -1)));
-      return {base + out->forward(h) * std, torch::zeros({}, noisy.options())};
+    std::vector<torch::Tensor> in = {x, (base - mean) / std};
+    if (config_.gate) {
+      auto step = torch::zeros({B, T, 1}, x.options());
+      if (T > 1) {
+        const auto d = (x.narrow(1, 1, T - 1) - x.narrow(1, 0, T - 1)).abs().mean(-1, true);  // [B, T-1, 1]
+        step = torch::cat({d.narrow(1, 0, 1), d}, 1);  // frame 0 takes the step to frame 1
+      }
+      in.push_back(torch::log(step + 1e-4));
     }
-    auto step = torch::zeros({B, T, 1}, x.options());
-    if (T > 1) {
-      const auto d = (x.narrow(1, 1, T - 1) - x.narrow(1, 0, T - 1)).abs().mean(-1, true);  // [B, T-1, 1]
-      step = torch::cat({d.narrow(1, 0, 1), d}, 1);  // frame 0 takes the step to frame 1
-    }
-    const auto h = std::get<0>(gru->forward(torch::cat({x, (base - mean) / std, torch::log(step + 1e-4)}, -1)));
-    const auto g = torch::sigmoid(gate_out->forward(h));
-    return {base + g * (noisy - base) + out->forward(h) * std, torch::zeros({}, noisy.options())};
+    const auto h = std::get<0>(gru->forward(torch::cat(in, -1)));
+    auto est = config_.gate ? base + torch::sigmoid(gate_out->forward(h)) * (noisy - base) : base;
+    return {est + out->forward(h) * std, torch::zeros({}, noisy.options())};
   }
   auto h = std::get<0>(gru->forward(x));  // [B, T, 2H]
   const auto z = out->forward(h);
