@@ -77,7 +77,7 @@ void BM_DefaultModelWholeTrack(benchmark::State& state) {
   auto model = DenoiserModel::load(path);
   model.tta = state.range(0) != 0;
   const int T = 1800;
-  const int D = static_cast<int>(model.net->config().input_dim);
+  const int D = static_cast<int>(model.config().input_dim);
   PoseMatrix y(T, D);
   for (int t = 0; t < T; ++t)
     for (int d = 0; d < D; ++d) y(t, d) = 0.4 * std::sin(0.05 * t * (1 + d % 5) + d) + 0.05 * std::cos(1.3 * t + d);

@@ -40,6 +40,7 @@ void add_eval(CLI::App& app) {
   cmd->add_option("--length", o.length, "Frames per window")->capture_default_str();
   cmd->add_option("--tune-windows", o.tune_windows, "Validation windows of the grid search (0: as many as --windows)")->capture_default_str();
   cmd->add_option("--tune", o.tune_metric, "Metric the validation grid minimises: mse | mpjpe")->capture_default_str();
+  cmd->add_option("--split", o.split, "Split the methods are measured on: test | validation (to choose among models without test; the tuned filters are then measured on their tuning windows)")->capture_default_str();
   cmd->add_option("--json", json_out, "Write the tables as JSON");
   cmd->add_option("--csv", csv_out, "Write the tables as CSV");
   cmd->add_option("--markdown", md_out, "Write the tables as markdown");

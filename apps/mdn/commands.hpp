@@ -22,6 +22,7 @@ void add_methods(CLI::App& app);
 void add_train_prior(CLI::App& app);
 void add_eval_prior(CLI::App& app);
 void add_train_denoiser(CLI::App& app);
+void add_ensemble(CLI::App& app);
 void add_render(CLI::App& app);
 void add_plot(CLI::App& app);
 void add_report(CLI::App& app);

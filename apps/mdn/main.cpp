@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   mdn::cli::add_train_prior(app);
   mdn::cli::add_eval_prior(app);
   mdn::cli::add_train_denoiser(app);
+  mdn::cli::add_ensemble(app);
 #endif
   mdn::cli::remember_command_line(argc, argv);
 #ifdef MDN_WITH_TORCH

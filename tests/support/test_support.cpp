@@ -62,7 +62,7 @@ std::string small_cmu_data(const std::string& data) {
   const std::string d = temp_dir("cmudata");
   for (const char* c : {"06/06_01.bvh", "06/06_02.bvh", "06/06_03.bvh", "06/06_10.bvh", "06/06_11.bvh", "06/06_12.bvh", "07/07_01.bvh",
                         "08/08_01.bvh"}) {
-    const fs::path src = fs::path(data) / "cmu" / c;
+    const fs::path src = fs::absolute(fs::path(data) / "cmu" / c);  // a relative MDN_DATA would leave the links dangling
     fs::create_symlink(src, fs::path(d) / src.filename());
   }
   return d;

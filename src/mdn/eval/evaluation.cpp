@@ -67,6 +67,7 @@ SplitClips load_split_clips(const std::string& data, bool with_validation, bool 
 }
 
 std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
+  if (o.split != "test" && o.split != "validation") throw InputError("--split", "expected test or validation, got '" + o.split + "'");
   std::vector<std::string> titles;
   const auto specs = protocol_specs(o.protocol, o.seed, o.windows, o.length, &titles);
   const SplitClips clips = load_split_clips(o.data, true, o.quiet);
@@ -82,10 +83,11 @@ std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
     table.title = titles[t];
     table.spec = specs[t];
     table.tune_metric = o.tune_metric;
+    table.split = o.split;
     WindowSetSpec val_spec = specs[t];
     if (o.tune_windows > 0) val_spec.windows = o.tune_windows;
     const WindowSet vset = build_window_set(val, joints, val_spec);
-    const WindowSet tset = build_window_set(test, joints, specs[t]);
+    const WindowSet tset = build_window_set(o.split == "validation" ? val : test, joints, specs[t]);
     long steps = 0;
     for (const auto& m : o.methods) {
       const MethodSpec ms = MethodSpec::parse(m);
@@ -154,7 +156,8 @@ std::string markdown_table(const EvalTable& t) {
     if (r.method.rfind("gaussian", 0) == 0) {
       if (!gauss || r.mse < gauss->mse) gauss = &r;
     }
-  std::string s = "### " + t.title + fmt::format(" ({} windows of {} frames, seed {})\n\n", t.spec.windows, t.spec.length, t.spec.seed);
+  std::string s = "### " + t.title + fmt::format(" ({} windows of {} frames, seed {}{})\n\n", t.spec.windows, t.spec.length, t.spec.seed,
+                                                 t.split == "test" ? "" : ", " + t.split + " split");
   s += "| method | MSE | grad | lap | MPJPE mm | accel mm/f^2 | MPJPE p95 | MPJPE max | ms/clip |";
   if (gauss) s += " MSE vs best Gaussian | MPJPE vs best Gaussian |";
   s += "\n|---|---|---|---|---|---|---|---|---|";
@@ -190,6 +193,7 @@ nlohmann::json tables_json(const std::vector<EvalTable>& tables, const EvalOptio
   out["protocol"] = o.protocol;
   out["seed"] = o.seed;
   out["data"] = o.data;
+  out["split"] = o.split;
   nlohmann::json ts = nlohmann::json::array();
   for (const auto& t : tables) {
     nlohmann::json rows = nlohmann::json::array();

@@ -1,5 +1,6 @@
 // `mdn eval` as a library call: load the splits, build the validation and test window sets of a
-// protocol, choose each grid method's parameters on validation, measure every method on test,
+// protocol, choose each grid method's parameters on validation, measure every method on test
+// (or, with `split` "validation", on validation),
 // and render the results (markdown table in the shape of the paper's section 6, JSON, CSV).
 //
 // Protocols: "paper" = 100 windows of 60 frames, i.i.d. Gaussian sigma 0.1; "extended" = the
@@ -25,6 +26,7 @@ struct EvalTable {
   WindowSetSpec spec;
   std::vector<MethodRow> rows;
   std::string tune_metric = "mse";
+  std::string split = "test";
 };
 
 struct EvalOptions {
@@ -38,6 +40,10 @@ struct EvalOptions {
   bool quiet = false;
   std::string tune_metric = "mse";
   int tune_windows = 0;  // validation windows of the grid search (0: as many as the test table)
+  /// "test", or "validation" to choose among trained models without looking at test: every
+  /// method is then measured on the validation windows, the very windows the grid methods were
+  /// tuned on (when tune_windows is 0), which favours the tuned filters.
+  std::string split = "test";
 };
 
 /// The clips of a data folder by the PROTOCOL.md subject split, prepared as the dataset prepares

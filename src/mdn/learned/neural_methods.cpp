@@ -28,11 +28,11 @@ class NeuralMethod : public Denoiser {
   std::string name() const override { return name_; }
   std::vector<std::string> required_joints() const override { return model_->body_joint_names(); }
   double required_fps() const override { return model_->fps; }
-  int window_frames() const override { return model_->net->config().window; }
+  int window_frames() const override { return model_->config().window; }
   PoseMatrix denoise(const PoseMatrix& noisy, double) override {
-    if (noisy.cols() != model_->net->config().input_dim)
+    if (noisy.cols() != model_->config().input_dim)
       throw std::invalid_argument(name_ + ": the pose has " + std::to_string(noisy.cols()) + " values per frame, the model expects " +
-                                  std::to_string(model_->net->config().input_dim));
+                                  std::to_string(model_->config().input_dim));
     return model_->denoise(noisy);
   }
 

@@ -15,11 +15,54 @@ std::string DenoiserModel::sidecar_path(const std::string& model_path) {
   return std::filesystem::path(model_path).replace_extension(".json").string();
 }
 
+namespace {
+
+// One member's network, unloaded, from the sidecar object that holds its "config" (and its
+// "prior_config" where the architecture carries the prior's decoder).
+DenoiserNet build_net(const nlohmann::json& spec, int input_dim, const std::string& side) {
+  try {
+    const DenoiserNetConfig cfg = DenoiserNetConfig::from_json(spec.at("config"));
+    if (cfg.input_dim != input_dim) throw InputError(side, "input_dim does not match the body joints");
+    Vae source{nullptr};
+    if (cfg.arch == "lstm-sinusoid" || cfg.arch == "bigru-prior") source = Vae(VaeConfig::from_json(spec.at("prior_config")));
+    return DenoiserNet(cfg, source);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(side, std::string("bad denoiser sidecar: ") + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw InputError(side, std::string("bad denoiser sidecar: ") + e.what());
+  }
+}
+
+std::string member_key(size_t i) { return "member" + std::to_string(i); }
+
+// The sidecar keys that describe the model file as a whole rather than one member's network.
+bool is_model_key(const std::string& k) {
+  return k == "kind" || k == "format_version" || k == "skeleton" || k == "body_joints" || k == "fixed_rotations" || k == "fps" ||
+         k == "members" || k == "inference";
+}
+
+}  // namespace
+
+const DenoiserNetConfig& DenoiserModel::config() const {
+  if (members.empty()) throw std::logic_error("DenoiserModel: no network");
+  return members.front()->config();
+}
+
 void DenoiserModel::save(const std::string& path) const {
+  if (members.empty()) throw std::logic_error("DenoiserModel::save: no network");
   AtomicOutput out(path);
   torch::serialize::OutputArchive a;
-  DenoiserNet n = net;
-  n->save(a);
+  if (members.size() == 1) {
+    DenoiserNet n = members.front();
+    n->save(a);
+  } else {
+    for (size_t i = 0; i < members.size(); ++i) {
+      torch::serialize::OutputArchive sub;
+      DenoiserNet n = members[i];
+      n->save(sub);
+      a.write(member_key(i), sub);
+    }
+  }
   a.save_to(out.temp_path());
   write_json_file(sidecar_path(path), sidecar);
   out.commit();
@@ -34,47 +77,93 @@ DenoiserModel DenoiserModel::load(const std::string& path) {
   m.sidecar = read_json_file(side);
   if (m.sidecar.value("kind", "") != "mdn-denoiser") throw InputError(side, "is not an mdn denoiser sidecar (kind is not 'mdn-denoiser')");
   static_cast<PoseSpace&>(m) = PoseSpace::from_json(m.sidecar, side);
-  DenoiserNetConfig cfg;
-  Vae source{nullptr};
-  try {
-    cfg = DenoiserNetConfig::from_json(m.sidecar.at("config"));
-    if (cfg.input_dim != 3 * static_cast<int>(m.body_joints.size())) throw InputError(side, "input_dim does not match the body joints");
-    if (cfg.arch == "lstm-sinusoid" || cfg.arch == "bigru-prior") {
-      const auto& pc = m.sidecar.at("prior_config");
-      VaeConfig vc;
-      vc.input_dim = pc.at("input_dim").get<int>();
-      vc.latent = pc.at("latent").get<int>();
-      vc.hidden = pc.at("hidden").get<int>();
-      vc.blocks = pc.at("blocks").get<int>();
-      vc.linear_path = pc.at("linear_path").get<bool>();
-      source = Vae(vc);
-    }
-    m.net = DenoiserNet(cfg, source);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(side, std::string("bad denoiser sidecar: ") + e.what());
-  } catch (const std::invalid_argument& e) {
-    throw InputError(side, std::string("bad denoiser sidecar: ") + e.what());
+  const int input_dim = 3 * static_cast<int>(m.body_joints.size());
+  const bool ensemble = m.sidecar.contains("members");
+  if (ensemble) {
+    const auto& list = m.sidecar.at("members");
+    if (!list.is_array() || list.empty()) throw InputError(side, "\"members\" must be a non-empty list");
+    for (const auto& spec : list) m.members.push_back(build_net(spec, input_dim, side));
+    for (const auto& n : m.members)
+      if (n->config().window != m.config().window) throw InputError(side, "members have different window lengths");
+  } else {
+    m.members.push_back(build_net(m.sidecar, input_dim, side));
   }
   try {
     torch::serialize::InputArchive a;
     a.load_from(path);
-    m.net->load(a);
+    if (!ensemble) {
+      m.members.front()->load(a);
+    } else {
+      for (size_t i = 0; i < m.members.size(); ++i) {
+        torch::serialize::InputArchive sub;
+        if (!a.try_read(member_key(i), sub)) throw InputError(path, "has no network " + member_key(i) + " for its sidecar's member " + std::to_string(i + 1));
+        m.members[i]->load(sub);
+      }
+    }
   } catch (const c10::Error& e) {
     throw InputError(path, "is not a LibTorch model archive matching its sidecar (" + std::string(e.what_without_backtrace()).substr(0, 160) + ")");
   }
-  m.net->eval();
-  m.tta = m.sidecar.value("inference", nlohmann::json::object()).value("tta", m.sidecar.at("training").value("augment", false));
+  for (auto& n : m.members) n->eval();
+  try {
+    const auto inference = m.sidecar.value("inference", nlohmann::json::object());
+    m.tta = inference.contains("tta") ? inference.at("tta").get<bool>() : m.sidecar.at("training").value("augment", false);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(side, std::string("bad denoiser sidecar: ") + e.what());
+  }
   return m;
+}
+
+DenoiserModel DenoiserModel::ensemble(const std::vector<std::string>& paths) {
+  if (paths.size() < 2) throw InputError("--model", "an ensemble needs at least two models");
+  DenoiserModel e;
+  nlohmann::json space, list = nlohmann::json::array();
+  for (size_t i = 0; i < paths.size(); ++i) {
+    DenoiserModel m = load(paths[i]);
+    nlohmann::json s;
+    m.write_json(s);
+    if (i == 0) {
+      static_cast<PoseSpace&>(e) = m;
+      space = s;
+      e.tta = m.tta;
+    } else if (s != space) {
+      throw InputError(paths[i], "has another pose space (skeleton, body joints or frame rate) than " + paths[0]);
+    } else if (m.config().window != e.config().window) {
+      throw InputError(paths[i], "has windows of " + std::to_string(m.config().window) + " frames, " + paths[0] + " of " +
+                                     std::to_string(e.config().window));
+    } else if (m.tta != e.tta) {
+      throw InputError(paths[i], "differs from " + paths[0] + " in test-time augmentation");
+    }
+    if (m.sidecar.contains("members")) {
+      for (const auto& sub : m.sidecar.at("members")) list.push_back(sub);
+    } else {
+      nlohmann::json member = nlohmann::json::object();
+      for (const auto& [k, v] : m.sidecar.items())
+        if (!is_model_key(k)) member[k] = v;
+      member["source"] = paths[i];
+      list.push_back(member);
+    }
+    e.members.insert(e.members.end(), m.members.begin(), m.members.end());
+  }
+  e.sidecar = {{"kind", "mdn-denoiser"}, {"format_version", 1}};
+  e.write_json(e.sidecar);
+  e.sidecar["members"] = list;
+  e.sidecar["inference"] = {{"tta", e.tta}};
+  return e;
 }
 
 torch::Tensor DenoiserModel::denoise_batch(const torch::Tensor& windows) const {
   torch::NoGradGuard ng;
-  DenoiserNet n = net;
-  return n->forward(windows).first;
+  torch::Tensor sum;
+  for (const auto& member : members) {
+    DenoiserNet n = member;
+    const auto y = n->forward(windows).first;
+    sum = sum.defined() ? sum + y : y;
+  }
+  return members.size() == 1 ? sum : sum / static_cast<double>(members.size());
 }
 
 PoseMatrix DenoiserModel::denoise(const PoseMatrix& noisy) const {
-  const int T = net->config().window;
+  const int T = config().window;
   const Mirror mirror = find_mirror(skeleton, body_joints);
   const bool augment = tta && mirror.valid;
   return denoise_windowed(noisy, T, T / 3, BatchWindowFunction([&](const std::vector<Track>& ws) {

@@ -36,7 +36,7 @@ void Prior::describe_into_sidecar() {
   sidecar["kind"] = "mdn-prior";
   sidecar["format_version"] = 1;
   write_json(sidecar);
-  sidecar["config"] = {{"input_dim", c.input_dim}, {"latent", c.latent}, {"hidden", c.hidden}, {"blocks", c.blocks}, {"linear_path", c.linear_path}};
+  sidecar["config"] = c.to_json();
   sidecar["alpha"] = alpha;
 }
 
@@ -61,18 +61,12 @@ Prior Prior::load(const std::string& path) {
     if (p.sidecar.value("kind", "") != "mdn-prior") throw InputError(side, "is not an mdn prior sidecar (kind is not 'mdn-prior')");
     static_cast<PoseSpace&>(p) = PoseSpace::from_json(p.sidecar, side);
     p.alpha = p.sidecar.value("alpha", 0.0);
-    const auto& c = p.sidecar.at("config");
-    VaeConfig vc;
-    vc.input_dim = c.at("input_dim").get<int>();
-    vc.latent = c.at("latent").get<int>();
-    vc.hidden = c.at("hidden").get<int>();
-    vc.blocks = c.at("blocks").get<int>();
-    vc.linear_path = c.at("linear_path").get<bool>();
+    const VaeConfig vc = VaeConfig::from_json(p.sidecar.at("config"));
     if (vc.input_dim != 3 * static_cast<int>(p.body_joints.size())) throw InputError(side, "input_dim does not match the body joints");
-    if (vc.latent < 1 || vc.latent > 4096 || vc.hidden < 1 || vc.hidden > 65536 || vc.blocks < 0 || vc.blocks > 64)
-      throw InputError(side, "configuration out of range");
     p.vae = Vae(vc);
   } catch (const nlohmann::json::exception& e) {
+    throw InputError(side, std::string("bad prior sidecar: ") + e.what());
+  } catch (const std::invalid_argument& e) {
     throw InputError(side, std::string("bad prior sidecar: ") + e.what());
   }
   try {

@@ -10,6 +10,22 @@ ResidualBlockImpl::ResidualBlockImpl(int width) { fc = register_module("fc", tor
 
 torch::Tensor ResidualBlockImpl::forward(const torch::Tensor& x) { return x + torch::leaky_relu(fc->forward(x), 0.01); }
 
+nlohmann::json VaeConfig::to_json() const {
+  return {{"input_dim", input_dim}, {"latent", latent}, {"hidden", hidden}, {"blocks", blocks}, {"linear_path", linear_path}};
+}
+
+VaeConfig VaeConfig::from_json(const nlohmann::json& j) {
+  VaeConfig c;
+  c.input_dim = j.at("input_dim").get<int>();
+  c.latent = j.at("latent").get<int>();
+  c.hidden = j.at("hidden").get<int>();
+  c.blocks = j.at("blocks").get<int>();
+  c.linear_path = j.at("linear_path").get<bool>();
+  if (c.input_dim < 1 || c.input_dim > 65536 || c.latent < 1 || c.latent > 4096 || c.hidden < 1 || c.hidden > 65536 || c.blocks < 0 || c.blocks > 64)
+    throw std::invalid_argument("prior configuration out of range");
+  return c;
+}
+
 VaeImpl::VaeImpl(const VaeConfig& c) : config_(c) {
   const int H = c.hidden, H2 = std::max(1, c.hidden / 2);
   enc = torch::nn::Sequential(torch::nn::Linear(c.input_dim, H2), lrelu(), torch::nn::Linear(H2, H), lrelu(),

@@ -13,6 +13,8 @@
 
 #include <torch/torch.h>
 
+#include <nlohmann/json.hpp>
+
 namespace mdn {
 
 struct VaeConfig {
@@ -21,6 +23,9 @@ struct VaeConfig {
   int hidden = 512;
   int blocks = 3;
   bool linear_path = true;
+  nlohmann::json to_json() const;
+  /// nlohmann::json::exception for a missing field, std::invalid_argument for sizes out of range.
+  static VaeConfig from_json(const nlohmann::json& j);
 };
 
 class ResidualBlockImpl : public torch::nn::Module {

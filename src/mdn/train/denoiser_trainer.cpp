@@ -87,17 +87,16 @@ NoiseSpec draw_noise(const DenoiserTrainOptions& o, double sigma_hi, std::mt1993
   n.sigma = o.sigma_draw == "log" ? o.sigma_min * std::pow(sigma_hi / o.sigma_min, u(rng)) : o.sigma_min + (sigma_hi - o.sigma_min) * u(rng);
   if (o.noise == "gaussian") return n;
   const double r = u(rng);
-  const double g = o.gaussian_share, rest = (1 - g) / 3;
+  const double g = o.gaussian_share, rest = (1 - g) / static_cast<double>(o.mixture_noises.size());
   if (r < g) return n;
-  if (r < g + rest) {
-    n.kind = NoiseKind::Correlated;
+  const auto pick = std::min(o.mixture_noises.size() - 1, static_cast<size_t>((r - g) / rest));
+  n.kind = parse_noise_kind(o.mixture_noises[pick]);
+  if (n.kind == NoiseKind::Correlated) {
     n.correlation_time = 0.03 + 0.2 * u(rng);
-  } else if (r < g + 2 * rest) {
-    n.kind = NoiseKind::Spikes;
+  } else if (n.kind == NoiseKind::Spikes) {
     n.spike_probability = 0.005 + 0.05 * u(rng);
     n.spike_magnitude = 0.2 + 0.8 * u(rng);
-  } else {
-    n.kind = NoiseKind::Dropout;
+  } else if (n.kind == NoiseKind::Dropout) {
     n.dropout_probability = 0.005 + 0.05 * u(rng);
     n.dropout_max_frames = 2 + static_cast<int>(13 * u(rng));
   }
@@ -158,6 +157,10 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
   if (o.net.gate && (o.net.arch != "bigru" || !(o.net.base_sigma > 0)))
     throw InputError("--gate", "needs --arch bigru with a base (--base-sigma > 0)");
   if (o.pos_loss != "mse" && o.pos_loss != "mpjpe") throw InputError("--pos-loss", "expected mse or mpjpe, found '" + o.pos_loss + "'");
+  if (o.mixture_noises.empty()) throw InputError("--mixture-noises", "name at least one of correlated, spikes, dropout");
+  for (const auto& k : o.mixture_noises)
+    if (k != "correlated" && k != "spikes" && k != "dropout")
+      throw InputError("--mixture-noises", "expected correlated, spikes or dropout, found '" + k + "'");
   if (o.mixture_jitter != "uniform" && o.mixture_jitter != "log")
     throw InputError("--mixture-jitter", "expected uniform or log, found '" + o.mixture_jitter + "'");
   if (o.mixture_jitter == "log" && !(o.sigma_min > 0)) throw InputError("--sigma-min", "must be positive with --mixture-jitter log");
@@ -328,22 +331,20 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
     if (improved) {
       DenoiserModel m;
       static_cast<PoseSpace&>(m) = space;
-      m.net = net;
+      m.members = {net};
       m.sidecar = nlohmann::json::object();
       m.sidecar["kind"] = "mdn-denoiser";
       m.sidecar["format_version"] = 1;
       space.write_json(m.sidecar);
       m.sidecar["config"] = cfg.to_json();
       if (have_prior) {
-        const auto& pc = prior.vae->config();
-        m.sidecar["prior_config"] = {{"input_dim", pc.input_dim}, {"latent", pc.latent}, {"hidden", pc.hidden}, {"blocks", pc.blocks},
-                                     {"linear_path", pc.linear_path}};
+        m.sidecar["prior_config"] = prior.vae->config().to_json();
         m.sidecar["prior"] = o.prior;
       }
       m.sidecar["command"] = o.command_line;
       m.sidecar["training"] = {{"optimizer", o.optimizer}, {"lr", o.lr}, {"momentum", o.momentum}, {"decoder_lr", o.decoder_lr},
                                {"schedule", o.schedule}, {"batch", o.batch}, {"steps", o.steps}, {"epochs", o.epochs}, {"best_epoch", best_epoch},
-                               {"seed", o.seed}, {"threads", o.threads}, {"noise", o.noise}, {"gaussian_share", o.gaussian_share}, {"mixture_jitter", o.mixture_jitter}, {"sigma_draw", o.sigma_draw}, {"sigma_min", o.sigma_min}, {"sigma_max", o.sigma_max},
+                               {"seed", o.seed}, {"threads", o.threads}, {"noise", o.noise}, {"gaussian_share", o.gaussian_share}, {"mixture_jitter", o.mixture_jitter}, {"mixture_noises", o.mixture_noises}, {"sigma_draw", o.sigma_draw}, {"sigma_min", o.sigma_min}, {"sigma_max", o.sigma_max},
                                {"curriculum", o.curriculum}, {"augment", o.augment}, {"pos_loss", o.pos_loss}, {"weights", {{"pos", o.w_pos}, {"acc", o.w_acc}, {"amp", o.w_amp}}}};
       m.sidecar["data"] = {{"folder", o.data}, {"fps", data.fps}, {"train_clips", data.train_clips}, {"validation_clips", data.validation_clips}};
       m.sidecar["metrics"] = {{"validation_mse", v.mse}, {"validation_mpjpe_mm", v.mpjpe_mm}, {"validation_accel", v.accel}};

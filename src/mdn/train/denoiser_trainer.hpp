@@ -40,6 +40,7 @@ struct DenoiserTrainOptions {
   // mixture: the light Gaussian added on top of spikes and dropout windows, sigma in [0, 0.05]:
   // "uniform" U(0, 0.05); "log" log-uniform in [sigma_min, 0.05] (mostly near-clean windows)
   std::string mixture_jitter = "uniform";
+  std::vector<std::string> mixture_noises = {"correlated", "spikes", "dropout"};  // mixture: the other models, in equal shares
   double sigma_min = 0.01, sigma_start = 0.05, sigma_max = 0.25, curriculum = 0.2;
   bool augment = true;  // speed, time reversal and left/right mirroring of the training windows
   int patience = 0, stop_after = 0;
