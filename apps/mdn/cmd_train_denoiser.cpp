@@ -41,7 +41,7 @@ void add_train_denoiser(CLI::App& app) {
   cmd->add_option("--gaussian-share", o.gaussian_share, "mixture: fraction of windows with i.i.d. Gaussian noise (the rest: --mixture-noises)")->capture_default_str();
   cmd->add_option("--pos-loss", o.pos_loss, "Joint-position term: mse (squared error, m^2) | mpjpe (mean joint distance, m)")->capture_default_str();
   cmd->add_option("--mixture-noises", o.mixture_noises, "mixture: the other noise models, in equal shares (correlated,spikes,dropout)")->delimiter(',')->capture_default_str();
-  cmd->add_option("--mixture-jitter", o.mixture_jitter, "mixture: sigma of the light Gaussian on spikes/dropout windows, uniform in [0, 0.05] or log-uniform in [--sigma-min, 0.05]")->capture_default_str();
+  cmd->add_option("--mixture-jitter", o.mixture_jitter, "mixture: sigma of the light Gaussian on spikes/dropout windows, uniform in [0, 0.05], log-uniform in [--sigma-min, 0.05], or none")->capture_default_str();
   cmd->add_option("--sigma-draw", o.sigma_draw, "uniform | log: how the Gaussian sigma is drawn between --sigma-min and the current largest")->capture_default_str();
   cmd->add_option("--sigma-min", o.sigma_min, "Smallest Gaussian sigma drawn")->capture_default_str();
   cmd->add_option("--sigma-start", o.sigma_start, "Largest sigma at the start of the curriculum")->capture_default_str();

@@ -161,8 +161,8 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
   for (const auto& k : o.mixture_noises)
     if (k != "correlated" && k != "spikes" && k != "dropout")
       throw InputError("--mixture-noises", "expected correlated, spikes or dropout, found '" + k + "'");
-  if (o.mixture_jitter != "uniform" && o.mixture_jitter != "log")
-    throw InputError("--mixture-jitter", "expected uniform or log, found '" + o.mixture_jitter + "'");
+  if (o.mixture_jitter != "uniform" && o.mixture_jitter != "log" && o.mixture_jitter != "none")
+    throw InputError("--mixture-jitter", "expected uniform, log or none, found '" + o.mixture_jitter + "'");
   if (o.mixture_jitter == "log" && !(o.sigma_min > 0)) throw InputError("--sigma-min", "must be positive with --mixture-jitter log");
   if (o.noise != "mixture" && o.noise != "gaussian") throw InputError("--noise", "expected mixture or gaussian, found '" + o.noise + "'");
   if (o.epochs < 1 || o.steps < 1 || o.batch < 1) throw InputError("--epochs/--steps/--batch", "must be positive");
@@ -285,7 +285,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
         clean[b].copy_(to_tensor(w));
         const NoiseSpec n = draw_noise(o, sigma_hi, rng);
         add_noise(w, space.fps, n, rng);
-        if (n.kind == NoiseKind::Spikes || n.kind == NoiseKind::Dropout) {
+        if ((n.kind == NoiseKind::Spikes || n.kind == NoiseKind::Dropout) && o.mixture_jitter != "none") {
           NoiseSpec g;
           const double u = std::uniform_real_distribution<double>(0, 1)(rng);
           g.sigma = o.mixture_jitter == "log" ? std::min(o.sigma_min, 0.05) * std::pow(0.05 / std::min(o.sigma_min, 0.05), u) : 0.05 * u;

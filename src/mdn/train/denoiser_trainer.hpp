@@ -38,7 +38,8 @@ struct DenoiserTrainOptions {
   std::string sigma_draw = "uniform";  // uniform | log: how sigma is drawn in [sigma_min, current sigma_max]
   double gaussian_share = 0.55;     // mixture: fraction of windows with i.i.d. Gaussian noise; the rest split evenly
   // mixture: the light Gaussian added on top of spikes and dropout windows, sigma in [0, 0.05]:
-  // "uniform" U(0, 0.05); "log" log-uniform in [sigma_min, 0.05] (mostly near-clean windows)
+  // "uniform" U(0, 0.05); "log" log-uniform in [sigma_min, 0.05] (mostly near-clean windows);
+  // "none": those windows are exact apart from the outliers or the held frames
   std::string mixture_jitter = "uniform";
   std::vector<std::string> mixture_noises = {"correlated", "spikes", "dropout"};  // mixture: the other models, in equal shares
   double sigma_min = 0.01, sigma_start = 0.05, sigma_max = 0.25, curriculum = 0.2;
