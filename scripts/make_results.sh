@@ -11,6 +11,8 @@ classical=noisy,keyframe-linear,gaussian:sigma=2,gaussian,savgol,butterworth,one
 "$mdn" -q eval --data "$data" --protocol paper --methods "$classical,lstm-sinusoid,mdn-denoiser" --markdown "$out/paper.md" > /dev/null
 "$mdn" -q eval --data "$data" --protocol extended --methods noisy,gaussian,savgol,butterworth,one-euro,laplacian,mdn-denoiser \
   --markdown "$out/extended.md" > /dev/null
+"$mdn" -q eval --data "$data" --protocol extended --split validation --methods noisy,gaussian,savgol,butterworth,one-euro,laplacian,mdn-denoiser \
+  --markdown "$out/extended_validation.md" > /dev/null
 "$mdn" -q eval --data "$data" --seams --methods noisy,gaussian:sigma=2,laplacian,mdn-denoiser --markdown "$out/seams.md" > /dev/null
 if [ "${1:-}" = "--with-latent" ]; then
   "$mdn" -q eval --data "$data" --protocol paper --tune-windows 20 \
@@ -34,6 +36,14 @@ fi
   echo "Every classical filter is tuned on validation for each table separately; mdn-denoiser is one model for all."
   echo
   cat "$out/extended.md"
+  echo
+  echo "## Extended protocol on the validation split (how the default model was chosen)"
+  echo
+  echo "The same tables measured on validation (subject 07; \`mdn eval --split validation\`). The shipped ensemble was chosen"
+  echo "among the trained models and ensembles by these tables, not by the test ones (docs/models.md). Each classical filter is"
+  echo "measured here on the very windows it was tuned on, which favours it."
+  echo
+  cat "$out/extended_validation.md"
   echo
   echo "## Window seams (whole test clips, sigma 0.1)"
   echo

@@ -1,7 +1,8 @@
 // Training a neural denoiser end to end on a few real clips (the gated bigru on the noise
 // mixture): the same seed on one thread gives the same curve; a run stopped after its first
 // epoch and resumed continues exactly as the uninterrupted one; the saved model loads, denoises,
-// and its sidecar records the command, the gate and the noise draw; bad options exit 2.
+// and its sidecar records the command, the gate and the noise draw (spikes and dropped frames,
+// without jitter); bad options exit 2.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -20,7 +21,7 @@ std::vector<std::string> train_args(const std::string& data, const std::string& 
   return {"-q",           "train-denoiser", "--data",   data,          "--out",        out,     "--epochs", std::to_string(epochs),
           "--steps",      "6",              "--batch",  "4",           "--window",     "30",    "--hidden", "16",
           "--layers",     "1",              "--gate",   "--base-sigma", "1",           "--noise", "mixture",
-          "--mixture-jitter", "log",        "--sigma-draw", "log",     "--sigma-min",  "0.002", "--seed",  "3",
+          "--mixture-noises", "spikes,dropout", "--mixture-jitter", "none", "--sigma-draw", "log",     "--sigma-min",  "0.002", "--seed",  "3",
           "--threads",    "1"};
 }
 
@@ -50,7 +51,8 @@ TEST(DenoiserTraining, AStoppedRunResumesToTheUninterruptedCurve) {
 
   const DenoiserModel m = DenoiserModel::load(out + "/stopped.pt");
   EXPECT_TRUE(m.sidecar.at("config").at("gate").get<bool>());
-  EXPECT_EQ(m.sidecar.at("training").at("mixture_jitter"), "log");
+  EXPECT_EQ(m.sidecar.at("training").at("mixture_jitter"), "none");
+  EXPECT_EQ(m.sidecar.at("training").at("mixture_noises"), nlohmann::json({"spikes", "dropout"}));
   EXPECT_NE(m.sidecar.at("command").get<std::string>().find("--gate"), std::string::npos);
   // The trained model denoises a whole clip of the test split through the command line.
   const std::string clip = (fs::path(d) / "08_01.bvh").string(), clean = out + "/clean.bvh";
@@ -67,6 +69,12 @@ TEST(DenoiserTraining, BadOptionsExitWithCode2) {
   const RunResult a = run_mdn(jitter);
   EXPECT_EQ(a.exit_code, 2);
   EXPECT_NE(a.err.find("--mixture-jitter"), std::string::npos) << a.err;
+  auto kinds = train_args(d, out + "/c.pt", 1);
+  kinds[std::find(kinds.begin(), kinds.end(), "--mixture-noises") - kinds.begin() + 1] = "spikes,gaussian";
+  const RunResult c = run_mdn(kinds);
+  EXPECT_EQ(c.exit_code, 2);
+  EXPECT_NE(c.err.find("--mixture-noises"), std::string::npos) << c.err;
+  EXPECT_FALSE(file_exists(out + "/c.pt"));
   auto gate = train_args(d, out + "/b.pt", 1);
   gate[std::find(gate.begin(), gate.end(), "--base-sigma") - gate.begin() + 1] = "0";
   const RunResult b = run_mdn(gate);
