@@ -87,7 +87,9 @@ std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
     WindowSetSpec val_spec = specs[t];
     if (o.tune_windows > 0) val_spec.windows = o.tune_windows;
     const WindowSet vset = build_window_set(val, joints, val_spec);
-    const WindowSet tset = build_window_set(o.split == "validation" ? val : test, joints, specs[t]);
+    const bool measure_on_tuning_set = o.split == "validation" && val_spec.windows == specs[t].windows;
+    const WindowSet other = measure_on_tuning_set ? WindowSet{} : build_window_set(o.split == "validation" ? val : test, joints, specs[t]);
+    const WindowSet& tset = measure_on_tuning_set ? vset : other;
     long steps = 0;
     for (const auto& m : o.methods) {
       const MethodSpec ms = MethodSpec::parse(m);

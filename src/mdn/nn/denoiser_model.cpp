@@ -24,7 +24,7 @@ DenoiserNet build_net(const nlohmann::json& spec, int input_dim, const std::stri
     const DenoiserNetConfig cfg = DenoiserNetConfig::from_json(spec.at("config"));
     if (cfg.input_dim != input_dim) throw InputError(side, "input_dim does not match the body joints");
     Vae source{nullptr};
-    if (cfg.arch == "lstm-sinusoid" || cfg.arch == "bigru-prior") source = Vae(VaeConfig::from_json(spec.at("prior_config")));
+    if (cfg.uses_prior_decoder()) source = Vae(VaeConfig::from_json(spec.at("prior_config")));
     return DenoiserNet(cfg, source);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(side, std::string("bad denoiser sidecar: ") + e.what());
@@ -35,10 +35,13 @@ DenoiserNet build_net(const nlohmann::json& spec, int input_dim, const std::stri
 
 std::string member_key(size_t i) { return "member" + std::to_string(i); }
 
-// The sidecar keys that describe the model file as a whole rather than one member's network.
-bool is_model_key(const std::string& k) {
-  return k == "kind" || k == "format_version" || k == "skeleton" || k == "body_joints" || k == "fixed_rotations" || k == "fps" ||
-         k == "members" || k == "inference";
+// A model's sidecar less what describes the file as a whole (kind, format, pose space `space`,
+// inference settings): what one member's network brings to an ensemble.
+nlohmann::json member_sidecar(const nlohmann::json& sidecar, const nlohmann::json& space) {
+  nlohmann::json member = nlohmann::json::object();
+  for (const auto& [k, v] : sidecar.items())
+    if (!space.contains(k) && k != "kind" && k != "format_version" && k != "inference") member[k] = v;
+  return member;
 }
 
 }  // namespace
@@ -136,9 +139,7 @@ DenoiserModel DenoiserModel::ensemble(const std::vector<std::string>& paths) {
     if (m.sidecar.contains("members")) {
       for (const auto& sub : m.sidecar.at("members")) list.push_back(sub);
     } else {
-      nlohmann::json member = nlohmann::json::object();
-      for (const auto& [k, v] : m.sidecar.items())
-        if (!is_model_key(k)) member[k] = v;
+      nlohmann::json member = member_sidecar(m.sidecar, s);
       member["source"] = paths[i];
       list.push_back(member);
     }

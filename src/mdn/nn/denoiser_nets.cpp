@@ -92,7 +92,7 @@ DenoiserNetImpl::DenoiserNetImpl(const DenoiserNetConfig& c, Vae source) : confi
   } else {
     throw std::invalid_argument("unknown denoiser architecture '" + c.arch + "' (lstm-sinusoid, mixer, bigru, bigru-prior)");
   }
-  if (c.arch == "lstm-sinusoid" || c.arch == "bigru-prior") {
+  if (c.uses_prior_decoder()) {
     if (!source) throw std::invalid_argument(c.arch + " needs a prior (its decoder)");
     VaeConfig vc = source->config();
     if (vc.latent != c.latent || vc.input_dim != D) throw std::invalid_argument("the prior's sizes do not match the denoiser's");

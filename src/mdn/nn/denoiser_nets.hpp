@@ -45,6 +45,8 @@ struct DenoiserNetConfig {
   double base_sigma = 2.0;  // bigru: Gaussian smoothing of the base the correction is added to
   bool gate = false;        // bigru with a base: gated pass-through of the noisy input, and a speed input
   SinusoidSpec sinusoid;  // lstm-sinusoid
+  /// lstm-sinusoid and bigru-prior carry the prior's decoder (and need its configuration).
+  bool uses_prior_decoder() const { return arch == "lstm-sinusoid" || arch == "bigru-prior"; }
   nlohmann::json to_json() const;
   static DenoiserNetConfig from_json(const nlohmann::json& j);
 };

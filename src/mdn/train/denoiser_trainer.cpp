@@ -81,16 +81,31 @@ class WindowSampler {
   std::vector<double> weights_;
 };
 
-NoiseSpec draw_noise(const DenoiserTrainOptions& o, double sigma_hi, std::mt19937_64& rng) {
+// The mixture's other noise models, from --mixture-noises; InputError for a name that is not one.
+std::vector<NoiseKind> mixture_kinds(const DenoiserTrainOptions& o) {
+  if (o.mixture_noises.empty()) throw InputError("--mixture-noises", "name at least one of correlated, spikes, dropout");
+  std::vector<NoiseKind> kinds;
+  for (const auto& k : o.mixture_noises) {
+    NoiseKind kind = NoiseKind::Gaussian;
+    try {
+      kind = parse_noise_kind(k);
+    } catch (const std::invalid_argument&) {
+    }
+    if (kind == NoiseKind::Gaussian) throw InputError("--mixture-noises", "expected correlated, spikes or dropout, found '" + k + "'");
+    kinds.push_back(kind);
+  }
+  return kinds;
+}
+
+NoiseSpec draw_noise(const DenoiserTrainOptions& o, const std::vector<NoiseKind>& others, double sigma_hi, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(0, 1);
   NoiseSpec n;
   n.sigma = o.sigma_draw == "log" ? o.sigma_min * std::pow(sigma_hi / o.sigma_min, u(rng)) : o.sigma_min + (sigma_hi - o.sigma_min) * u(rng);
   if (o.noise == "gaussian") return n;
   const double r = u(rng);
-  const double g = o.gaussian_share, rest = (1 - g) / static_cast<double>(o.mixture_noises.size());
+  const double g = o.gaussian_share, rest = (1 - g) / static_cast<double>(others.size());
   if (r < g) return n;
-  const auto pick = std::min(o.mixture_noises.size() - 1, static_cast<size_t>((r - g) / rest));
-  n.kind = parse_noise_kind(o.mixture_noises[pick]);
+  n.kind = others[std::min(others.size() - 1, static_cast<size_t>((r - g) / rest))];
   if (n.kind == NoiseKind::Correlated) {
     n.correlation_time = 0.03 + 0.2 * u(rng);
   } else if (n.kind == NoiseKind::Spikes) {
@@ -157,10 +172,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
   if (o.net.gate && (o.net.arch != "bigru" || !(o.net.base_sigma > 0)))
     throw InputError("--gate", "needs --arch bigru with a base (--base-sigma > 0)");
   if (o.pos_loss != "mse" && o.pos_loss != "mpjpe") throw InputError("--pos-loss", "expected mse or mpjpe, found '" + o.pos_loss + "'");
-  if (o.mixture_noises.empty()) throw InputError("--mixture-noises", "name at least one of correlated, spikes, dropout");
-  for (const auto& k : o.mixture_noises)
-    if (k != "correlated" && k != "spikes" && k != "dropout")
-      throw InputError("--mixture-noises", "expected correlated, spikes or dropout, found '" + k + "'");
+  const std::vector<NoiseKind> others = mixture_kinds(o);
   if (o.mixture_jitter != "uniform" && o.mixture_jitter != "log" && o.mixture_jitter != "none")
     throw InputError("--mixture-jitter", "expected uniform, log or none, found '" + o.mixture_jitter + "'");
   if (o.mixture_jitter == "log" && !(o.sigma_min > 0)) throw InputError("--sigma-min", "must be positive with --mixture-jitter log");
@@ -172,7 +184,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
   if (!o.prior.empty()) {
     prior = Prior::load(o.prior);
     have_prior = true;
-  } else if (o.net.arch == "lstm-sinusoid" || o.net.arch == "bigru-prior") {
+  } else if (o.net.uses_prior_decoder()) {
     throw InputError("--prior", o.net.arch + " needs a prior (--prior PATH)");
   }
   DatasetOptions dopt;
@@ -283,7 +295,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
       for (int b = 0; b < o.batch; ++b) {
         PoseMatrix w = train_windows.draw(rng);
         clean[b].copy_(to_tensor(w));
-        const NoiseSpec n = draw_noise(o, sigma_hi, rng);
+        const NoiseSpec n = draw_noise(o, others, sigma_hi, rng);
         add_noise(w, space.fps, n, rng);
         if ((n.kind == NoiseKind::Spikes || n.kind == NoiseKind::Dropout) && o.mixture_jitter != "none") {
           NoiseSpec g;
