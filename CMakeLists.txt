@@ -33,17 +33,29 @@ find_package(ZLIB REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
-# ---- libmdn: everything that needs no LibTorch -------------------------------------------------
-file(GLOB MDN_BASE_SOURCES CONFIGURE_DEPENDS
+# ---- the libraries ------------------------------------------------------------------------------
+# mdn_core: the public surface (include/mdn/mdn.hpp: clips, layouts, methods, streams, errors, I/O)
+# and everything below it: core, io, data, noise, filters, denoise. Eigen is its one public
+# dependency; the readers' libraries (libzip, zlib) and JSON are private to it.
+file(GLOB MDN_CORE_SOURCES CONFIGURE_DEPENDS
   src/mdn/core/*.cpp src/mdn/io/*.cpp src/mdn/data/*.cpp src/mdn/noise/*.cpp
-  src/mdn/filters/*.cpp src/mdn/denoise/*.cpp src/mdn/eval/*.cpp src/mdn/viz/*.cpp
-  src/mdn/util/*.cpp)
-add_library(mdn_base STATIC ${MDN_BASE_SOURCES})
-target_include_directories(mdn_base PUBLIC src)
-target_link_libraries(mdn_base PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
-  PkgConfig::LIBZIP PkgConfig::CAIRO PkgConfig::CGIF ZLIB::ZLIB Threads::Threads)
-target_compile_definitions(mdn_base PUBLIC MDN_VERSION="${PROJECT_VERSION}"
-  MDN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  src/mdn/filters/*.cpp src/mdn/denoise/*.cpp src/mdn/util/*.cpp)
+add_library(mdn_core STATIC ${MDN_CORE_SOURCES})
+target_include_directories(mdn_core PUBLIC src include)
+target_link_libraries(mdn_core PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json fmt::fmt PkgConfig::LIBZIP ZLIB::ZLIB)
+target_compile_definitions(mdn_core PUBLIC MDN_VERSION="${PROJECT_VERSION}")
+# mdn_eval: metrics, protocols, tables. mdn_viz: plots, renders, the report (cairo, cgif).
+file(GLOB MDN_EVAL_SOURCES CONFIGURE_DEPENDS src/mdn/eval/*.cpp)
+add_library(mdn_eval STATIC ${MDN_EVAL_SOURCES})
+target_link_libraries(mdn_eval PUBLIC mdn_core nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+file(GLOB MDN_VIZ_SOURCES CONFIGURE_DEPENDS src/mdn/viz/*.cpp)
+add_library(mdn_viz STATIC ${MDN_VIZ_SOURCES})
+target_link_libraries(mdn_viz PUBLIC mdn_eval PRIVATE fmt::fmt PkgConfig::CAIRO PkgConfig::CGIF)
+# mdn_base: all of the above, for the command, the tests and the benchmarks.
+add_library(mdn_base INTERFACE)
+target_link_libraries(mdn_base INTERFACE mdn_core mdn_eval mdn_viz nlohmann_json::nlohmann_json fmt::fmt)
+target_compile_definitions(mdn_base INTERFACE MDN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # ---- libmdn_torch: the prior, the neural denoisers, training ---------------------------------
 if(MDN_WITH_TORCH)

@@ -30,7 +30,7 @@ const Window& window() {
   static Window w = [] {
     set_torch_threads(1);
     Window x;
-    x.prior = shared_prior("", std::string(MDN_SOURCE_DIR) + "/models");
+    x.prior = std::make_shared<const Prior>(Prior::load(std::string(MDN_SOURCE_DIR) + "/models/cmu_prior.pt"));
     Eigen::MatrixXd z(60, x.prior->latent_dim());
     for (int t = 0; t < 60; ++t)
       for (int k = 0; k < z.cols(); ++k) z(t, k) = 0.8 * std::sin(2 * M_PI * (0.5 + 0.05 * k) * t / 30.0 + k);

@@ -5,14 +5,14 @@ file(GLOB MDN_BASE_TESTS CONFIGURE_DEPENDS core/*.cpp io/*.cpp data/*.cpp noise/
   eval/*.cpp viz/*.cpp denoise/*.cpp)
 add_executable(mdn_tests ${MDN_BASE_TESTS} support/test_support.cpp)
 target_include_directories(mdn_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mdn_tests PRIVATE mdn_base GTest::gtest GTest::gtest_main)
+target_link_libraries(mdn_tests PRIVATE mdn_base PkgConfig::CAIRO GTest::gtest GTest::gtest_main)
 target_compile_definitions(mdn_tests PRIVATE MDN_BINARY="$<TARGET_FILE:mdn>")
 gtest_discover_tests(mdn_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 if(MDN_WITH_TORCH)
   file(GLOB MDN_TORCH_TESTS CONFIGURE_DEPENDS nn/*.cpp train/*.cpp learned/*.cpp)
   if(MDN_TORCH_TESTS)
-    add_executable(mdn_torch_tests ${MDN_TORCH_TESTS} support/test_support.cpp)
+    add_executable(mdn_torch_tests ${MDN_TORCH_TESTS} support/test_support.cpp support/torch_models.cpp)
     target_include_directories(mdn_torch_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(mdn_torch_tests PRIVATE mdn_torch GTest::gtest GTest::gtest_main)
     target_compile_definitions(mdn_torch_tests PRIVATE MDN_BINARY="$<TARGET_FILE:mdn>")
@@ -29,3 +29,13 @@ target_link_libraries(mdn_cli_tests PRIVATE mdn_base GTest::gtest GTest::gtest_m
 target_compile_definitions(mdn_cli_tests PRIVATE MDN_BINARY="$<TARGET_FILE:mdn>" MDN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(mdn_cli_tests mdn)
 gtest_discover_tests(mdn_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# The architecture: the layering of src/mdn, the public headers' dependencies, and a program that
+# uses only the public surface and links only mdn_core.
+add_test(NAME Architecture.Layering COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layering.py ${CMAKE_SOURCE_DIR})
+add_test(NAME Architecture.PublicHeadersIncludeNoPrivateDependency
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_public_headers.sh ${CMAKE_CXX_COMPILER} ${CMAKE_SOURCE_DIR}
+          "$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>")
+add_executable(public_api_consumer architecture/public_api_consumer.cpp)
+target_link_libraries(public_api_consumer PRIVATE mdn_core)
+add_test(NAME Architecture.AProgramOnThePublicSurfaceAlone COMMAND public_api_consumer ${CMAKE_CURRENT_BINARY_DIR})

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <memory>
 
 #include "commands.hpp"
 #include "mdn/core/motion_analysis.hpp"
@@ -37,8 +38,8 @@ std::string shared_data() {
 #ifdef MDN_WITH_TORCH
 // A clip of the prior's own skeleton: its body pose decoded from a latent trajectory made of a
 // few slow sinusoids around the origin (the prior's typical poses), root walking forward.
-Motion synthesised_clip(const std::string& models) {
-  auto prior = shared_prior("", models);
+Motion synthesised_clip(const MethodRegistry& registry) {
+  auto prior = shared_prior("", ModelStore{registry.models_dir(), registry.cache()});
   const int T = 180, L = prior->latent_dim();
   Eigen::MatrixXd z(T, L);
   for (int t = 0; t < T; ++t)
@@ -56,27 +57,29 @@ Motion synthesised_clip(const std::string& models) {
 
 }  // namespace
 
-void add_demo(CLI::App& app) {
+void add_demo(CLI::App& app, Cli& cli) {
   auto* cmd = app.add_subcommand("demo", "Denoise a sample clip with every shipped method and write a report");
-  static std::string out = "mdn_demo";
-  static double seconds = 8.0;
-  static unsigned long long seed = 1;
-  cmd->add_option("--out", out, "Output folder")->capture_default_str();
-  cmd->add_option("--seconds", seconds, "Length of the sample, seconds")->capture_default_str();
-  cmd->add_option("--seed", seed, "Noise seed")->capture_default_str();
-  cmd->callback([] {
+  struct Options {
+    std::string out = "mdn_demo";
+    double seconds = 8.0;
+    unsigned long long seed = 1;
+  };
+  auto opt = std::make_shared<Options>();
+  cmd->add_option("--out", opt->out, "Output folder")->capture_default_str();
+  cmd->add_option("--seconds", opt->seconds, "Length of the sample, seconds")->capture_default_str();
+  cmd->add_option("--seed", opt->seed, "Noise seed")->capture_default_str();
+  cmd->callback([opt, &cli] {
     const auto t0 = std::chrono::steady_clock::now();
-    const std::string models = models_dir();
     std::vector<std::string> notes;
     Motion clean;
     const std::string sample = shared_data() + "/cmu/02/02_05.bvh";
     if (fs::exists(sample)) {
       clean = prepare_motion(read_bvh(sample), DatasetOptions{});
       notes.push_back("Sample: " + fs::weakly_canonical(sample).string() + " (CMU subject 02, test split), 30 fps, " +
-                      fmt::format("{:g}", seconds) + " s from 1 s in (past the exporter's lead-in from the T-pose). The data used in this project was obtained from mocap.cs.cmu.edu.");
+                      fmt::format("{:g}", opt->seconds) + " s from 1 s in (past the exporter's lead-in from the T-pose). The data used in this project was obtained from mocap.cs.cmu.edu.");
     } else {
 #ifdef MDN_WITH_TORCH
-      clean = synthesised_clip(models);
+      clean = synthesised_clip(cli.registry);
       notes.push_back("The shared data was not found, so this sample was synthesised: a smooth latent trajectory decoded by the shipped prior "
                       "(not captured motion).");
 #else
@@ -86,38 +89,38 @@ void add_demo(CLI::App& app) {
     // cgspeed's CMU files blend from the reference T-pose into the take over their first frames
     // (joints turning at ~1000 deg/s); the demo starts one second in, past that lead-in.
     const int lead = fs::exists(sample) ? std::min(static_cast<int>(std::lround(clean.fps())), clean.num_frames() / 4) : 0;
-    const int T = std::min(clean.num_frames() - lead, static_cast<int>(std::lround(seconds * clean.fps())));
+    const int T = std::min(clean.num_frames() - lead, static_cast<int>(std::lround(opt->seconds * clean.fps())));
     clean = clean.slice(lead, lead + T);
     clean.drop_source();
     NoiseSpec noise;  // the paper's: i.i.d. N(0, 0.1) on the body pose
     std::vector<std::string> methods;
     for (const std::string m : {"mdn-denoiser", "lstm-sinusoid"})
-      if (method_registry().find(m) && fs::exists(models + "/" + m + ".pt")) methods.push_back(m);
-    if (method_registry().find("latent-interp-linear") && fs::exists(models + "/cmu_prior.pt"))
+      if (cli.registry.available(m)) methods.push_back(m);
+    if (cli.registry.available("latent-interp-linear"))
       for (const std::string m : {"latent-interp-linear", "latent-descent", "sinusoid-dict"}) methods.push_back(m);
     methods.push_back(kBestClassical);
     ModelFlags flags;
-    auto first = make_method(methods.front(), flags);
-    std::vector<int> joints = resolve_joints(*first, clean, {}, sample);
-    const Motion noisy = noisy_motion(clean, joints, noise, seed);
-    notes.push_back(fmt::format("Noise: the paper's, {} (seed {}), on {} body joints; the root is kept.", describe(noise), seed, joints.size()));
-    fs::create_directories(out);
-    write_bvh(clean, out + "/clean.bvh");
-    write_bvh(noisy, out + "/noisy.bvh");
+    auto first = make_method(cli, methods.front(), flags);
+    std::vector<int> joints = select_joints(*first, clean, {}, sample);
+    const Motion noisy = noisy_motion(clean, joints, noise, opt->seed);
+    notes.push_back(fmt::format("Noise: the paper's, {} (seed {}), on {} body joints; the root is kept.", describe(noise), opt->seed, joints.size()));
+    fs::create_directories(opt->out);
+    write_bvh(clean, opt->out + "/clean.bvh");
+    write_bvh(noisy, opt->out + "/noisy.bvh");
     ReportInput in;
     in.clean = clean;
     in.noisy = noisy;
     in.joints = joints;
     in.notes = notes;
-    Progress bar("demo", static_cast<long>(methods.size()), globals().quiet);
+    Progress bar("demo", static_cast<long>(methods.size()), cli.quiet);
     for (size_t i = 0; i < methods.size(); ++i) {
       bar.update(static_cast<long>(i), methods[i]);
-      auto d = make_method(methods[i], flags);
+      auto d = make_method(cli, methods[i], flags);
       const auto s0 = std::chrono::steady_clock::now();
       Motion den = denoise_clip(*d, noisy, joints, ClipDenoiseOptions{true});
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
       const std::string file = methods[i].substr(0, methods[i].find(':'));
-      write_bvh(den, out + "/" + file + ".bvh");
+      write_bvh(den, opt->out + "/" + file + ".bvh");
       in.denoised.push_back(den);
       in.labels.push_back(methods[i]);
       in.ms_per_clip.push_back(ms);
@@ -125,7 +128,7 @@ void add_demo(CLI::App& app) {
     }
     bar.finish();
     in.title = "mdn demo: " + fmt::format("{} frames", T);
-    const ReportOutput r = write_report(in, out);
+    const ReportOutput r = write_report(in, opt->out);
     // Best learned row (lowest MPJPE) against the noisy input and the best classical filter.
     const ClipComparison* best = nullptr;
     const ClipComparison* filter = &r.rows.back();

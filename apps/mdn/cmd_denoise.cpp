@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <memory>
 
 #include "commands.hpp"
 #include "mdn/data/pose_vector.hpp"
@@ -13,35 +14,38 @@
 
 namespace mdn::cli {
 
-void add_denoise(CLI::App& app) {
+void add_denoise(CLI::App& app, Cli& cli) {
   auto* cmd = app.add_subcommand("denoise", "Denoise a BVH or AMASS .npz clip");
-  static std::string in, out, method;
-  static bool force = false, keep_root = false;
-  static std::vector<std::string> joints;
-  static ReadFlags flags;
-  static ModelFlags models;
-  cmd->add_option("IN", in, "Input .bvh or .npz")->required();
-  cmd->add_option("OUT", out, "Output .bvh or .npz")->required();
-  cmd->add_option("--method", method, "Method, optionally with parameters: gaussian:sigma=2 (see `mdn methods`); default: the best shipped one");
-  cmd->add_option("--joints", joints, "Joints to denoise (default: the method's body joints, or the clip's moving joints)")->delimiter(',');
-  cmd->add_flag("--keep-root", keep_root, "Leave root translation and orientation as they are");
-  cmd->add_flag("--force", force, "Allow OUT to be the same file as IN");
-  add_read_flags(cmd, flags, true);
-  add_model_flags(cmd, models);
-  cmd->callback([] {
-    check_output(out, {in}, force);
-    const std::string m = method.empty() ? default_method() : method;
-    auto denoiser = make_method(m, models);
-    Motion clip = read_input(in, flags);
-    if (flags.fill) clip = fill_nonfinite(clip, in);
-    std::vector<int> body = resolve_joints(*denoiser, clip, joints, in);
+  struct Options {
+    std::string in, out, method;
+    bool force = false, keep_root = false;
+    std::vector<std::string> joints;
+    ReadFlags flags;
+    ModelFlags models;
+  };
+  auto opt = std::make_shared<Options>();
+  cmd->add_option("IN", opt->in, "Input .bvh or .npz")->required();
+  cmd->add_option("OUT", opt->out, "Output .bvh or .npz")->required();
+  cmd->add_option("--method", opt->method, "Method, optionally with parameters: gaussian:sigma=2 (see `mdn methods`); default: the best shipped one");
+  cmd->add_option("--joints", opt->joints, "Joints to denoise (default: the method's body joints, or the clip's moving joints)")->delimiter(',');
+  cmd->add_flag("--keep-root", opt->keep_root, "Leave root translation and orientation as they are");
+  cmd->add_flag("--force", opt->force, "Allow OUT to be the same file as IN");
+  add_read_flags(cmd, opt->flags, true);
+  add_model_flags(cmd, opt->models);
+  cmd->callback([opt, &cli] {
+    check_output(opt->out, {opt->in}, opt->force);
+    const std::string m = opt->method.empty() ? cli.registry.default_method() : opt->method;
+    auto denoiser = make_method(cli, m, opt->models);
+    Motion clip = read_input(cli, opt->in, opt->flags);
+    if (opt->flags.fill) clip = fill_nonfinite(clip, opt->in);
+    std::vector<int> body = select_joints(*denoiser, clip, opt->joints, opt->in);
     const auto t0 = std::chrono::steady_clock::now();
-    Motion result = denoise_clip(*denoiser, clip, body, ClipDenoiseOptions{keep_root});
+    Motion result = denoise_clip(*denoiser, clip, body, ClipDenoiseOptions{opt->keep_root});
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    write_motion(result, out);
-    if (!globals().quiet)
+    write_motion(result, opt->out);
+    if (!cli.quiet)
       fmt::print(stderr, "denoise: {} on {} joints, {} frames in {:.1f} ms -> {}\n", denoiser->name(), body.size(), clip.num_frames(),
-                 secs * 1000, out);
+                 secs * 1000, opt->out);
   });
 }
 

@@ -4,8 +4,8 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <memory>
 
-#include "command_line.hpp"
 #include "commands.hpp"
 #include "mdn/io/atomic_file.hpp"
 #include "mdn/io/input_error.hpp"
@@ -13,27 +13,30 @@
 
 namespace mdn::cli {
 
-void add_ensemble(CLI::App& app) {
+void add_ensemble(CLI::App& app, Cli& cli) {
   auto* cmd = app.add_subcommand("ensemble", "Combine trained denoisers into one model that averages their estimates");
-  static std::vector<std::string> models;
-  static std::string out;
-  static bool force = false;
-  cmd->add_option("--model", models, "Trained denoiser models (NAME.pt with NAME.json), two or more")->required();
-  cmd->add_option("--out", out, "The ensemble model to write (NAME.pt; its sidecar NAME.json is written beside it)")->required();
-  cmd->add_flag("--force", force, "Allow OUT to be one of the members");
-  cmd->callback([] {
-    if (std::filesystem::path(out).extension() != ".pt") throw InputError(out, "a model file must end in .pt");
+  struct Options {
+    std::vector<std::string> models;
+    std::string out;
+    bool force = false;
+  };
+  auto opt = std::make_shared<Options>();
+  cmd->add_option("--model", opt->models, "Trained denoiser models (NAME.pt with NAME.json), two or more")->required();
+  cmd->add_option("--out", opt->out, "The ensemble model to write (NAME.pt; its sidecar NAME.json is written beside it)")->required();
+  cmd->add_flag("--force", opt->force, "Allow OUT to be one of the members");
+  cmd->callback([opt, &cli] {
+    if (std::filesystem::path(opt->out).extension() != ".pt") throw InputError(opt->out, "a model file must end in .pt");
     std::vector<std::string> inputs;
-    for (const auto& m : models) {
+    for (const auto& m : opt->models) {
       inputs.push_back(m);
       inputs.push_back(DenoiserModel::sidecar_path(m));
     }
-    ensure_writable_output(out, inputs, force);
-    ensure_writable_output(DenoiserModel::sidecar_path(out), inputs, force);
-    DenoiserModel e = DenoiserModel::ensemble(models);
-    e.sidecar["command"] = command_line();
-    e.save(out);
-    if (!globals().quiet) fmt::print(stderr, "ensemble: {} networks from {} models -> {}\n", e.members.size(), models.size(), out);
+    ensure_writable_output(opt->out, inputs, opt->force);
+    ensure_writable_output(DenoiserModel::sidecar_path(opt->out), inputs, opt->force);
+    DenoiserModel e = DenoiserModel::ensemble(opt->models);
+    e.sidecar["command"] = cli.command_line;
+    e.save(opt->out);
+    if (!cli.quiet) fmt::print(stderr, "ensemble: {} networks from {} models -> {}\n", e.members.size(), opt->models.size(), opt->out);
   });
 }
 

@@ -2,34 +2,41 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <memory>
 
 #include "commands.hpp"
+#include "mdn/io/amass.hpp"
 #include "mdn/core/motion_analysis.hpp"
+#include "mdn/io/reference_pose.hpp"
 #include "mdn/io/motion_file.hpp"
 
 namespace mdn::cli {
 
-void add_info(CLI::App& app) {
+void add_info(CLI::App& app, Cli& cli) {
   auto* cmd = app.add_subcommand("info", "Print what a motion file holds");
-  static std::string path;
-  static bool all = false;
-  cmd->add_option("FILE", path, "BVH or AMASS .npz file")->required();
-  cmd->add_flag("--all", all, "List every joint, not only the animated ones");
-  cmd->callback([] {
+  struct Options {
+    std::string path;
+    bool all = false;
+  };
+  auto opt = std::make_shared<Options>();
+  cmd->add_option("FILE", opt->path, "BVH or AMASS .npz file")->required();
+  cmd->add_flag("--all", opt->all, "List every joint, not only the animated ones");
+  cmd->callback([opt, &cli] {
     std::vector<std::string> warnings;
     MotionReadOptions ro;
     ro.keep_text = false;
-    Motion m = read_motion(path, ro, &warnings);
+    Motion m = read_motion(opt->path, ro, &warnings);
     for (const auto& w : warnings) fmt::print(stderr, "warning: {}\n", w);
     const Skeleton& sk = m.skeleton();
     const bool tpose = has_reference_tpose(m);
     const int first = tpose ? 1 : 0;
     const auto anim = animated_joints(m, first);
-    const bool bvh = motion_format_of(path) == MotionFormat::Bvh;
-    fmt::print("file:      {}\n", path);
-    fmt::print("format:    {}\n", bvh ? "BVH" : fmt::format("AMASS npz ({})", m.source() && m.source()->pose_width == 156 ? "SMPL-H, 156 pose values" : "SMPL, 72 pose values"));
+    const bool bvh = motion_format_of(opt->path) == MotionFormat::Bvh;
+    const auto* amass = dynamic_cast<const AmassSource*>(m.source().get());
+    fmt::print("file:      {}\n", opt->path);
+    fmt::print("format:    {}\n", bvh ? "BVH" : fmt::format("AMASS npz ({})", amass && amass->pose_width == 156 ? "SMPL-H, 156 pose values" : "SMPL, 72 pose values"));
     fmt::print("joints:    {} plus {} End Sites; {} animated\n", sk.num_joints(), sk.end_sites().size(), anim.size());
-    fmt::print("channels:  {}\n", bvh ? sk.num_channels() : (m.source() ? m.source()->pose_width + 3 : 75));
+    fmt::print("channels:  {}\n", bvh ? sk.num_channels() : (amass ? amass->pose_width + 3 : 75));
     fmt::print("frames:    {}{}\n", m.num_frames(), tpose ? " (frame 0 is cgspeed's reference T-pose, not counted as motion)" : "");
     fmt::print("fps:       {:g}\n", std::round(m.fps() * 1e4) / 1e4);
     fmt::print("duration:  {:.3f} s\n", m.duration());
@@ -40,7 +47,7 @@ void add_info(CLI::App& app) {
     for (int j : anim) is_anim[j] = true;
     constexpr double deg = 180.0 / 3.14159265358979323846;
     for (int j = 0; j < sk.num_joints(); ++j) {
-      if (!all && !is_anim[j]) continue;
+      if (!opt->all && !is_anim[j]) continue;
       double amax = 0;
       std::vector<double> lo(3, 1e300), hi(3, -1e300);
       const auto rc = sk.rotation_channels(j);

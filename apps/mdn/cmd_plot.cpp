@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <memory>
 
 #include "commands.hpp"
 #include "mdn/data/pose_vector.hpp"
@@ -12,39 +13,42 @@
 
 namespace mdn::cli {
 
-void add_plot(CLI::App& app) {
+void add_plot(CLI::App& app, Cli& cli) {
   auto* cmd = app.add_subcommand("plot", "Plot joint rotation curves of several clips overlaid");
-  static std::vector<std::string> inputs, joints;
-  static std::string out;
-  static bool euler = false, force = false;
-  static int width = 420, height = 240;
-  static ReadFlags flags;
-  cmd->add_option("IN", inputs, "Clips (.bvh/.npz) with the same skeleton")->required();
-  cmd->add_option("--joints", joints, "Joints to plot (comma-separated)")->delimiter(',')->required();
-  cmd->add_option("--out", out, "Output .png or .svg")->required();
-  cmd->add_flag("--euler", euler, "Plot each joint's Euler channels (in its own order) instead of axis-angle components");
-  cmd->add_option("--panel-width", width, "Pixels per panel, horizontally")->capture_default_str();
-  cmd->add_option("--panel-height", height, "Pixels per panel, vertically")->capture_default_str();
-  cmd->add_flag("--force", force, "Allow OUT to be one of the inputs");
-  add_read_flags(cmd, flags);
-  cmd->callback([] {
-    const std::string ext = std::filesystem::path(out).extension().string();
-    if (ext != ".png" && ext != ".svg") throw InputError(out, "plot writes .png or .svg");
-    ensure_writable_output(out, inputs, force);
+  struct Options {
+    std::vector<std::string> inputs, joints;
+    std::string out;
+    bool euler = false, force = false;
+    int width = 420, height = 240;
+    ReadFlags flags;
+  };
+  auto opt = std::make_shared<Options>();
+  cmd->add_option("IN", opt->inputs, "Clips (.bvh/.npz) with the same skeleton")->required();
+  cmd->add_option("--joints", opt->joints, "Joints to plot (comma-separated)")->delimiter(',')->required();
+  cmd->add_option("--out", opt->out, "Output .png or .svg")->required();
+  cmd->add_flag("--euler", opt->euler, "Plot each joint's Euler channels (in its own order) instead of axis-angle components");
+  cmd->add_option("--panel-width", opt->width, "Pixels per panel, horizontally")->capture_default_str();
+  cmd->add_option("--panel-height", opt->height, "Pixels per panel, vertically")->capture_default_str();
+  cmd->add_flag("--force", opt->force, "Allow OUT to be one of the inputs");
+  add_read_flags(cmd, opt->flags);
+  cmd->callback([opt, &cli] {
+    const std::string ext = std::filesystem::path(opt->out).extension().string();
+    if (ext != ".png" && ext != ".svg") throw InputError(opt->out, "plot writes .png or .svg");
+    ensure_writable_output(opt->out, opt->inputs, opt->force);
     std::vector<Motion> clips;
-    for (const auto& in : inputs) clips.push_back(read_input(in, flags, false));
+    for (const auto& in : opt->inputs) clips.push_back(read_input(cli, in, opt->flags, false));
     Figure fig;
     fig.columns = 3;
-    fig.panel_width = width;
-    fig.panel_height = height;
-    for (const auto& jn : joints) {
+    fig.panel_width = opt->width;
+    fig.panel_height = opt->height;
+    for (const auto& jn : opt->joints) {
       std::vector<std::vector<std::vector<double>>> values;  // clip, component, frame
       std::vector<std::string> comp_names;
       for (size_t c = 0; c < clips.size(); ++c) {
         const int j = clips[c].skeleton().find(jn);
-        if (j < 0) throw InputError(inputs[c], "has no joint '" + jn + "'");
+        if (j < 0) throw InputError(opt->inputs[c], "has no joint '" + jn + "'");
         std::vector<std::vector<double>> comps(3);
-        if (euler && clips[c].skeleton().has_full_rotation(j)) {
+        if (opt->euler && clips[c].skeleton().has_full_rotation(j)) {
           const EulerOrder order = clips[c].skeleton().euler_order(j);
           Vec3 prev = Vec3::Zero();
           for (int f = 0; f < clips[c].num_frames(); ++f) {
@@ -68,7 +72,7 @@ void add_plot(CLI::App& app) {
         p.ylabel = "degrees";
         for (size_t c = 0; c < clips.size(); ++c) {
           Series s;
-          s.label = std::filesystem::path(inputs[c]).filename().string();
+          s.label = std::filesystem::path(opt->inputs[c]).filename().string();
           for (size_t f = 0; f < values[c][k].size(); ++f) {
             s.x.push_back(f / clips[c].fps());
             s.y.push_back(values[c][k][f]);
@@ -78,10 +82,10 @@ void add_plot(CLI::App& app) {
         fig.panels.push_back(p);
       }
     }
-    save_figure(fig, out);
-    if (!globals().quiet)
-      fmt::print(stderr, "plot: {} joint(s) of {} clip(s) -> {} ({}x{})\n", joints.size(), clips.size(), out, fig.columns * width,
-                 ((static_cast<int>(fig.panels.size()) + fig.columns - 1) / fig.columns) * height);
+    save_figure(fig, opt->out);
+    if (!cli.quiet)
+      fmt::print(stderr, "plot: {} joint(s) of {} clip(s) -> {} ({}x{})\n", opt->joints.size(), clips.size(), opt->out, fig.columns * opt->width,
+                 ((static_cast<int>(fig.panels.size()) + fig.columns - 1) / fig.columns) * opt->height);
   });
 }
 

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <memory>
 
 #include "commands.hpp"
 #include "mdn/data/pose_vector.hpp"
@@ -11,41 +12,42 @@
 
 namespace mdn::cli {
 
-Motion read_same_clip(const std::string& path, const Motion& clean, const ReadFlags& flags) {
-  Motion m = read_input(path, flags, false);
+Motion read_same_clip(const Cli& cli, const std::string& path, const Motion& clean, const ReadFlags& flags) {
+  Motion m = read_input(cli, path, flags, false);
   check_comparable(clean, m, path);
   return m;
 }
 
-void add_report(CLI::App& app) {
+void add_report(CLI::App& app, Cli& cli) {
   auto* cmd = app.add_subcommand("report", "Write an HTML report comparing denoised clips with the clean and noisy ones");
-  static std::string clean, noisy, out;
-  static std::vector<std::string> denoised, labels, joints;
-  static ReadFlags flags;
-  cmd->add_option("--clean", clean, "The clean clip")->required();
-  cmd->add_option("--noisy", noisy, "The noisy clip")->required();
-  cmd->add_option("--denoised", denoised, "Denoised clips")->required();
-  cmd->add_option("--labels", labels, "Names of the denoised clips (default: file names)")->delimiter(',');
-  cmd->add_option("--joints", joints, "Body joints to compare (default: the clean clip's moving joints)")->delimiter(',');
-  cmd->add_option("--out", out, "Output folder")->required();
-  add_read_flags(cmd, flags);
-  cmd->callback([] {
+  struct Options {
+    std::string clean, noisy, out;
+    std::vector<std::string> denoised, labels, joints;
+    ReadFlags flags;
+  };
+  auto opt = std::make_shared<Options>();
+  cmd->add_option("--clean", opt->clean, "The clean clip")->required();
+  cmd->add_option("--noisy", opt->noisy, "The noisy clip")->required();
+  cmd->add_option("--denoised", opt->denoised, "Denoised clips")->required();
+  cmd->add_option("--labels", opt->labels, "Names of the denoised clips (default: file names)")->delimiter(',');
+  cmd->add_option("--joints", opt->joints, "Body joints to compare (default: the clean clip's moving joints)")->delimiter(',');
+  cmd->add_option("--out", opt->out, "Output folder")->required();
+  add_read_flags(cmd, opt->flags);
+  cmd->callback([opt, &cli] {
     ReportInput in;
-    in.clean = read_input(clean, flags, false);
-    in.noisy = read_same_clip(noisy, in.clean, flags);
-    for (size_t i = 0; i < denoised.size(); ++i) {
-      in.denoised.push_back(read_same_clip(denoised[i], in.clean, flags));
-      in.labels.push_back(i < labels.size() ? labels[i] : std::filesystem::path(denoised[i]).stem().string());
+    in.clean = read_input(cli, opt->clean, opt->flags, false);
+    in.noisy = read_same_clip(cli, opt->noisy, in.clean, opt->flags);
+    for (size_t i = 0; i < opt->denoised.size(); ++i) {
+      in.denoised.push_back(read_same_clip(cli, opt->denoised[i], in.clean, opt->flags));
+      in.labels.push_back(i < opt->labels.size() ? opt->labels[i] : std::filesystem::path(opt->denoised[i]).stem().string());
     }
-    if (joints.empty()) {
+    if (opt->joints.empty()) {
       in.joints = default_body_joints(in.clean);
     } else {
-      std::string missing;
-      in.joints = joints_by_name(in.clean.skeleton(), joints, &missing);
-      if (in.joints.empty()) throw InputError(clean, "has no joint '" + missing + "'");
+      in.joints = joints_by_name(in.clean.skeleton(), opt->joints, opt->clean);
     }
-    const auto r = write_report(in, out);
-    if (!globals().quiet) fmt::print("report: {}\n", r.html_path);
+    const auto r = write_report(in, opt->out);
+    if (!cli.quiet) fmt::print("report: {}\n", r.html_path);
   });
 }
 

@@ -1,15 +1,8 @@
-#include "command_line.hpp"
+#include "commands.hpp"
 
 namespace mdn::cli {
 
-namespace {
-std::string& storage() {
-  static std::string s;
-  return s;
-}
-}  // namespace
-
-void remember_command_line(int argc, char** argv) {
+std::string quoted_command_line(int argc, char** argv) {
   std::string s;
   for (int i = 0; i < argc; ++i) {
     std::string a = argv[i];
@@ -17,9 +10,7 @@ void remember_command_line(int argc, char** argv) {
     const bool plain = !a.empty() && a.find_first_of(" \t'\"$\\*?") == std::string::npos;
     s += (i ? " " : "") + (plain ? a : "'" + a + "'");
   }
-  storage() = s;
+  return s;
 }
-
-const std::string& command_line() { return storage(); }
 
 }  // namespace mdn::cli

@@ -1,31 +1,38 @@
 // The mdn command's subcommands. Each `add_<name>` registers one subcommand on the app, with its
-// options and a callback; callbacks throw mdn::InputError for bad input (exit 2) and anything
-// else for failures (exit 1).
+// options (held by the subcommand's callback, not in statics) and a callback; callbacks throw
+// mdn::InputError for bad input (exit 2) and anything else for failures (exit 1). `Cli` is what
+// every subcommand shares: the global flags, the command line, and the one method registry.
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <string>
+
+#include "mdn/denoise/registry.hpp"
 
 namespace mdn::cli {
 
-struct Globals {
+struct Cli {
   bool quiet = false;
-  int threads = 1;
+  std::string command_line;  // this process's, quoted, for model sidecars
+  MethodRegistry registry;
 };
-Globals& globals();
 
-void add_info(CLI::App& app);
-void add_convert(CLI::App& app);
-void add_noise(CLI::App& app);
-void add_denoise(CLI::App& app);
-void add_eval(CLI::App& app);
-void add_methods(CLI::App& app);
-void add_train_prior(CLI::App& app);
-void add_eval_prior(CLI::App& app);
-void add_train_denoiser(CLI::App& app);
-void add_ensemble(CLI::App& app);
-void add_render(CLI::App& app);
-void add_plot(CLI::App& app);
-void add_report(CLI::App& app);
-void add_demo(CLI::App& app);
+/// The exact command line, quoted where a shell would need it.
+std::string quoted_command_line(int argc, char** argv);
+
+void add_info(CLI::App& app, Cli& cli);
+void add_convert(CLI::App& app, Cli& cli);
+void add_noise(CLI::App& app, Cli& cli);
+void add_denoise(CLI::App& app, Cli& cli);
+void add_eval(CLI::App& app, Cli& cli);
+void add_methods(CLI::App& app, Cli& cli);
+void add_train_prior(CLI::App& app, Cli& cli);
+void add_eval_prior(CLI::App& app, Cli& cli);
+void add_train_denoiser(CLI::App& app, Cli& cli);
+void add_ensemble(CLI::App& app, Cli& cli);
+void add_render(CLI::App& app, Cli& cli);
+void add_plot(CLI::App& app, Cli& cli);
+void add_report(CLI::App& app, Cli& cli);
+void add_demo(CLI::App& app, Cli& cli);
 
 }  // namespace mdn::cli

@@ -1,48 +1,45 @@
 // mdn: motion denoising. One subcommand per cmd_<name>.cpp; exit codes 0 ok, 1 failure, 2 bad input.
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 
-#include "command_line.hpp"
 #include "commands.hpp"
-#include "mdn/denoise/registry.hpp"
 #include "mdn/io/input_error.hpp"
+#include "method_context.hpp"
 #ifdef MDN_WITH_TORCH
 #include "mdn/learned/register_learned.hpp"
 #include "mdn/nn/torch_threads.hpp"
 #endif
 
-namespace mdn::cli {
-Globals& globals() {
-  static Globals g;
-  return g;
-}
-}  // namespace mdn::cli
-
 int main(int argc, char** argv) {
+  mdn::cli::Cli cli;
+  cli.command_line = mdn::cli::quoted_command_line(argc, argv);
+#ifdef MDN_WITH_TORCH
+  cli.registry = mdn::standard_registry(mdn::cli::models_dir());
+  mdn::set_torch_threads(1);
+#else
+  cli.registry = mdn::MethodRegistry(mdn::cli::models_dir());
+  mdn::register_classical_methods(cli.registry);
+#endif
   CLI::App app{"mdn: remove noise and jitter from human motion (BVH, AMASS/SMPL npz)", "mdn"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(MDN_VERSION));
-  app.add_flag("-q,--quiet", mdn::cli::globals().quiet, "No progress display");
-  mdn::cli::add_info(app);
-  mdn::cli::add_convert(app);
-  mdn::cli::add_noise(app);
-  mdn::cli::add_denoise(app);
-  mdn::cli::add_eval(app);
-  mdn::cli::add_methods(app);
-  mdn::cli::add_render(app);
-  mdn::cli::add_plot(app);
-  mdn::cli::add_report(app);
-  mdn::cli::add_demo(app);
+  app.add_flag("-q,--quiet", cli.quiet, "No progress display");
+  mdn::cli::add_info(app, cli);
+  mdn::cli::add_convert(app, cli);
+  mdn::cli::add_noise(app, cli);
+  mdn::cli::add_denoise(app, cli);
+  mdn::cli::add_eval(app, cli);
+  mdn::cli::add_methods(app, cli);
+  mdn::cli::add_render(app, cli);
+  mdn::cli::add_plot(app, cli);
+  mdn::cli::add_report(app, cli);
+  mdn::cli::add_demo(app, cli);
 #ifdef MDN_WITH_TORCH
-  mdn::cli::add_train_prior(app);
-  mdn::cli::add_eval_prior(app);
-  mdn::cli::add_train_denoiser(app);
-  mdn::cli::add_ensemble(app);
-#endif
-  mdn::cli::remember_command_line(argc, argv);
-#ifdef MDN_WITH_TORCH
-  mdn::register_learned_methods(mdn::method_registry());
-  mdn::set_torch_threads(1);
+  mdn::cli::add_train_prior(app, cli);
+  mdn::cli::add_eval_prior(app, cli);
+  mdn::cli::add_train_denoiser(app, cli);
+  mdn::cli::add_ensemble(app, cli);
 #endif
   try {
     app.parse(argc, argv);

@@ -39,10 +39,10 @@ void add_read_flags(CLI::App* cmd, ReadFlags& f, bool with_fill) {
   if (with_fill) cmd->add_flag("--fill", f.fill, "Treat NaN/inf values as missing frames and fill them instead of refusing the file");
 }
 
-Motion read_input(const std::string& path, const ReadFlags& flags, bool keep_text) {
+Motion read_input(const Cli& cli, const std::string& path, const ReadFlags& flags, bool keep_text) {
   std::vector<std::string> warnings;
   Motion m = read_motion(path, flags.options(keep_text), &warnings);
-  if (!globals().quiet)
+  if (!cli.quiet)
     for (const auto& w : warnings) fmt::print(stderr, "warning: {}\n", w);
   return m;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "commands.hpp"
 #include "mdn/io/motion_file.hpp"
 
 namespace mdn::cli {
@@ -21,7 +22,7 @@ struct ReadFlags {
 
 void add_read_flags(CLI::App* cmd, ReadFlags& flags, bool with_fill = false);
 /// Reads a motion, printing the reader's warnings unless quiet.
-Motion read_input(const std::string& path, const ReadFlags& flags, bool keep_text = true);
+Motion read_input(const Cli& cli, const std::string& path, const ReadFlags& flags, bool keep_text = true);
 /// Refuses to overwrite an input (unless force) or to write into a missing folder.
 void check_output(const std::string& out, const std::vector<std::string>& inputs, bool force);
 

@@ -12,7 +12,9 @@ using namespace mdn;
 
 TEST(EvaluationSplit, ValidationMeasuresTheValidationWindows) {
   MDN_REQUIRE_DATA(data);
+  const MethodRegistry registry = test::classical_registry();
   EvalOptions o;
+  o.registry = &registry;
   o.data = test::small_cmu_data(data);
   o.methods = {"gaussian:sigma=1"};
   o.windows = 6;
@@ -26,7 +28,7 @@ TEST(EvaluationSplit, ValidationMeasuresTheValidationWindows) {
   const SplitClips clips = load_split_clips(o.data, true, true);
   WindowSetSpec spec = on_val[0].spec;
   const WindowSet vset = build_window_set(clips.validation, clips.joints, spec);
-  auto gauss = method_registry().make(MethodSpec::parse("gaussian:sigma=1"), MethodContext{});
+  auto gauss = registry.make("gaussian:sigma=1");
   const MethodRow direct = evaluate_method(*gauss, vset);
   EXPECT_DOUBLE_EQ(on_val[0].rows[0].mse, direct.mse);
   EXPECT_DOUBLE_EQ(on_val[0].rows[0].mpjpe_mm, direct.mpjpe_mm);

@@ -14,7 +14,7 @@ using namespace mdn;
 namespace {
 
 struct TestSplit {
-  std::vector<Clip> clips;
+  std::vector<DatasetClip> clips;
   std::vector<int> joints;
 };
 
@@ -60,7 +60,7 @@ TEST(Protocol, NoisyRowMatchesTheReference) {
   ASSERT_EQ(s.joints.size(), 16u);
   const WindowSet set = build_window_set(s.clips, s.joints, WindowSetSpec{});
   ASSERT_EQ(set.windows.size(), 100u);
-  auto noisy = method_registry().make(MethodSpec::parse("noisy"), {});
+  auto noisy = test::classical_registry().make("noisy");
   const MethodRow r = evaluate_method(*noisy, set);
   // PROTOCOL.md: noisy 0.0100 / grad 0.0226 / MPJPE 75.1 / accel 182.7 (window draw differs).
   EXPECT_NEAR(r.mse, 0.0100, 0.0005);

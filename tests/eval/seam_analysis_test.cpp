@@ -15,14 +15,16 @@ namespace {
 
 // Windows of 30 frames; each window's estimate is the noisy track (or the clean one) plus an
 // offset that differs from window to window, so where two windows cross-fade the output bends.
-class WindowedOffset : public Denoiser {
+class WindowedOffset : public Method {
  public:
-  WindowedOffset(PoseMatrix clean, double jump) : clean_(std::move(clean)), jump_(jump) {}
+  WindowedOffset(PoseMatrix clean, double jump) : clean_(std::move(clean)), jump_(jump) { req_.window = 30; }
   std::string name() const override { return "windowed-offset"; }
-  int window_frames() const override { return 30; }
-  PoseMatrix denoise(const PoseMatrix& noisy, double) override {
+  const MethodRequirements& requirements() const override { return req_; }
+
+ protected:
+  void run(const TrackView&, TrackSpan out, const TrackInfo&) const override {
     int w = 0;
-    return denoise_windowed(clean_, 30, 10, WindowFunction([&](const Track& x) {
+    out = denoise_windowed(clean_, 30, 10, WindowFunction([&](const Track& x) {
       Track y = x;
       y.array() += jump_ * ((w++ % 2) ? 1.0 : -1.0);
       return y;
@@ -32,10 +34,11 @@ class WindowedOffset : public Denoiser {
  private:
   PoseMatrix clean_;
   double jump_;
+  MethodRequirements req_;
 };
 
-std::vector<Clip> clips_of(const Motion& m) {
-  Clip c;
+std::vector<DatasetClip> clips_of(const Motion& m) {
+  DatasetClip c;
   c.motion = m;
   return {c};
 }

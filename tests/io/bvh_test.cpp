@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "mdn/core/motion_analysis.hpp"
+#include "mdn/io/reference_pose.hpp"
 #include "mdn/io/input_error.hpp"
 #include "support/test_support.hpp"
 

@@ -124,14 +124,21 @@ TEST(LatentInterpolation, AClipAlreadyAtTheKeyframesIsReturned) {
   const Eigen::MatrixXd z = interpolate(kt, kv, times, InterpolationKind::Linear);
   const PoseMatrix y = p.decode(z);
   auto linear = reg.make(MethodSpec::parse("latent-interp-linear"), ctx);
-  EXPECT_LT((linear->denoise(y, 30) - y).cwiseAbs().maxCoeff(), 1e-5);
+  TrackInfo info;
+  info.fps = 30;
+  EXPECT_LT((linear->denoise(y, info) - y).cwiseAbs().maxCoeff(), 1e-5);
   // Cubic reproduces a clip whose latent track is cubic in time.
   Eigen::MatrixXd zc(T, 4);
   for (int t = 0; t < T; ++t)
     for (int k = 0; k < 4; ++k) zc(t, k) = 1e-5 * (k + 1) * t * t * t - 1e-3 * t * t + 0.02 * t - 0.1 * k;
   const PoseMatrix yc = p.decode(zc);
   auto cubic = reg.make(MethodSpec::parse("latent-interp-cubic"), ctx);
-  EXPECT_LT((cubic->denoise(yc, 30) - yc).cwiseAbs().maxCoeff(), 1e-4);
-  // A clip with another skeleton is refused, naming the joint.
-  EXPECT_EQ(linear->required_joints(), (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_LT((cubic->denoise(yc, info) - yc).cwiseAbs().maxCoeff(), 1e-4);
+  // A clip with another skeleton is refused before any data flows, naming the joint.
+  EXPECT_EQ(linear->requirements().joints, (std::vector<std::string>{"a", "b", "c"}));
+  const Motion other(Skeleton({{"root", -1, Vec3::Zero(), {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation}},
+                                {"x", 0, Vec3(0, 1, 0), {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation}}},
+                               {}),
+                      30, 2);
+  EXPECT_NE(linear->requirements().check(other.description()).find("no joint 'a'"), std::string::npos);
 }

@@ -123,4 +123,10 @@ Skeleton chain_skeleton() {
   return Skeleton(j, {EndSite{3, Vec3(0, 0, 3)}}, 10.0);
 }
 
+MethodRegistry classical_registry() {
+  MethodRegistry r;
+  register_classical_methods(r);
+  return r;
+}
+
 }  // namespace mdn::test

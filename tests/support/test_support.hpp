@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mdn/core/motion.hpp"
+#include "mdn/denoise/registry.hpp"
 
 namespace mdn::test {
 
@@ -46,6 +47,9 @@ bool python_has(const std::string& module);
 void write_text(const std::string& path, const std::string& text);
 std::string read_text(const std::string& path);
 bool file_exists(const std::string& path);
+
+/// A registry of the classical methods (no models folder).
+MethodRegistry classical_registry();
 
 /// A 4-joint chain (root with 6 channels, three 3-channel joints, one End Site).
 Skeleton chain_skeleton();

@@ -5,18 +5,39 @@
 
 namespace mdn {
 
+namespace {
+const std::shared_ptr<const Skeleton>& empty_skeleton() {
+  static const auto s = std::make_shared<const Skeleton>();
+  return s;
+}
+}  // namespace
+
+Motion::Motion() : skeleton_(empty_skeleton()) {}
+
 Motion::Motion(Skeleton skeleton, double fps, int num_frames)
-    : skeleton_(std::move(skeleton)), fps_(fps), num_frames_(num_frames) {
+    : Motion(std::make_shared<const Skeleton>(std::move(skeleton)), fps, num_frames) {}
+
+Motion::Motion(std::shared_ptr<const Skeleton> skeleton, double fps, int num_frames)
+    : skeleton_(skeleton ? std::move(skeleton) : empty_skeleton()), fps_(check_fps(fps)), num_frames_(num_frames) {
   if (num_frames < 0) throw std::invalid_argument("negative frame count");
-  if (!(fps > 0) || !std::isfinite(fps)) throw std::invalid_argument("frame rate must be positive");
-  const size_t n = static_cast<size_t>(num_frames) * skeleton_.num_joints();
+  const size_t n = static_cast<size_t>(num_frames) * skeleton_->num_joints();
   rotations_.assign(n, Quat::Identity());
   translations_.resize(n);
   for (int f = 0; f < num_frames; ++f)
-    for (int j = 0; j < num_joints(); ++j) translation(f, j) = skeleton_.joint(j).offset;
+    for (int j = 0; j < num_joints(); ++j) translation(f, j) = skeleton_->joint(j).offset;
 }
 
-void Motion::set_source(std::shared_ptr<const MotionSource> src, std::vector<int> rows) {
+void Motion::set_fps(double fps) { fps_ = check_fps(fps); }
+
+ClipDescription Motion::description() const {
+  ClipDescription d;
+  d.kind = ClipKind::Rotations;
+  d.fps = fps_;
+  d.skeleton = skeleton_;
+  return d;
+}
+
+void Motion::set_source(std::shared_ptr<const ClipSource> src, std::vector<int> rows) {
   if (src && static_cast<int>(rows.size()) != num_frames_) throw std::logic_error("source rows do not match frames");
   source_row_ = src ? std::move(rows) : std::vector<int>{};
   source_ = std::move(src);
@@ -57,7 +78,7 @@ Motion Motion::decimate(int begin, int step) const {
 }
 
 Motion resample(const Motion& m, double fps) {
-  if (!(fps > 0)) throw std::invalid_argument("target frame rate must be positive");
+  check_fps(fps, "target frame rate");
   const double ratio = m.fps() / fps;
   const double rounded = std::round(ratio);
   if (rounded >= 1 && std::abs(ratio - rounded) < 1e-6 * ratio) {
@@ -66,7 +87,7 @@ Motion resample(const Motion& m, double fps) {
     return out;
   }
   const int n = m.num_frames() == 0 ? 0 : static_cast<int>(std::floor((m.num_frames() - 1) / ratio + 1e-9)) + 1;
-  Motion out(m.skeleton(), fps, n);
+  Motion out(m.shared_skeleton(), fps, n);
   for (int i = 0; i < n; ++i) {
     const double t = i * ratio;
     const int f0 = std::min(static_cast<int>(std::floor(t)), m.num_frames() - 1);

@@ -1,15 +1,20 @@
-// Motion: a skeleton, a frame rate, and per frame the local rotation and local translation of
-// every joint.
+// Motion: rotations on a skeleton, the clip kind every BVH and AMASS file becomes: a skeleton, a
+// frame rate, and per frame the local rotation and local translation of every joint.
+// Public header (include/mdn/mdn.hpp).
 //
-// Contract. Arrays are frame-major: element (f, j) is at f * num_joints + j. `translation(f, j)`
-// is the joint's local offset from its parent for that frame: the skeleton's rest offset with any
-// position channels of the clip applied (for the root it is the root position). Rotations are unit
-// quaternions (w, x, y, z), local to the parent. Units are the skeleton's file units.
+// Contract. Storage is frame-major: element (f, j) is at f * num_joints + j, rotations as unit
+// quaternions (Eigen's Quaterniond: constructed as (w, x, y, z), stored x, y, z, w), translations
+// as three values. `translation(f, j)` is the joint's local offset from its parent for that frame:
+// the skeleton's rest offset with any position channels of the clip applied (for the root, the
+// root position). Rotations are local to the parent. Units are the skeleton's file units.
+// The skeleton is shared and immutable (no joint count can change behind the frames); the frame
+// rate is checked on construction and on every change (core/clip_description.hpp).
 //
-// A motion read from a file keeps `source`: the channel values exactly as read, and `source_row`,
-// the source row of each frame (-1 for a frame that was synthesised). Writers emit the source
-// values for every joint whose rotation and translation still equal the ones computed from them,
-// so that channels a denoiser did not touch are written back exactly as read.
+// A motion read from a file keeps its `source`: what the reader keeps of the file (the channel
+// values as read and any format details, io/), and `source_row`, the source row of each frame
+// (-1 for a frame that was synthesised). Writers emit the source values for every joint whose
+// rotation and translation still equal the ones computed from them, so that channels a denoiser
+// did not touch are written back exactly as read.
 #pragma once
 
 #include <memory>
@@ -18,39 +23,35 @@
 
 #include <Eigen/Core>
 
+#include "mdn/core/clip_description.hpp"
 #include "mdn/core/skeleton.hpp"
 
 namespace mdn {
 
-struct MotionSource {
-  std::string format;       // "bvh" or "amass"
+/// What a reader keeps of a file: its format and the channel values as read. Readers derive from
+/// it to keep their format's own details (io/bvh.hpp, io/amass.hpp).
+struct ClipSource {
+  virtual ~ClipSource() = default;
+  std::string format;  // "bvh", "amass"
   // Source frames x source channels, in the file's units (degrees for BVH), row-major.
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> values;
-  // BVH only, optional: the original text of every value, for byte-exact write-back.
-  std::string text;
-  std::vector<uint32_t> token_start;  // per value, row-major like `values`
-  std::vector<uint16_t> token_length;
-  std::string frame_time_text;  // BVH: the "Frame Time:" value as written
-  // AMASS only.
-  std::vector<double> betas;
-  std::string gender;
-  int pose_width = 0;  // 72 (SMPL) or 156 (SMPL-H)
-  bool has_text() const { return !token_start.empty(); }
 };
 
 class Motion {
  public:
-  Motion() = default;
+  Motion();
   /// Every frame at the rest pose: identity rotations, translations = rest offsets.
+  Motion(std::shared_ptr<const Skeleton> skeleton, double fps, int num_frames);
   Motion(Skeleton skeleton, double fps, int num_frames);
 
-  const Skeleton& skeleton() const { return skeleton_; }
-  Skeleton& mutable_skeleton() { return skeleton_; }
+  const Skeleton& skeleton() const { return *skeleton_; }
+  const std::shared_ptr<const Skeleton>& shared_skeleton() const { return skeleton_; }
   int num_frames() const { return num_frames_; }
-  int num_joints() const { return skeleton_.num_joints(); }
+  int num_joints() const { return skeleton_->num_joints(); }
   double fps() const { return fps_; }
-  void set_fps(double fps) { fps_ = fps; }
+  void set_fps(double fps);
   double duration() const { return num_frames_ / fps_; }
+  ClipDescription description() const;
 
   Quat& rotation(int f, int j) { return rotations_[static_cast<size_t>(f) * num_joints() + j]; }
   const Quat& rotation(int f, int j) const { return rotations_[static_cast<size_t>(f) * num_joints() + j]; }
@@ -59,10 +60,10 @@ class Motion {
   const Quat* rotations_of(int f) const { return rotations_.data() + static_cast<size_t>(f) * num_joints(); }
   const Vec3* translations_of(int f) const { return translations_.data() + static_cast<size_t>(f) * num_joints(); }
 
-  const std::shared_ptr<const MotionSource>& source() const { return source_; }
+  const std::shared_ptr<const ClipSource>& source() const { return source_; }
   const std::vector<int>& source_rows() const { return source_row_; }
   int source_row(int f) const { return source_row_.empty() ? -1 : source_row_[f]; }
-  void set_source(std::shared_ptr<const MotionSource> src, std::vector<int> rows);
+  void set_source(std::shared_ptr<const ClipSource> src, std::vector<int> rows);
   void drop_source();
 
   /// Frames [begin, end), with their source rows.
@@ -71,12 +72,12 @@ class Motion {
   Motion decimate(int begin, int step) const;
 
  private:
-  Skeleton skeleton_;
+  std::shared_ptr<const Skeleton> skeleton_;
   double fps_ = 30.0;
   int num_frames_ = 0;
   std::vector<Quat> rotations_;
   std::vector<Vec3> translations_;
-  std::shared_ptr<const MotionSource> source_;
+  std::shared_ptr<const ClipSource> source_;
   std::vector<int> source_row_;
 };
 

@@ -1,4 +1,5 @@
 // Rotations: axis-angle, quaternion, matrix and Tait-Bryan Euler angles in any of the six orders.
+// Public header (include/mdn/mdn.hpp).
 //
 // Contract. Angles are radians. Quaternions are Eigen's (w, x, y, z), unit norm. Matrices rotate
 // column vectors (v' = R v). An Euler order lists three distinct axes as they are written in a BVH

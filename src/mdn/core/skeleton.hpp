@@ -1,4 +1,5 @@
 // Skeleton: joint names, parents in depth-first order, rest offsets, channel layout, End Sites.
+// Public header (include/mdn/mdn.hpp).
 //
 // Contract. Joint 0 is the root; parent(j) < j for every other joint (depth-first order, as in a
 // BVH HIERARCHY). Offsets are in file units (see `unit_mm`: millimetres per file unit, 0 when the

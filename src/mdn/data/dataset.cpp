@@ -6,6 +6,7 @@
 #include <set>
 
 #include "mdn/core/motion_analysis.hpp"
+#include "mdn/io/reference_pose.hpp"
 #include "mdn/io/input_error.hpp"
 #include "mdn/io/motion_file.hpp"
 
@@ -85,9 +86,9 @@ Motion prepare_motion(const Motion& raw, const DatasetOptions& options) {
   return m;
 }
 
-std::vector<Clip> load_clips(const std::vector<ClipRef>& refs, const DatasetOptions& options,
+std::vector<DatasetClip> load_clips(const std::vector<ClipRef>& refs, const DatasetOptions& options,
                              const std::function<void(int, int)>& progress) {
-  std::vector<Clip> clips;
+  std::vector<DatasetClip> clips;
   clips.reserve(refs.size());
   MotionReadOptions ro;
   ro.keep_text = false;
@@ -101,7 +102,7 @@ std::vector<Clip> load_clips(const std::vector<ClipRef>& refs, const DatasetOpti
   return clips;
 }
 
-std::vector<int> select_moving_joints(const std::vector<Clip>& clips, double tol) {
+std::vector<int> select_moving_joints(const std::vector<DatasetClip>& clips, double tol) {
   if (clips.empty()) return {};
   const Skeleton& sk = clips[0].motion.skeleton();
   std::vector<bool> moves(sk.num_joints(), false);

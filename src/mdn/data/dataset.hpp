@@ -6,7 +6,7 @@
 // (train 01 05 06 13 14, validation 07, test 02 08); a folder whose subjects are all outside it
 // is split by subject, deterministically: the subjects sorted by name, every 10th to validation
 // and every 10th + 1 to test, or, with fewer than three subjects, by clip in the same pattern.
-// Prepared clips have cgspeed's reference T-pose frame dropped (core/motion_analysis.hpp) and are
+// Prepared clips have cgspeed's reference T-pose frame dropped (io/reference_pose.hpp) and are
 // resampled to `fps` (30: every 4th frame of a 120 fps clip, exactly).
 #pragma once
 
@@ -38,7 +38,7 @@ std::string subject_of(const std::string& path);
 /// InputError when the folder is missing or holds no clips.
 std::vector<ClipRef> scan_clips(const std::string& folder, const SplitSpec& spec = {});
 
-struct Clip {
+struct DatasetClip {
   ClipRef ref;
   Motion motion;  // prepared: T-pose dropped, resampled
 };
@@ -54,11 +54,11 @@ struct DatasetOptions {
 Motion prepare_motion(const Motion& raw, const DatasetOptions& options);
 
 /// Loads every clip of the given splits; `progress(done, total)` is called after each.
-std::vector<Clip> load_clips(const std::vector<ClipRef>& refs, const DatasetOptions& options,
+std::vector<DatasetClip> load_clips(const std::vector<ClipRef>& refs, const DatasetOptions& options,
                              const std::function<void(int, int)>& progress = {});
 
 /// The joints that move anywhere in `clips` (non-root, three rotation channels), in skeleton order.
-std::vector<int> select_moving_joints(const std::vector<Clip>& clips, double tolerance_rad = 1e-3);
+std::vector<int> select_moving_joints(const std::vector<DatasetClip>& clips, double tolerance_rad = 1e-3);
 
 /// A window of T frames of clip `clip` starting at `start`.
 struct WindowRef {

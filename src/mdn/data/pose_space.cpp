@@ -19,9 +19,7 @@ PoseSpace PoseSpace::from_json(const nlohmann::json& s, const std::string& where
   PoseSpace p;
   try {
     p.skeleton = skeleton_from_json(s.at("skeleton"), where);
-    std::string missing;
-    p.body_joints = joints_by_name(p.skeleton, s.at("body_joints").get<std::vector<std::string>>(), &missing);
-    if (p.body_joints.empty()) throw InputError(where, "body joint '" + missing + "' is not in its skeleton");
+    p.body_joints = joints_by_name(p.skeleton, s.at("body_joints").get<std::vector<std::string>>(), where + ": its skeleton");
     for (const auto& q : s.at("fixed_rotations")) p.fixed_rotations.push_back(Quat(q.at(0), q.at(1), q.at(2), q.at(3)).normalized());
     if (static_cast<int>(p.fixed_rotations.size()) != p.skeleton.num_joints()) throw InputError(where, "fixed_rotations does not list every joint");
     p.fps = s.at("fps").get<double>();

@@ -1,6 +1,8 @@
 #include "mdn/data/pose_vector.hpp"
 
 #include "mdn/core/motion_analysis.hpp"
+#include "mdn/io/input_error.hpp"
+#include "mdn/io/reference_pose.hpp"
 #include "mdn/io/amass.hpp"
 
 namespace mdn {
@@ -48,14 +50,11 @@ void make_axis_angle_continuous(PoseMatrix& pose) {
     }
 }
 
-std::vector<int> joints_by_name(const Skeleton& s, const std::vector<std::string>& names, std::string* missing) {
+std::vector<int> joints_by_name(const Skeleton& s, const std::vector<std::string>& names, const std::string& where) {
   std::vector<int> out;
   for (const auto& n : names) {
-    int j = s.find(n);
-    if (j < 0) {
-      if (missing) *missing = n;
-      return {};
-    }
+    const int j = s.find(n);
+    if (j < 0) throw InputError(where, "has no joint '" + n + "'");
     out.push_back(j);
   }
   return out;

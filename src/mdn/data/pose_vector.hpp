@@ -30,8 +30,8 @@ void set_body_pose(Motion& m, const std::vector<int>& joints, const PoseMatrix& 
 /// Makes each joint's axis-angle track of `pose` continuous in time (in place).
 void make_axis_angle_continuous(PoseMatrix& pose);
 
-/// Joint indices of `names` in `skeleton`; InputError-ready message in `missing` for the first absent one.
-std::vector<int> joints_by_name(const Skeleton& skeleton, const std::vector<std::string>& names, std::string* missing);
+/// Joint indices of `names` in `skeleton`; InputError "where: has no joint 'name'" for the first absent one.
+std::vector<int> joints_by_name(const Skeleton& skeleton, const std::vector<std::string>& names, const std::string& where);
 std::vector<std::string> joint_names(const Skeleton& skeleton, const std::vector<int>& joints);
 
 }  // namespace mdn

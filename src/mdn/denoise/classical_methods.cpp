@@ -1,8 +1,9 @@
-// The classical methods as Denoisers: identity ("noisy"), keyframe interpolation, Gaussian,
+// The classical methods: identity ("noisy"), keyframe interpolation, Gaussian,
 // Savitzky-Golay, Butterworth, One-Euro and the Laplacian-L1 objective (paper's Adam procedure
 // and the exact solver). Default parameters are the ones chosen on the validation split under the
 // paper protocol (30 fps; docs/results.md); laplacian-adam keeps the paper's own values. Body tracks are continuous axis-angle, so any filtered value is a valid
-// rotation; root tracks go through the same filter (see denoiser.hpp).
+// rotation; root tracks go through the same filter (denoise/clip_denoise.hpp). One-Euro is a
+// stream (causal, no lookahead); its offline run is that stream over the track.
 #include <fmt/format.h>
 
 #include "mdn/denoise/registry.hpp"
@@ -17,16 +18,55 @@ namespace mdn {
 
 namespace {
 
-class TrackMethod : public Denoiser {
+// A per-channel filter of any track, offline.
+class TrackMethod : public Method {
  public:
-  TrackMethod(std::string name, std::function<Track(const Track&, double)> f) : name_(std::move(name)), f_(std::move(f)) {}
+  TrackMethod(std::string name, std::function<Track(const Track&, double)> f, MethodRequirements req = {})
+      : name_(std::move(name)), f_(std::move(f)), req_(std::move(req)) {}
   std::string name() const override { return name_; }
-  PoseMatrix denoise(const PoseMatrix& noisy, double fps) override { return f_(noisy, fps); }
-  std::optional<Track> filter_track(const Track& x, double fps) override { return f_(x, fps); }
+  const MethodRequirements& requirements() const override { return req_; }
+
+ protected:
+  void run(const TrackView& in, TrackSpan out, const TrackInfo& info) const override { out = f_(Track(in), info.fps); }
 
  private:
   std::string name_;
   std::function<Track(const Track&, double)> f_;
+  MethodRequirements req_;
+};
+
+// One-Euro as a stream: one OneEuroState per stream, no lookahead.
+class OneEuroStream : public Stream {
+ public:
+  OneEuroStream(int channels, double fps, double mc, double b, double dc) : state_(channels, fps, mc, b, dc) {}
+  int channels() const override { return state_.channels(); }
+  int lookahead() const override { return 0; }
+  bool push(const double* in, double* out) override {
+    state_.push(in, out);
+    return true;
+  }
+  bool flush(double*) override { return false; }
+  void reset() override { state_.reset(); }
+
+ private:
+  OneEuroState state_;
+};
+
+class OneEuroMethod : public Method {
+ public:
+  OneEuroMethod(std::string name, double mc, double b, double dc) : name_(std::move(name)), mc_(mc), b_(b), dc_(dc) { req_.lookahead = 0; }
+  std::string name() const override { return name_; }
+  const MethodRequirements& requirements() const override { return req_; }
+
+ protected:
+  std::unique_ptr<Stream> make_stream(const TrackInfo& info, int channels) const override {
+    return std::make_unique<OneEuroStream>(channels, info.fps, mc_, b_, dc_);
+  }
+
+ private:
+  std::string name_;
+  double mc_, b_, dc_;
+  MethodRequirements req_;
 };
 
 std::string param_text(const MethodSpec& s, const std::vector<std::pair<std::string, std::string>>& defaults) {
@@ -45,13 +85,13 @@ double positive(const MethodSpec& s, const std::string& k, double d) {
 
 void register_classical_methods(MethodRegistry& r) {
   r.add({"noisy", "reference", "The input unchanged (the row every method is compared with)", {}, {},
-         [](const MethodSpec&, const MethodContext&) {
+         [](const MethodSpec&, const MethodContext&, const ModelStore&) {
            return std::make_unique<TrackMethod>("noisy", [](const Track& x, double) { return x; });
          }});
   for (const std::string kind : {"nearest", "linear", "quadratic", "cubic"}) {
     const std::vector<std::pair<std::string, std::string>> p = {{"step", "10"}};
     r.add({"keyframe-" + kind, "classical", "Keep 1 frame in `step` and rebuild by " + kind + " interpolation (paper 4.1, pose space)", p, {},
-           [kind, p](const MethodSpec& s, const MethodContext&) {
+           [kind, p](const MethodSpec& s, const MethodContext&, const ModelStore&) {
              const int step = s.integer("step", 10);
              if (step < 1) throw std::invalid_argument("method '" + s.name + "': step must be at least 1");
              const auto k = parse_interpolation_kind(kind);
@@ -63,7 +103,7 @@ void register_classical_methods(MethodRegistry& r) {
     const std::vector<std::pair<std::string, std::string>> p = {{"sigma", "1.75"}};
     r.add({"gaussian", "classical", "Gaussian smoothing, sigma in frames", p,
            {"sigma=0.75", "sigma=1", "sigma=1.25", "sigma=1.5", "sigma=1.75", "sigma=2", "sigma=2.25", "sigma=2.5", "sigma=3", "sigma=4"},
-           [p](const MethodSpec& s, const MethodContext&) {
+           [p](const MethodSpec& s, const MethodContext&, const ModelStore&) {
              const double sigma = positive(s, "sigma", 1.75);
              return std::make_unique<TrackMethod>("gaussian" + param_text(s, p), [sigma](const Track& x, double) { return gaussian_filter(x, sigma); });
            }});
@@ -75,7 +115,7 @@ void register_classical_methods(MethodRegistry& r) {
       for (int w = 5; w <= 31; w += 2)
         if (w > o + 1) grid.push_back(fmt::format("window={}:order={}", w, o));
     r.add({"savgol", "classical", "Savitzky-Golay: least-squares polynomial of `order` over `window` frames", p, grid,
-           [p](const MethodSpec& s, const MethodContext&) {
+           [p](const MethodSpec& s, const MethodContext&, const ModelStore&) {
              const int w = s.integer("window", 13), o = s.integer("order", 3);
              if (w < 1 || w % 2 == 0 || o < 0 || o >= w) throw std::invalid_argument("method 'savgol': window must be odd and above order");
              return std::make_unique<TrackMethod>("savgol" + param_text(s, p), [w, o](const Track& x, double) { return savitzky_golay(x, w, o); });
@@ -87,14 +127,15 @@ void register_classical_methods(MethodRegistry& r) {
     for (int o : {1, 2, 4})
       for (double c : {1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0}) grid.push_back(fmt::format("cutoff={:g}:order={}", c, o));
     r.add({"butterworth", "classical", "Zero-phase Butterworth low-pass (forward-backward), cutoff in Hz", p, grid,
-           [p](const MethodSpec& s, const MethodContext&) {
+           [p](const MethodSpec& s, const MethodContext&, const ModelStore&) {
              const double c = positive(s, "cutoff", 3);
              const int o = s.integer("order", 2);
              if (o < 1 || o > 12) throw std::invalid_argument("method 'butterworth': order must be in 1..12");
-             return std::make_unique<TrackMethod>("butterworth" + param_text(s, p), [c, o](const Track& x, double fps) {
-               if (c >= fps / 2) throw std::invalid_argument(fmt::format("butterworth: cutoff {:g} Hz is not below the Nyquist rate {:g} Hz", c, fps / 2));
-               return butterworth_filtfilt(x, c, fps, o);
-             });
+             MethodRequirements req;
+             req.min_fps = 2 * c;
+             req.min_fps_reason = fmt::format("butterworth: cutoff {:g} Hz is not below the Nyquist rate (half the frame rate)", c);
+             return std::make_unique<TrackMethod>(
+                 "butterworth" + param_text(s, p), [c, o](const Track& x, double fps) { return butterworth_filtfilt(x, c, fps, o); }, req);
            }});
   }
   {
@@ -103,17 +144,16 @@ void register_classical_methods(MethodRegistry& r) {
     for (double mc : {0.5, 1.0, 1.5, 2.0, 3.0, 5.0})
       for (double b : {0.0, 0.05, 0.1, 0.3, 0.5, 1.0}) grid.push_back(fmt::format("min_cutoff={:g}:beta={:g}", mc, b));
     r.add({"one-euro", "classical", "One-Euro filter (causal, speed-adaptive), cutoffs in Hz", p, grid,
-           [p](const MethodSpec& s, const MethodContext&) {
+           [p](const MethodSpec& s, const MethodContext&, const ModelStore&) {
              const double mc = positive(s, "min_cutoff", 3), b = s.number("beta", 1), dc = positive(s, "d_cutoff", 1);
              if (b < 0) throw std::invalid_argument("method 'one-euro': beta must be non-negative");
-             return std::make_unique<TrackMethod>("one-euro" + param_text(s, p),
-                                                  [mc, b, dc](const Track& x, double fps) { return one_euro_filter(x, fps, mc, b, dc); });
+             return std::make_unique<OneEuroMethod>("one-euro" + param_text(s, p), mc, b, dc);
            }});
   }
   {
     const std::vector<std::pair<std::string, std::string>> p = {{"lambda", "0.1"}, {"iterations", "10000"}, {"lr", "0.05"}};
     r.add({"laplacian-adam", "classical", "min ||x-y||^2 + lambda ||Lap x||_1 by the paper's Adam procedure (4.2)", p, {},
-           [p](const MethodSpec& s, const MethodContext&) {
+           [p](const MethodSpec& s, const MethodContext&, const ModelStore&) {
              const double l = s.number("lambda", 0.1), lr = positive(s, "lr", 0.05);
              const int it = s.integer("iterations", 10000);
              if (l < 0 || it < 1) throw std::invalid_argument("method 'laplacian-adam': lambda >= 0 and iterations >= 1");
@@ -125,7 +165,7 @@ void register_classical_methods(MethodRegistry& r) {
     const std::vector<std::pair<std::string, std::string>> p = {{"lambda", "0.5"}};
     r.add({"laplacian", "classical", "min ||x-y||^2 + lambda ||Lap x||_1 solved exactly (interior point + active-set polish)", p,
            {"lambda=0.03", "lambda=0.1", "lambda=0.2", "lambda=0.3", "lambda=0.5", "lambda=1", "lambda=2", "lambda=4"},
-           [p](const MethodSpec& s, const MethodContext&) {
+           [p](const MethodSpec& s, const MethodContext&, const ModelStore&) {
              const double l = s.number("lambda", 0.5);
              if (l < 0) throw std::invalid_argument("method 'laplacian': lambda must be non-negative");
              return std::make_unique<TrackMethod>("laplacian" + param_text(s, p), [l](const Track& x, double) { return laplacian_l1_exact(x, l).x; });

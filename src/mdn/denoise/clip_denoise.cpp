@@ -2,18 +2,48 @@
 
 #include <cmath>
 
-#include "mdn/core/motion_analysis.hpp"
+#include "mdn/data/pose_vector.hpp"
+#include "mdn/io/reference_pose.hpp"
 #include "mdn/io/input_error.hpp"
 
 namespace mdn {
 
 namespace {
 
-Motion denoise_at_rate(Denoiser& d, const Motion& clip, const std::vector<int>& joints, const DenoiseMotionOptions& o) {
-  const double fps = d.required_fps();
-  if (fps <= 0 || std::abs(clip.fps() - fps) < 1e-6 * fps) return denoise_motion(d, clip, joints, o);
+// Axis-angle tracks of the root's position and orientation, or nothing when the method filters
+// only body poses.
+void denoise_root(const Method& method, const Motion& noisy, Motion& out, const std::string& name) {
+  const int F = noisy.num_frames();
+  Track pos(F, 3), quat(F, 4);
+  Quat prev = noisy.rotation(0, 0);
+  for (int f = 0; f < F; ++f) {
+    pos.row(f) = noisy.translation(f, 0).transpose();
+    const Quat q = same_hemisphere(noisy.rotation(f, 0), prev);
+    quat.row(f) << q.w(), q.x(), q.y(), q.z();
+    prev = q;
+  }
+  TrackInfo info;
+  info.fps = noisy.fps();
+  info.name = name;
+  info.kind = TrackKind::RootPosition;
+  const Track fp = method.denoise(pos, info);
+  info.kind = TrackKind::RootOrientation;
+  const Track fq = method.denoise(quat, info);
+  // Only the root's position channels carry its translation; a root without them keeps its offset.
+  bool has_position = false;
+  for (Channel c : noisy.skeleton().joint(0).channels) has_position = has_position || !is_rotation(c);
+  for (int f = 0; f < F; ++f) {
+    if (has_position) out.translation(f, 0) = fp.row(f).transpose();
+    const Quat q(fq(f, 0), fq(f, 1), fq(f, 2), fq(f, 3));
+    out.rotation(f, 0) = q.norm() > 1e-12 ? q.normalized() : noisy.rotation(f, 0);
+  }
+}
+
+Motion denoise_at_rate(const Method& d, const Motion& clip, const std::vector<int>& joints, const ClipDenoiseOptions& o, const std::string& name) {
+  const double fps = d.requirements().fps;
+  if (fps <= 0 || std::abs(clip.fps() - fps) < 1e-6 * fps) return denoise_motion(d, clip, joints, o, name);
   const Motion low = resample(clip, fps);
-  const Motion den = denoise_motion(d, low, joints, o);
+  const Motion den = denoise_motion(d, low, joints, o, name);
   const Motion back = resample(den, clip.fps());
   Motion out = clip;
   const int n = back.num_frames();
@@ -28,12 +58,60 @@ Motion denoise_at_rate(Denoiser& d, const Motion& clip, const std::vector<int>& 
   return out;
 }
 
+Keypoints denoise_keypoints(const Method& method, const Keypoints& clip, const std::string& name) {
+  Keypoints out = clip;
+  const Eigen::Index channels = static_cast<Eigen::Index>(clip.num_points()) * clip.dims();
+  TrackInfo info;
+  info.kind = TrackKind::Coordinates;
+  info.fps = clip.fps();
+  const double rate = method.requirements().fps;
+  if (rate > 0 && std::abs(rate - clip.fps()) > 1e-6 * rate)
+    throw InputError(name, method.name() + " runs at " + std::to_string(rate) + " fps; keypoint clips are not resampled for it");
+  info.layout = clip.shared_layout();
+  info.name = name;
+  if (clip.num_frames() > 0) method.denoise(row_major_view(clip.data(), clip.num_frames(), channels), row_major_span(out.data(), clip.num_frames(), channels), info);
+  return out;
+}
+
 }  // namespace
 
-Motion denoise_clip(Denoiser& method, const Motion& clip, const std::vector<int>& joints, const ClipDenoiseOptions& options) {
-  const DenoiseMotionOptions o{options.keep_root};
-  if (!has_reference_tpose(clip)) return denoise_at_rate(method, clip, joints, o);
-  const Motion body = denoise_at_rate(method, clip.slice(1, clip.num_frames()), joints, o);
+std::vector<int> select_joints(const Method& method, const Motion& clip, const std::vector<std::string>& names, const std::string& clip_name) {
+  const std::vector<std::string>& want = names.empty() ? method.requirements().joints : names;
+  if (want.empty()) {
+    auto j = default_body_joints(clip);
+    if (j.empty()) throw InputError(clip_name, "no joint with three rotation channels moves in this clip: nothing to denoise");
+    return j;
+  }
+  std::vector<int> out;
+  for (const auto& n : want) {
+    const int j = clip.skeleton().find(n);
+    if (j < 0) throw InputError(clip_name, "skeleton does not match the model: it has no joint '" + n + "'");
+    if (!clip.skeleton().has_full_rotation(j)) throw InputError(clip_name, "joint '" + n + "' has no three rotation channels");
+    out.push_back(j);
+  }
+  return out;
+}
+
+Motion denoise_motion(const Method& method, const Motion& noisy, const std::vector<int>& joints, const ClipDenoiseOptions& options,
+                      const std::string& clip_name) {
+  Motion out = noisy;
+  TrackInfo info;
+  info.kind = TrackKind::BodyPose;
+  info.fps = noisy.fps();
+  info.skeleton = noisy.shared_skeleton();
+  info.joints = joints;
+  info.name = clip_name;
+  set_body_pose(out, joints, method.denoise(body_pose(noisy, joints), info));
+  if (options.keep_root || noisy.num_frames() == 0 || !method.requirements().any_channels) return out;
+  denoise_root(method, noisy, out, clip_name);
+  return out;
+}
+
+Motion denoise_clip(const Method& method, const Motion& clip, const std::vector<int>& joints, const ClipDenoiseOptions& options,
+                    const std::string& clip_name) {
+  method.requirements().require(clip.description(), clip_name);
+  if (!has_reference_tpose(clip)) return denoise_at_rate(method, clip, joints, options, clip_name);
+  const Motion body = denoise_at_rate(method, clip.slice(1, clip.num_frames()), joints, options, clip_name);
   Motion out = clip;
   for (int f = 1; f < clip.num_frames(); ++f)
     for (int j = 0; j < clip.num_joints(); ++j) {
@@ -41,6 +119,14 @@ Motion denoise_clip(Denoiser& method, const Motion& clip, const std::vector<int>
       out.translation(f, j) = body.translation(f - 1, j);
     }
   return out;
+}
+
+Clip denoise_clip(const Method& method, const Clip& clip, const std::vector<std::string>& joint_names, const ClipDenoiseOptions& options,
+                  const std::string& clip_name) {
+  method.requirements().require(clip.description(), clip_name);
+  if (clip.kind() == ClipKind::Keypoints) return Clip(denoise_keypoints(method, clip.keypoints(), clip_name));
+  const Motion& m = clip.motion();
+  return Clip(denoise_clip(method, m, select_joints(method, m, joint_names, clip_name), options, clip_name));
 }
 
 std::vector<int> nonfinite_frames(const Motion& m) {

@@ -1,13 +1,28 @@
-// Denoising a whole clip as a user hands it over: the cgspeed reference T-pose frame (when
-// present) is left exactly as it is and kept out of the filtering; a method that needs another
-// frame rate runs on a resampled copy whose result is resampled back to the clip's own frames;
-// NaN/inf frames are either refused by the reader or, with `fill_nonfinite`, interpolated first.
+// The clip driver: a method applied to a clip as a user hands it over. Public header
+// (include/mdn/mdn.hpp).
+//
+// Contract. The method's requirements are checked against the clip's description first
+// (InputError naming the clip, nothing computed). Then, for rotations on a skeleton:
+//  - the joints: those given by name, else the method's own (a learned model's, in its order),
+//    else the non-root joints with three rotation channels that move (data/pose_vector.hpp);
+//  - their rotations become the body-pose track (continuous axis-angle) the method denoises;
+//    unless `keep_root` or the method takes only body poses, the root translation (per axis,
+//    where the root has position channels) and orientation (a sign-aligned quaternion track,
+//    re-normalised) go through the method too. Every other channel is passed through untouched;
+//  - the cgspeed reference T-pose frame, when present (io/reference_pose.hpp), is left exactly as
+//    it is and kept out of the filtering;
+//  - a method that runs at another frame rate gets a resampled copy whose result is resampled
+//    back to the clip's own frames.
+// For keypoints, every coordinate of every point is one channel of the track (methods with
+// `any_channels`); confidences are passed through.
+// `fill_nonfinite` interpolates NaN/inf frames of a motion (readers refuse them otherwise).
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "mdn/denoise/denoiser.hpp"
+#include "mdn/core/clip.hpp"
+#include "mdn/denoise/method.hpp"
 
 namespace mdn {
 
@@ -15,7 +30,21 @@ struct ClipDenoiseOptions {
   bool keep_root = false;
 };
 
-Motion denoise_clip(Denoiser& method, const Motion& clip, const std::vector<int>& joints, const ClipDenoiseOptions& options = {});
+/// The joints `method` denoises in `clip`: `names` when given, else the method's, else the
+/// clip's moving joints. InputError naming `clip_name` and the first joint that is missing or
+/// has no three rotation channels, or when nothing moves.
+std::vector<int> select_joints(const Method& method, const Motion& clip, const std::vector<std::string>& names, const std::string& clip_name);
+
+/// The motion with `joints` denoised (and the root, see above), at the motion's own rate, every
+/// frame included: the step below the clip driver.
+Motion denoise_motion(const Method& method, const Motion& noisy, const std::vector<int>& joints, const ClipDenoiseOptions& options = {},
+                      const std::string& clip_name = "clip");
+
+Motion denoise_clip(const Method& method, const Motion& clip, const std::vector<int>& joints, const ClipDenoiseOptions& options = {},
+                    const std::string& clip_name = "clip");
+/// Either kind; rotations on the joints of `select_joints(method, clip, joint_names, ...)`.
+Clip denoise_clip(const Method& method, const Clip& clip, const std::vector<std::string>& joint_names = {},
+                  const ClipDenoiseOptions& options = {}, const std::string& clip_name = "clip");
 
 /// Rotations and translations that are not finite are replaced by interpolation (slerp / linear)
 /// between the nearest finite frames of the same joint, or held at the edges. InputError

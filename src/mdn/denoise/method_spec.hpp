@@ -1,6 +1,7 @@
 // Method specifications as the command line writes them: "name" or "name:key=value:key=value"
 // (e.g. "gaussian:sigma=2", "savgol:window=15:order=3"). Parsing keeps the keys in order and
 // reports unknown keys and bad numbers as std::invalid_argument naming the method.
+// Public header (include/mdn/mdn.hpp).
 #pragma once
 
 #include <map>

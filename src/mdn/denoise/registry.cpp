@@ -1,8 +1,13 @@
 #include "mdn/denoise/registry.hpp"
 
+#include <filesystem>
 #include <stdexcept>
 
+#include "mdn/io/input_error.hpp"
+
 namespace mdn {
+
+MethodRegistry::MethodRegistry(std::string models_dir) : models_dir_(std::move(models_dir)), cache_(std::make_shared<ModelCache>()) {}
 
 void MethodRegistry::add(MethodInfo info) {
   for (auto& m : methods_)
@@ -19,26 +24,40 @@ const MethodInfo* MethodRegistry::find(const std::string& name) const {
   return nullptr;
 }
 
-std::unique_ptr<Denoiser> MethodRegistry::make(const MethodSpec& spec, const MethodContext& ctx) const {
+std::unique_ptr<const Method> MethodRegistry::make(const MethodSpec& spec, const MethodContext& ctx) const {
   const MethodInfo* m = find(spec.name);
-  if (!m) {
-    std::string known;
-    for (const auto& k : methods_) known += (known.empty() ? "" : ", ") + k.name;
-    throw std::invalid_argument("unknown method '" + spec.name + "' (known: " + known + ")");
+  try {
+    if (!m) {
+      std::string known;
+      for (const auto& k : methods_) known += (known.empty() ? "" : ", ") + k.name;
+      throw std::invalid_argument("unknown method '" + spec.name + "' (known: " + known + ")");
+    }
+    std::vector<std::string> keys;
+    for (const auto& [k, v] : m->parameters) keys.push_back(k);
+    spec.only(keys);
+    return m->make(spec, ctx, ModelStore{models_dir_, *cache_});
+  } catch (const std::invalid_argument& e) {
+    throw InputError("--method", e.what());
   }
-  std::vector<std::string> keys;
-  for (const auto& [k, v] : m->parameters) keys.push_back(k);
-  spec.only(keys);
-  return m->make(spec, ctx);
 }
 
-MethodRegistry& method_registry() {
-  static MethodRegistry r = [] {
-    MethodRegistry reg;
-    register_classical_methods(reg);
-    return reg;
-  }();
-  return r;
+std::unique_ptr<const Method> MethodRegistry::make(const std::string& spec, const MethodContext& ctx) const {
+  MethodSpec s;
+  try {
+    s = MethodSpec::parse(spec);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("--method", e.what());
+  }
+  return make(s, ctx);
 }
+
+bool MethodRegistry::available(const std::string& name) const {
+  const MethodInfo* m = find(name);
+  if (!m) return false;
+  std::error_code ec;
+  return m->shipped_model.empty() || std::filesystem::exists(models_dir_ + "/" + m->shipped_model, ec);
+}
+
+std::string MethodRegistry::default_method() const { return available("mdn-denoiser") ? "mdn-denoiser" : "laplacian"; }
 
 }  // namespace mdn

@@ -1,8 +1,15 @@
 // The registry of denoising methods: a name, a one-line description, its parameters with
 // defaults, a validation grid (the candidates `mdn eval` tries on the validation split when a
-// method is named without parameters), and a factory. Classical methods register here from
-// libmdn; learned ones from libmdn_torch (`register_learned_methods`), so that a build without
-// LibTorch still has every filter.
+// method is named without parameters), and a factory. Public header (include/mdn/mdn.hpp).
+//
+// Contract. A registry is an object its caller holds (the CLI keeps one; a test may hold two):
+// it knows the folder of the shipped models and owns the cache of the models its methods load,
+// so that two registries with different folders in one process each get their own models.
+// Classical methods register with `register_classical_methods` (libmdn); learned ones with
+// `register_learned_methods` (libmdn_torch), so that a build without LibTorch still has every
+// filter. `make` turns a method string ("gaussian:sigma=2", denoise/method_spec.hpp) into a
+// configured method; an unknown name, an unknown parameter or a bad value is an InputError
+// naming `--method`.
 #pragma once
 
 #include <functional>
@@ -10,17 +17,23 @@
 #include <string>
 #include <vector>
 
-#include "mdn/denoise/denoiser.hpp"
+#include "mdn/denoise/method.hpp"
 #include "mdn/denoise/method_spec.hpp"
+#include "mdn/denoise/model_cache.hpp"
 
 namespace mdn {
 
-/// What a factory may need besides the spec: model files.
+/// What the caller chooses for one method besides its string: model files (--prior, --model).
 struct MethodContext {
-  std::string prior;     // --prior PATH
-  std::string model;     // --model PATH (learned denoisers)
-  std::string models_dir;  // where shipped models live
+  std::string prior;  // VAE prior for latent methods (empty: the shipped one)
+  std::string model;  // trained denoiser for "neural"
   int threads = 1;
+};
+
+/// What a factory is given by the registry: the shipped models' folder and the model cache.
+struct ModelStore {
+  std::string models_dir;
+  ModelCache& cache;
 };
 
 struct MethodInfo {
@@ -29,23 +42,34 @@ struct MethodInfo {
   std::string description;
   std::vector<std::pair<std::string, std::string>> parameters;  // key, default
   std::vector<std::string> grid;  // parameter sets ("sigma=1", ...) tried on validation; empty: defaults only
-  std::function<std::unique_ptr<Denoiser>(const MethodSpec&, const MethodContext&)> make;
+  std::function<std::unique_ptr<Method>(const MethodSpec&, const MethodContext&, const ModelStore&)> make;
+  /// The shipped model file the method needs (relative to the models folder); empty: none.
+  std::string shipped_model;
 };
 
 class MethodRegistry {
  public:
+  explicit MethodRegistry(std::string models_dir = {});
+  const std::string& models_dir() const { return models_dir_; }
+  ModelCache& cache() const { return *cache_; }
+
   void add(MethodInfo info);
   const MethodInfo* find(const std::string& name) const;
-  /// std::invalid_argument naming the method (and the known ones) when it is unknown.
-  std::unique_ptr<Denoiser> make(const MethodSpec& spec, const MethodContext& ctx) const;
   const std::vector<MethodInfo>& all() const { return methods_; }
+  std::unique_ptr<const Method> make(const MethodSpec& spec, const MethodContext& ctx = {}) const;
+  std::unique_ptr<const Method> make(const std::string& spec, const MethodContext& ctx = {}) const;
+  /// Whether the method is registered and its shipped model (if any) is in the models folder.
+  bool available(const std::string& name) const;
+  /// The best shipped method available (a learned one when its model is present, else the best
+  /// classical filter).
+  std::string default_method() const;
 
  private:
+  std::string models_dir_;
   std::vector<MethodInfo> methods_;
+  std::shared_ptr<ModelCache> cache_;
 };
 
-/// The process-wide registry with the classical methods registered.
-MethodRegistry& method_registry();
 void register_classical_methods(MethodRegistry& r);
 
 }  // namespace mdn

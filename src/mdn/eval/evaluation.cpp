@@ -75,9 +75,9 @@ std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
   const auto& test = clips.test;
   const std::vector<int>& joints = clips.joints;
 
+  if (!o.registry) throw std::logic_error("run_evaluation: no method registry");
   std::vector<EvalTable> tables;
-  const MethodRegistry& reg = method_registry();
-  std::vector<std::unique_ptr<Denoiser>> cache;
+  const MethodRegistry& reg = *o.registry;
   for (size_t t = 0; t < specs.size(); ++t) {
     EvalTable table;
     table.title = titles[t];
@@ -106,13 +106,7 @@ std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
         throw InputError("--methods", e.what());
       }
       const MethodInfo* info = reg.find(ms.name);
-      if (!info) {
-        try {
-          reg.make(ms, o.context);
-        } catch (const std::invalid_argument& e) {
-          throw InputError("--methods", e.what());
-        }
-      }
+      if (!info) reg.make(ms, o.context);  // the InputError naming the unknown method
       std::string chosen;
       std::vector<std::pair<std::string, double>> scores;
       MethodSpec use = ms;
@@ -132,12 +126,7 @@ std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
         }
         chosen = use.text();
       }
-      std::unique_ptr<Denoiser> d;
-      try {
-        d = reg.make(use, o.context);
-      } catch (const std::invalid_argument& e) {
-        throw InputError("--methods", e.what());
-      }
+      const auto d = reg.make(use, o.context);
       MethodRow row = evaluate_method(*d, tset);
       row.chosen_on_validation = chosen;
       row.validation_scores = scores;

@@ -36,6 +36,7 @@ struct EvalOptions {
   unsigned long long seed = 0;
   int windows = 100;
   int length = 60;
+  const MethodRegistry* registry = nullptr;  // where the method names are made (required)
   MethodContext context;
   bool quiet = false;
   std::string tune_metric = "mse";
@@ -51,7 +52,7 @@ struct EvalOptions {
 /// the test clips when there are none). InputError when the test split, or the validation split
 /// where `with_validation`, is empty; validation is left unloaded otherwise.
 struct SplitClips {
-  std::vector<Clip> train, validation, test;
+  std::vector<DatasetClip> train, validation, test;
   std::vector<int> joints;
 };
 SplitClips load_split_clips(const std::string& data, bool with_validation, bool quiet);

@@ -7,7 +7,7 @@
 
 namespace mdn {
 
-WindowSet build_window_set(const std::vector<Clip>& clips, const std::vector<int>& joints, const WindowSetSpec& spec) {
+WindowSet build_window_set(const std::vector<DatasetClip>& clips, const std::vector<int>& joints, const WindowSetSpec& spec) {
   WindowSet set;
   set.spec = spec;
   set.joints = joints;
@@ -32,17 +32,21 @@ WindowSet build_window_set(const std::vector<Clip>& clips, const std::vector<int
   return set;
 }
 
-MethodRow evaluate_method(Denoiser& method, const WindowSet& set) {
+MethodRow evaluate_method(const Method& method, const WindowSet& set) {
   MethodRow row;
   row.method = method.name();
   std::vector<double> frames;
   double seconds = 0;
+  TrackInfo info;
+  info.kind = TrackKind::BodyPose;
+  info.fps = set.fps;
+  info.joints = set.joints;
+  info.name = "evaluation window";
   for (const auto& w : set.windows) {
+    info.skeleton = w.clean_motion.shared_skeleton();
     const auto t0 = std::chrono::steady_clock::now();
-    const PoseMatrix est = method.denoise(w.noisy, set.fps);
+    const PoseMatrix est = method.denoise(w.noisy, info);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (est.rows() != w.noisy.rows() || est.cols() != w.noisy.cols())
-      throw std::logic_error(row.method + " returned a track of the wrong shape");
     const WindowMetrics m = measure_window(w.clean_motion, set.joints, w.clean, est, &w.clean_positions_mm);
     row.mse += m.mse;
     row.grad += m.grad;

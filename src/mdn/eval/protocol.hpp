@@ -5,7 +5,8 @@
 // start) with `seed`, from clips prepared as the dataset prepares them (30 fps, T-pose dropped),
 // and adds noise with seed `seed * 1000003 + 17 + i` to window i; root and non-body joints keep
 // their clean values. `evaluate_method` runs a method on every window on the calling thread and
-// averages the metrics; ms/clip is the mean wall time of one window's denoise call.
+// averages the metrics; ms/clip is the mean wall time of one window's denoise call. Each window
+// reaches the method as the body-pose track of its skeleton (denoise/method.hpp), noise and all.
 #pragma once
 
 #include <string>
@@ -13,7 +14,7 @@
 #include <vector>
 
 #include "mdn/data/dataset.hpp"
-#include "mdn/denoise/denoiser.hpp"
+#include "mdn/denoise/method.hpp"
 #include "mdn/eval/metrics.hpp"
 #include "mdn/noise/noise_model.hpp"
 
@@ -40,7 +41,7 @@ struct WindowSet {
   double fps = 30;
 };
 
-WindowSet build_window_set(const std::vector<Clip>& clips, const std::vector<int>& joints, const WindowSetSpec& spec);
+WindowSet build_window_set(const std::vector<DatasetClip>& clips, const std::vector<int>& joints, const WindowSetSpec& spec);
 
 struct MethodRow {
   std::string method;
@@ -50,6 +51,6 @@ struct MethodRow {
   double mpjpe_p95 = 0, mpjpe_max = 0;
 };
 
-MethodRow evaluate_method(Denoiser& method, const WindowSet& set);
+MethodRow evaluate_method(const Method& method, const WindowSet& set);
 
 }  // namespace mdn

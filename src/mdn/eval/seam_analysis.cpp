@@ -35,11 +35,11 @@ std::vector<double> accel_error_per_frame(const Eigen::MatrixX3d& pe, const Eige
 
 }  // namespace
 
-SeamFigures seam_accel(Denoiser& method, const std::vector<Clip>& clips, const std::vector<int>& joints, const NoiseSpec& noise,
+SeamFigures seam_accel(const Method& method, const std::vector<DatasetClip>& clips, const std::vector<int>& joints, const NoiseSpec& noise,
                        unsigned long long seed, int radius, int nominal_window) {
   SeamFigures out;
   out.method = method.name();
-  out.window = method.window_frames() > 0 ? method.window_frames() : nominal_window;
+  out.window = method.requirements().window > 0 ? method.requirements().window : nominal_window;
   const int T = out.window;
   double sum_near = 0, sum_else = 0;
   for (size_t c = 0; c < clips.size(); ++c) {
@@ -50,7 +50,12 @@ SeamFigures seam_accel(Denoiser& method, const std::vector<Clip>& clips, const s
     PoseMatrix noisy = clean;
     std::mt19937_64 rng(seed * 1000003ULL + 29 + c);
     add_noise(noisy, m.fps(), noise, rng);
-    const PoseMatrix est = method.denoise(noisy, m.fps());
+    TrackInfo info;
+    info.fps = m.fps();
+    info.skeleton = m.shared_skeleton();
+    info.joints = joints;
+    info.name = clips[c].ref.path;
+    const PoseMatrix est = method.denoise(noisy, info);
     const auto e = accel_error_per_frame(positions_mm(m, joints, est), positions_mm(m, joints, clean), N, J);
     std::vector<bool> near(N, false);
     {
@@ -86,14 +91,7 @@ std::vector<SeamFigures> run_seam_evaluation(const EvalOptions& o) {
   std::vector<SeamFigures> rows;
   Progress bar("seams", static_cast<long>(o.methods.size()), o.quiet);
   for (const auto& m : o.methods) {
-    MethodSpec spec;
-    std::unique_ptr<Denoiser> d;
-    try {
-      spec = MethodSpec::parse(m);
-      d = method_registry().make(spec, o.context);
-    } catch (const std::invalid_argument& e) {
-      throw InputError("--methods", e.what());
-    }
+    const auto d = o.registry->make(m, o.context);
     rows.push_back(seam_accel(*d, test, joints, NoiseSpec{}, o.seed));
     bar.update(static_cast<long>(rows.size()), m);
   }

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "mdn/data/dataset.hpp"
-#include "mdn/denoise/denoiser.hpp"
+#include "mdn/denoise/method.hpp"
 #include "mdn/noise/noise_model.hpp"
 
 namespace mdn {
@@ -31,7 +31,7 @@ struct SeamFigures {
   double worst_clip_ratio = 0;
 };
 
-SeamFigures seam_accel(Denoiser& method, const std::vector<Clip>& clips, const std::vector<int>& joints, const NoiseSpec& noise,
+SeamFigures seam_accel(const Method& method, const std::vector<DatasetClip>& clips, const std::vector<int>& joints, const NoiseSpec& noise,
                        unsigned long long seed, int radius = 5, int nominal_window = 60);
 
 }  // namespace mdn

@@ -145,7 +145,7 @@ Motion read_amass(const std::string& path, const AmassReadOptions& options) {
   if (!fr) throw InputError(path, "missing key 'mocap_framerate'");
   if (fr->numbers.size() != 1 || !(fr->numbers[0] > 0) || !std::isfinite(fr->numbers[0]))
     throw InputError(path + ":mocap_framerate", "expected one positive number");
-  auto src = std::make_shared<MotionSource>();
+  auto src = std::make_shared<AmassSource>();
   src->format = "amass";
   src->pose_width = W;
   if (z.count("betas")) src->betas = need(z, "betas", path).numbers;
@@ -185,7 +185,7 @@ void write_amass(const Motion& m, const std::string& path) {
   const std::vector<int> map = smpl_joint_map(m.skeleton());
   if (map.empty())
     throw InputError(path, "this skeleton cannot be written as AMASS/SMPL npz (it needs the 24 SMPL joints; write .bvh instead)");
-  const MotionSource* src = m.source() && m.source()->format == "amass" ? m.source().get() : nullptr;
+  const auto* src = dynamic_cast<const AmassSource*>(m.source().get());
   const int W = src ? src->pose_width : 72;
   const int N = m.num_frames();
   const int body_joints = W == 72 ? 24 : 22;

@@ -18,6 +18,14 @@
 
 namespace mdn {
 
+/// What the AMASS reader keeps of a file besides its pose and translation values (`values`:
+/// frames x (pose_width + 3)): the body shape, the gender and the pose width.
+struct AmassSource : ClipSource {
+  std::vector<double> betas;
+  std::string gender;
+  int pose_width = 0;  // 72 (SMPL) or 156 (SMPL-H)
+};
+
 struct AmassReadOptions {
   bool allow_nonfinite = false;
   std::string smpl_model;  // optional SMPL-format model .npz

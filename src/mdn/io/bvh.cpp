@@ -291,7 +291,7 @@ Motion parse_bvh(std::string_view text, const std::string& name, const BvhReadOp
                      "Frames: declares " + std::to_string(declared) + " frames but the file can hold at most " +
                          std::to_string((data.size() / 2 + 1) / C));
 
-  auto source = std::make_shared<MotionSource>();
+  auto source = std::make_shared<BvhSource>();
   source->format = "bvh";
   source->frame_time_text = frame_time_text;
   source->values.resize(declared, C);
@@ -459,7 +459,8 @@ std::string format_bvh(const Motion& m) {
     for (auto it = children[j].rbegin(); it != children[j].rend(); ++it) stack.push_back(*it);
   }
   o << "MOTION\nFrames:\t" << m.num_frames() << "\n";
-  const MotionSource* src = m.source() && m.source()->format == "bvh" && m.source()->values.cols() == C ? m.source().get() : nullptr;
+  const auto* src = dynamic_cast<const BvhSource*>(m.source().get());
+  if (src && src->values.cols() != C) src = nullptr;
   if (src && !src->frame_time_text.empty() && std::abs(1.0 / m.fps() - std::strtod(src->frame_time_text.c_str(), nullptr)) < 1e-15)
     o << "Frame Time:\t" << src->frame_time_text << "\n";
   else

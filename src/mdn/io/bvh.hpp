@@ -20,6 +20,16 @@
 
 namespace mdn {
 
+/// What the BVH reader keeps of a file besides its channel values: the original text of every
+/// value (with `keep_text`), for byte-exact write-back, and the "Frame Time:" value as written.
+struct BvhSource : ClipSource {
+  std::string text;
+  std::vector<uint32_t> token_start;  // per value, row-major like `values`
+  std::vector<uint16_t> token_length;
+  std::string frame_time_text;
+  bool has_text() const { return !token_start.empty(); }
+};
+
 struct BvhReadOptions {
   bool keep_text = true;         // keep the original text of every value
   bool allow_nonfinite = false;  // keep NaN/inf values (for --fill); otherwise an error

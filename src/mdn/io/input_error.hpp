@@ -2,6 +2,7 @@
 // malformed, too large, or of the wrong kind). The message is one line, "file:line: what was
 // expected, what was found" (the line is left out when it does not apply). The mdn command prints
 // it and exits with code 2; anything else that escapes is a failure (exit 1).
+// Public header (include/mdn/mdn.hpp).
 #pragma once
 
 #include <stdexcept>

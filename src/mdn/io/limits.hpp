@@ -1,5 +1,6 @@
 // Resource limits for readers. The defaults fit any real motion-capture file with room to spare;
 // a file beyond them is refused with an InputError before memory is taken for it.
+// Public header (include/mdn/mdn.hpp).
 #pragma once
 
 #include <cstdint>

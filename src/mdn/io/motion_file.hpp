@@ -1,5 +1,6 @@
 // Reading and writing a motion by file name: the extension picks the format (.bvh, or .npz for
 // AMASS/SMPL). Writers are atomic.
+// Public header (include/mdn/mdn.hpp).
 #pragma once
 
 #include <string>

@@ -19,27 +19,31 @@ torch::Tensor laplacian(const torch::Tensor& x) {  // [T, C] -> [T-2, C]
   return x.narrow(0, 2, T - 2) - 2 * x.narrow(0, 1, T - 2) + x.narrow(0, 0, T - 2);
 }
 
-class LatentMethod : public Denoiser {
+// Rotations of the prior's body joints at the prior's rate, as windows of `window` frames.
+class LatentMethod : public Method {
  public:
   LatentMethod(std::shared_ptr<const Prior> prior, std::string name, int window)
-      : prior_(std::move(prior)), vae_(prior_->vae), name_(std::move(name)), window_(window) {}
-  std::string name() const override { return name_; }
-  std::vector<std::string> required_joints() const override { return joint_names(prior_->skeleton, prior_->body_joints); }
-  double required_fps() const override { return prior_->fps; }
-  int window_frames() const override { return window_; }
-  PoseMatrix denoise(const PoseMatrix& noisy, double fps) override {
-    if (noisy.cols() != prior_->vae->config().input_dim)
-      throw std::invalid_argument(name_ + ": the pose has " + std::to_string(noisy.cols()) + " values per frame, the prior expects " +
-                                  std::to_string(prior_->vae->config().input_dim));
-    return denoise_windowed(noisy, window_, window_ / 3, WindowFunction([&](const Track& w) { return window(w); }));
+      : prior_(std::move(prior)), vae_(prior_->vae), name_(std::move(name)) {
+    req_.kinds = {ClipKind::Rotations};
+    req_.any_channels = false;
+    req_.joints = joint_names(prior_->skeleton, prior_->body_joints);
+    req_.fps = prior_->fps;
+    req_.window = window;
   }
+  std::string name() const override { return name_; }
+  const MethodRequirements& requirements() const override { return req_; }
 
  protected:
-  virtual PoseMatrix window(const PoseMatrix& y) = 0;
+  void run(const TrackView& noisy, TrackSpan out, const TrackInfo&) const override {
+    int index = 0;
+    out = denoise_windowed(Track(noisy), req_.window, req_.window / 3, WindowFunction([&](const Track& w) { return window(w, index++); }));
+  }
+  /// One window; `index` counts the windows of this run from 0.
+  virtual PoseMatrix window(const PoseMatrix& y, int index) const = 0;
   std::shared_ptr<const Prior> prior_;
   Vae vae_;
   std::string name_;
-  int window_;
+  MethodRequirements req_;
 };
 
 class LatentInterpolation : public LatentMethod {
@@ -48,7 +52,7 @@ class LatentInterpolation : public LatentMethod {
       : LatentMethod(std::move(p), std::move(name), 60), kind_(kind), step_(step) {}
 
  protected:
-  PoseMatrix window(const PoseMatrix& y) override {
+  PoseMatrix window(const PoseMatrix& y, int) const override {
     const Eigen::MatrixXd z = prior_->encode_mean(y);
     return prior_->decode(keyframe_interpolate(z, step_, kind_));
   }
@@ -64,25 +68,27 @@ class LatentDescent : public LatentMethod {
       : LatentMethod(std::move(p), std::move(name), 60), lambda_(lambda), iterations_(iterations), lr_(lr), pose_penalty_(pose_penalty) {}
 
  protected:
-  PoseMatrix window(const PoseMatrix& yin) override {
+  PoseMatrix window(const PoseMatrix& yin, int) const override {
+    Vae vae = vae_;
     const auto y = to_tensor(yin);
     torch::Tensor z;
     {
       torch::NoGradGuard ng;
-      z = vae_->encode(y).first.clone();
+      z = vae->encode(y).first.clone();
     }
     z.set_requires_grad(true);
     torch::optim::Adam opt({z}, torch::optim::AdamOptions(lr_));
     for (int it = 0; it < iterations_; ++it) {
-      const auto x = vae_->decode(z);
+      const auto x = vae->decode(z);
       auto loss = (x - y).pow(2).sum();
       if (y.size(0) >= 3) loss = loss + lambda_ * laplacian(pose_penalty_ ? x : z).abs().sum();
-      opt.zero_grad();
-      loss.backward();
+      // The gradient of z alone: the shared prior's parameters collect nothing, so that one
+      // configured method can serve several threads.
+      z.mutable_grad() = torch::autograd::grad({loss}, {z})[0];
       opt.step();
     }
     torch::NoGradGuard ng;
-    return to_matrix(vae_->decode(z));
+    return to_matrix(vae->decode(z));
   }
 
  private:
@@ -98,10 +104,10 @@ class SinusoidDictionary : public LatentMethod {
       : LatentMethod(std::move(p), std::move(name), 60), spec_(spec), beta_(beta), iterations_(iterations), lr_(lr), paper_(paper) {}
 
  protected:
-  PoseMatrix window(const PoseMatrix& y) override {
+  PoseMatrix window(const PoseMatrix& y, int index) const override {
     SinusoidSpec s = spec_;
     s.fs = prior_->fps;
-    return paper_ ? dictionary_paper(*prior_, y, s, beta_, iterations_, lr_, seed_++).pose : dictionary_fast(*prior_, y, s, beta_, iterations_).pose;
+    return paper_ ? dictionary_paper(*prior_, y, s, beta_, iterations_, lr_, index).pose : dictionary_fast(*prior_, y, s, beta_, iterations_).pose;
   }
 
  private:
@@ -110,10 +116,9 @@ class SinusoidDictionary : public LatentMethod {
   int iterations_;
   double lr_;
   bool paper_;
-  unsigned long long seed_ = 0;
 };
 
-std::shared_ptr<const Prior> prior_of(const MethodContext& c) { return shared_prior(c.prior, c.models_dir); }
+std::shared_ptr<const Prior> prior_of(const MethodContext& c, const ModelStore& store) { return shared_prior(c.prior, store); }
 
 std::string param_text(const MethodSpec& s, const std::vector<std::pair<std::string, std::string>>& defaults) {
   std::string t;
@@ -134,20 +139,22 @@ double dictionary_objective(const Prior& prior, const torch::Tensor& a, const to
 DictionaryResult dictionary_paper(const Prior& prior, const PoseMatrix& yin, const SinusoidSpec& spec, double beta, int iterations,
                                   double lr, unsigned long long seed) {
   check_band(spec);
-  torch::manual_seed(seed);
+  auto gen = at::detail::createCPUGenerator(seed);  // this call's own generator: no global torch state
   Vae vae = prior.vae;
   const int L = vae->config().latent, H = spec.harmonics;
   const auto y = to_tensor(yin);
   const auto basis = sinusoid_basis(static_cast<int>(yin.rows()), spec);
-  auto a = (0.03 * torch::randn({L, H})).set_requires_grad(true);
-  auto phi = (2 * M_PI * torch::rand({L, H})).set_requires_grad(true);
-  auto b = (0.03 * torch::randn({L})).set_requires_grad(true);
+  auto a = (0.03 * torch::randn({L, H}, gen)).set_requires_grad(true);
+  auto phi = (2 * M_PI * torch::rand({L, H}, gen)).set_requires_grad(true);
+  auto b = (0.03 * torch::randn({L}, gen)).set_requires_grad(true);
   torch::optim::Adam opt({a, phi, b}, torch::optim::AdamOptions(lr));
   for (int it = 0; it < iterations; ++it) {
     const auto x = vae->decode(sinusoid_trajectory(a, phi, b, basis));
     const auto loss = (x - y).pow(2).sum() + beta * a.abs().sum();
-    opt.zero_grad();
-    loss.backward();
+    const auto g = torch::autograd::grad({loss}, {a, phi, b});  // the shared prior's parameters collect nothing
+    a.mutable_grad() = g[0];
+    phi.mutable_grad() = g[1];
+    b.mutable_grad() = g[2];
     opt.step();
   }
   DictionaryResult r;
@@ -271,36 +278,40 @@ DictionaryResult dictionary_fast(const Prior& prior, const PoseMatrix& yin, cons
 }
 
 void register_latent_methods(MethodRegistry& reg) {
+  auto add = [&](MethodInfo info) {
+    info.shipped_model = "cmu_prior.pt";  // the prior used when no --prior is given
+    reg.add(std::move(info));
+  };
   for (const std::string kind : {"nearest", "linear", "quadratic", "cubic"}) {
     const std::vector<std::pair<std::string, std::string>> p = {{"step", "10"}};
-    reg.add({"latent-interp-" + kind, "latent", "Encode, keep 1 latent code in `step`, " + kind + " interpolation, decode (paper 4.1; step=10 is the paper's)", p,
+    add({"latent-interp-" + kind, "latent", "Encode, keep 1 latent code in `step`, " + kind + " interpolation, decode (paper 4.1; step=10 is the paper's)", p,
              {"step=1", "step=2", "step=3", "step=5", "step=10"},
-             [kind, p](const MethodSpec& s, const MethodContext& c) {
+             [kind, p](const MethodSpec& s, const MethodContext& c, const ModelStore& store) {
                const int step = s.integer("step", 10);
                if (step < 1) throw std::invalid_argument("method '" + s.name + "': step must be at least 1");
-               return std::make_unique<LatentInterpolation>(prior_of(c), s.name + param_text(s, p), parse_interpolation_kind(kind), step);
+               return std::make_unique<LatentInterpolation>(prior_of(c, store), s.name + param_text(s, p), parse_interpolation_kind(kind), step);
              }});
   }
   {
     const std::vector<std::pair<std::string, std::string>> p = {{"lambda", "0.1"}, {"iterations", "200"}, {"lr", "0.01"}, {"penalty", "pose"}};
-    reg.add({"latent-descent", "latent", "Optimise the latent trajectory: ||f(z)-y||^2 + lambda ||Lap||_1 on the decoded pose or on z (4.2)", p,
+    add({"latent-descent", "latent", "Optimise the latent trajectory: ||f(z)-y||^2 + lambda ||Lap||_1 on the decoded pose or on z (4.2)", p,
              {"lambda=0.1:penalty=pose", "lambda=1:penalty=pose", "lambda=3:penalty=pose", "lambda=1:penalty=latent", "lambda=10:penalty=latent"},
-             [p](const MethodSpec& s, const MethodContext& c) {
+             [p](const MethodSpec& s, const MethodContext& c, const ModelStore& store) {
                const double l = s.number("lambda", 0.1), lr = s.number("lr", 0.01);
                const int it = s.integer("iterations", 200);
                const std::string pen = s.string("penalty", "pose");
                if (pen != "pose" && pen != "latent") throw std::invalid_argument("method 'latent-descent': penalty is pose or latent");
                if (l < 0 || it < 0 || !(lr > 0)) throw std::invalid_argument("method 'latent-descent': lambda >= 0, iterations >= 0, lr > 0");
-               return std::make_unique<LatentDescent>(prior_of(c), "latent-descent" + param_text(s, p), l, it, lr, pen == "pose");
+               return std::make_unique<LatentDescent>(prior_of(c, store), "latent-descent" + param_text(s, p), l, it, lr, pen == "pose");
              }});
   }
   {
     const std::vector<std::pair<std::string, std::string>> p = {{"mode", "fast"}, {"harmonics", "16"}, {"f0", "0.25"}, {"beta", "0.02"},
                                                                  {"iterations", "0"}, {"lr", "0.001"}};
-    reg.add({"sinusoid-dict", "latent",
-             "Sparse sinusoidal dictionary over the latent trajectory (4.3); mode paper (Adam, 2000 it.) or fast (warm start, Levenberg-Marquardt, FISTA; iterations 0 = 3 LM steps)", p,
+    add({"sinusoid-dict", "latent",
+             "Sparse sinusoidal dictionary over the latent trajectory (4.3); mode paper (Adam, 2000 it., random start seeded by the window's index in the clip) or fast (warm start, Levenberg-Marquardt, FISTA; iterations 0 = 3 LM steps)", p,
              {"harmonics=8:beta=0.02", "harmonics=12:beta=0.02", "harmonics=16:beta=0.02", "harmonics=12:beta=1", "harmonics=16:beta=1"},
-             [p](const MethodSpec& s, const MethodContext& c) {
+             [p](const MethodSpec& s, const MethodContext& c, const ModelStore& store) {
                const std::string mode = s.string("mode", "fast");
                if (mode != "fast" && mode != "paper") throw std::invalid_argument("method 'sinusoid-dict': mode is fast or paper");
                SinusoidSpec spec;
@@ -315,7 +326,7 @@ void register_latent_methods(MethodRegistry& reg) {
                named.params.erase(std::remove_if(named.params.begin(), named.params.end(), [](const auto& kv) { return kv.first == "iterations"; }),
                                   named.params.end());
                named.params.emplace_back("iterations", std::to_string(it));
-               return std::make_unique<SinusoidDictionary>(prior_of(c), "sinusoid-dict" + param_text(named, p), spec, beta, it, lr, mode == "paper");
+               return std::make_unique<SinusoidDictionary>(prior_of(c, store), "sinusoid-dict" + param_text(named, p), spec, beta, it, lr, mode == "paper");
              }});
   }
 }

@@ -10,7 +10,8 @@
 //  - sinusoid dictionary (4.3, equations 5 and 6): every latent dimension is a sum of Nh
 //    harmonics plus a bias; the objective is ||f(z) - y||^2 + beta sum |a_i| (squared error
 //    summed over frames and components). Mode "paper": the paper's procedure (amplitudes and
-//    biases from N(0, 0.03), phases uniform, Adam at 1e-3 for 2000 iterations). Mode "fast":
+//    biases from N(0, 0.03), phases uniform, Adam at 1e-3 for 2000 iterations), the random start
+//    of a clip's window k drawn from a generator of its own seeded with k. Mode "fast":
 //    the trajectory is linear in (a cos phi, a sin phi) = W, so start from the least-squares fit
 //    of the posterior means, run `iterations` (default 3) Levenberg-Marquardt steps on W through the
 //    decoder's forward-mode Jacobian (the amplitude norms by reweighted least squares), then 5
@@ -21,7 +22,8 @@
 
 #include <memory>
 
-#include "mdn/denoise/denoiser.hpp"
+#include "mdn/denoise/method.hpp"
+#include "mdn/data/pose_vector.hpp"
 #include "mdn/nn/prior.hpp"
 #include "mdn/nn/sinusoid_basis.hpp"
 

@@ -1,61 +1,52 @@
 // The neural denoisers as methods: "mdn-denoiser" (the best shipped model, the default of
 // `mdn denoise`), "lstm-sinusoid" (the paper's model, shipped), and "neural" (any model file
-// trained by `mdn train-denoiser`, given with --model).
-#include <map>
-#include <mutex>
-
+// trained by `mdn train-denoiser`, given with --model). Each runs on its model's body joints at
+// its model's rate, in windows of its model's length (nn/denoiser_model.hpp).
+#include "mdn/learned/prior_cache.hpp"
 #include "mdn/learned/register_learned.hpp"
-#include "mdn/nn/denoiser_model.hpp"
 
 namespace mdn {
 
 namespace {
 
-std::shared_ptr<const DenoiserModel> shared_model(const std::string& path) {
-  static std::mutex mu;
-  static std::map<std::string, std::shared_ptr<const DenoiserModel>> cache;
-  std::lock_guard<std::mutex> lock(mu);
-  auto it = cache.find(path);
-  if (it != cache.end()) return it->second;
-  auto m = std::make_shared<const DenoiserModel>(DenoiserModel::load(path));
-  cache[path] = m;
-  return m;
-}
-
-class NeuralMethod : public Denoiser {
+class NeuralMethod : public Method {
  public:
-  NeuralMethod(std::string name, std::shared_ptr<const DenoiserModel> m) : name_(std::move(name)), model_(std::move(m)) {}
-  std::string name() const override { return name_; }
-  std::vector<std::string> required_joints() const override { return model_->body_joint_names(); }
-  double required_fps() const override { return model_->fps; }
-  int window_frames() const override { return model_->config().window; }
-  PoseMatrix denoise(const PoseMatrix& noisy, double) override {
-    if (noisy.cols() != model_->config().input_dim)
-      throw std::invalid_argument(name_ + ": the pose has " + std::to_string(noisy.cols()) + " values per frame, the model expects " +
-                                  std::to_string(model_->config().input_dim));
-    return model_->denoise(noisy);
+  NeuralMethod(std::string name, std::shared_ptr<const DenoiserModel> m) : name_(std::move(name)), model_(std::move(m)) {
+    req_.kinds = {ClipKind::Rotations};
+    req_.any_channels = false;
+    req_.joints = model_->body_joint_names();
+    req_.fps = model_->fps;
+    req_.window = model_->config().window;
   }
+  std::string name() const override { return name_; }
+  const MethodRequirements& requirements() const override { return req_; }
+
+ protected:
+  void run(const TrackView& noisy, TrackSpan out, const TrackInfo&) const override { out = model_->denoise(Track(noisy)); }
 
  private:
   std::string name_;
   std::shared_ptr<const DenoiserModel> model_;
+  MethodRequirements req_;
 };
 
 }  // namespace
 
 void register_neural_methods(MethodRegistry& r) {
   for (const std::string name : {"mdn-denoiser", "lstm-sinusoid"}) {
-    r.add({name, "neural",
-           name == "mdn-denoiser" ? "The best shipped neural denoiser (models/mdn-denoiser.pt; see docs/models.md)"
-                                  : "The paper's denoiser: BiLSTM, sinusoid head, frozen VAE decoder (models/lstm-sinusoid.pt)",
-           {}, {}, [name](const MethodSpec&, const MethodContext& c) {
-             return std::make_unique<NeuralMethod>(name, shared_model(c.models_dir + "/" + name + ".pt"));
-           }});
+    MethodInfo info{name, "neural",
+                    name == "mdn-denoiser" ? "The best shipped neural denoiser (models/mdn-denoiser.pt; see docs/models.md)"
+                                           : "The paper's denoiser: BiLSTM, sinusoid head, frozen VAE decoder (models/lstm-sinusoid.pt)",
+                    {}, {}, [name](const MethodSpec&, const MethodContext&, const ModelStore& store) {
+                      return std::make_unique<NeuralMethod>(name, shared_denoiser(store.models_dir + "/" + name + ".pt", store));
+                    }};
+    info.shipped_model = name + ".pt";
+    r.add(std::move(info));
   }
   r.add({"neural", "neural", "A model trained by `mdn train-denoiser`, given with --model PATH", {}, {},
-         [](const MethodSpec&, const MethodContext& c) {
+         [](const MethodSpec&, const MethodContext& c, const ModelStore& store) {
            if (c.model.empty()) throw std::invalid_argument("method 'neural' needs --model PATH");
-           return std::make_unique<NeuralMethod>("neural:" + c.model, shared_model(c.model));
+           return std::make_unique<NeuralMethod>("neural:" + c.model, shared_denoiser(c.model, store));
          }});
 }
 

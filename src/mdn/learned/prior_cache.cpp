@@ -1,20 +1,14 @@
 #include "mdn/learned/prior_cache.hpp"
 
-#include <map>
-#include <mutex>
-
 namespace mdn {
 
-std::shared_ptr<const Prior> shared_prior(const std::string& path, const std::string& models_dir) {
-  static std::mutex mu;
-  static std::map<std::string, std::shared_ptr<const Prior>> cache;
-  const std::string p = path.empty() ? models_dir + "/cmu_prior.pt" : path;
-  std::lock_guard<std::mutex> lock(mu);
-  auto it = cache.find(p);
-  if (it != cache.end()) return it->second;
-  auto prior = std::make_shared<const Prior>(Prior::load(p));
-  cache[p] = prior;
-  return prior;
+std::shared_ptr<const Prior> shared_prior(const std::string& path, const ModelStore& store) {
+  const std::string p = path.empty() ? store.models_dir + "/cmu_prior.pt" : path;
+  return store.cache.get<Prior>(p, [&] { return Prior::load(p); });
+}
+
+std::shared_ptr<const DenoiserModel> shared_denoiser(const std::string& path, const ModelStore& store) {
+  return store.cache.get<DenoiserModel>(path, [&] { return DenoiserModel::load(path); });
 }
 
 }  // namespace mdn

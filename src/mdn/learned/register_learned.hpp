@@ -1,5 +1,5 @@
-// Registers the learned methods (latent methods over the prior, neural denoisers) with the
-// method registry. Called once by the mdn command when it is built with LibTorch.
+// Registers the learned methods (latent methods over the prior, neural denoisers) with a method
+// registry, and makes the standard registry (classical and learned methods) in one call.
 #pragma once
 
 #include "mdn/denoise/registry.hpp"
@@ -9,5 +9,7 @@ namespace mdn {
 void register_latent_methods(MethodRegistry& r);
 void register_neural_methods(MethodRegistry& r);
 void register_learned_methods(MethodRegistry& r);
+/// Every method, classical and learned, with the shipped models of `models_dir`.
+MethodRegistry standard_registry(const std::string& models_dir);
 
 }  // namespace mdn

@@ -20,14 +20,12 @@ PriorData load_impl(const std::string& folder, const DatasetOptions& options, co
     if (!diff.empty()) throw InputError(c.ref.path, "skeleton differs from the folder's first clip (" + clips.front().ref.path + "): " + diff);
   }
   d.skeleton = sk;
-  std::vector<Clip> train;
+  std::vector<DatasetClip> train;
   for (const auto& c : clips)
     if (c.ref.split == Split::Train) train.push_back(c);
   if (train.empty()) throw InputError(folder, "no clip falls in the training split");
   if (names) {
-    std::string missing;
-    d.body_joints = joints_by_name(sk, *names, &missing);
-    if (d.body_joints.empty()) throw InputError(folder, "clips have no joint '" + missing + "'");
+    d.body_joints = joints_by_name(sk, *names, folder);
   } else {
     d.body_joints = select_moving_joints(train);
     if (d.body_joints.empty()) throw InputError(folder, "no joint moves in the training split");

@@ -1,0 +1,34 @@
+// The public C++ surface of mdn: what an outside program includes (one header) and links
+// (`mdn_core`, plus `mdn_torch` for the learned methods). Everything else in src/ may change.
+//
+//   clips       core/clip.hpp (Clip = Motion | Keypoints), core/motion.hpp, core/keypoints.hpp,
+//               core/skeleton.hpp, core/keypoint_layout.hpp, core/clip_description.hpp,
+//               core/rotation.hpp
+//   I/O         io/motion_file.hpp (read_motion / write_motion by extension), io/limits.hpp
+//   errors      io/input_error.hpp (InputError: "file:line: what", the CLI's exit 2)
+//   methods     denoise/registry.hpp (MethodRegistry, the method strings of `mdn methods`),
+//               denoise/method.hpp (Method, Stream, TrackInfo), denoise/requirements.hpp,
+//               denoise/method_spec.hpp, denoise/model_cache.hpp, filters/track.hpp (views)
+//   driving     denoise/clip_denoise.hpp (a method over a whole clip)
+// Learned methods: learned/register_learned.hpp (`standard_registry`), in `mdn_torch`.
+// None of these headers includes LibTorch, cairo, cgif, libzip, zlib, fmt or nlohmann-json
+// (tests/public_api checks it).
+#pragma once
+
+#include "mdn/core/clip.hpp"
+#include "mdn/core/clip_description.hpp"
+#include "mdn/core/keypoint_layout.hpp"
+#include "mdn/core/keypoints.hpp"
+#include "mdn/core/motion.hpp"
+#include "mdn/core/rotation.hpp"
+#include "mdn/core/skeleton.hpp"
+#include "mdn/denoise/clip_denoise.hpp"
+#include "mdn/denoise/method.hpp"
+#include "mdn/denoise/method_spec.hpp"
+#include "mdn/denoise/model_cache.hpp"
+#include "mdn/denoise/registry.hpp"
+#include "mdn/denoise/requirements.hpp"
+#include "mdn/filters/track.hpp"
+#include "mdn/io/input_error.hpp"
+#include "mdn/io/limits.hpp"
+#include "mdn/io/motion_file.hpp"

@@ -1,0 +1,58 @@
+// `mdn denoise` writes, for every method on three shared clips (CMU at 120 fps, the same skeleton
+// LF-only from three.js, a Bandai file with 6-channel joints), the very bytes the binary wrote
+// before the core redesign: tests/fixtures/denoise_digests.tsv holds their SHA-256 digests and
+// exit codes, made by scripts/denoise_digests.sh with that binary; this test reruns the script.
+// LibTorch's kernels are pinned to AVX2 by the script; on a CPU without AVX2 and FMA the learned
+// rows cannot be reproduced bit for bit and are left out, saying so.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "support/test_support.hpp"
+
+using namespace mdn::test;
+
+namespace {
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);)
+    if (!l.empty()) out.push_back(l);
+  return out;
+}
+
+bool cpu_has_avx2_fma() {
+  std::ifstream f("/proc/cpuinfo");
+  std::string all((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  return all.find(" avx2") != std::string::npos && all.find(" fma") != std::string::npos;
+}
+
+bool learned(const std::string& row) {
+  for (const char* m : {"--method latent-", "--method sinusoid-dict", "--method mdn-denoiser", "--method lstm-sinusoid", "--method neural"})
+    if (row.find(m) != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST(DenoiseIdentity, EveryMethodWritesTheSameBytesAsBeforeTheRedesign) {
+  MDN_REQUIRE_DATA(data);
+  const std::string src = MDN_SOURCE_DIR;
+  const auto expected = lines_of(read_text(src + "/tests/fixtures/denoise_digests.tsv"));
+  ASSERT_EQ(expected.size(), 66u);
+  const RunResult r = run_shell("bash " + src + "/scripts/denoise_digests.sh " + MDN_BINARY + " " + data);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto got = lines_of(r.out);
+  ASSERT_EQ(got.size(), expected.size()) << r.out;
+  const bool pinned = cpu_has_avx2_fma();
+  if (!pinned) std::cout << "note: this CPU has no AVX2/FMA: the learned methods' rows are not compared bit for bit\n";
+  int compared = 0;
+  for (size_t i = 0; i < expected.size(); ++i) {
+    if (!pinned && learned(expected[i])) continue;
+    EXPECT_EQ(got[i], expected[i]);
+    ++compared;
+  }
+  EXPECT_GE(compared, 36);  // the classical rows at least
+}
