@@ -3,7 +3,8 @@
 // before the core redesign: tests/fixtures/denoise_digests.tsv holds their SHA-256 digests and
 // exit codes, made by scripts/denoise_digests.sh with that binary; this test reruns the script.
 // LibTorch's kernels are pinned to AVX2 by the script; on a CPU without AVX2 and FMA the learned
-// rows cannot be reproduced bit for bit and are left out, saying so.
+// rows cannot be reproduced bit for bit, and a build without LibTorch has no learned method: their
+// rows are then left out, saying so.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -46,8 +47,10 @@ TEST(DenoiseIdentity, EveryMethodWritesTheSameBytesAsBeforeTheRedesign) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto got = lines_of(r.out);
   ASSERT_EQ(got.size(), expected.size()) << r.out;
-  const bool pinned = cpu_has_avx2_fma();
-  if (!pinned) std::cout << "note: this CPU has no AVX2/FMA: the learned methods' rows are not compared bit for bit\n";
+  const bool with_torch = run_mdn({"methods"}).out.find("mdn-denoiser") != std::string::npos;
+  const bool pinned = cpu_has_avx2_fma() && with_torch;
+  if (!with_torch) std::cout << "note: this build has no LibTorch: the learned methods' rows are left out\n";
+  else if (!pinned) std::cout << "note: this CPU has no AVX2/FMA: the learned methods' rows are not compared bit for bit\n";
   int compared = 0;
   for (size_t i = 0; i < expected.size(); ++i) {
     if (!pinned && learned(expected[i])) continue;
