@@ -22,7 +22,31 @@ std::string split_name(Split s) {
   }
 }
 
+SplitSpec bandai_split() {
+  SplitSpec s;
+  s.test = {"angry", "old", "proud"};
+  s.validation = {"happy", "tired"};
+  s.train = {"active", "childish", "chimpira", "feminine", "giant", "masculinity", "musical", "normal", "not-confident", "sad"};
+  return s;
+}
+
+std::string bandai_style(const std::string& path) {
+  const std::string stem = fs::path(path).stem().string();
+  std::vector<std::string> parts;
+  for (size_t p = 0;;) {
+    const size_t q = stem.find('_', p);
+    parts.push_back(stem.substr(p, q == std::string::npos ? std::string::npos : q - p));
+    if (q == std::string::npos) break;
+    p = q + 1;
+  }
+  if (parts.size() != 4 || parts[0].rfind("dataset-", 0) != 0 || parts[3].empty() || parts[2].empty()) return {};
+  if (!std::all_of(parts[3].begin(), parts[3].end(), [](unsigned char c) { return std::isdigit(c); })) return {};
+  return parts[2];
+}
+
 std::string subject_of(const std::string& path) {
+  const std::string style = bandai_style(path);
+  if (!style.empty()) return style;
   const fs::path p(path);
   const std::string stem = p.stem().string();
   const auto us = stem.find('_');
@@ -30,7 +54,7 @@ std::string subject_of(const std::string& path) {
   return p.parent_path().filename().string();
 }
 
-std::vector<ClipRef> scan_clips(const std::string& folder, const SplitSpec& spec) {
+std::vector<ClipRef> scan_clips(const std::string& folder, const SplitSpec* given) {
   std::error_code ec;
   if (!fs::exists(folder, ec)) throw InputError(folder, "no such folder");
   std::vector<ClipRef> out;
@@ -49,6 +73,8 @@ std::vector<ClipRef> scan_clips(const std::string& folder, const SplitSpec& spec
   }
   if (out.empty()) throw InputError(folder, "holds no .bvh or .npz clips");
   std::sort(out.begin(), out.end(), [](const ClipRef& a, const ClipRef& b) { return a.path < b.path; });
+  const bool bandai = std::all_of(out.begin(), out.end(), [](const ClipRef& c) { return !bandai_style(c.path).empty(); });
+  const SplitSpec spec = given ? *given : bandai ? bandai_split() : SplitSpec{};
   auto in = [](const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); };
   bool any_known = false;
   for (auto& c : out) {

@@ -1,16 +1,21 @@
-// Dataset: the clips of a folder, split by subject, prepared as the models see them.
+// Dataset: the clips of a folder, split by subject (or style), prepared as the models see them.
 //
 // Contract. `scan_clips` finds .bvh and .npz files under a folder (recursively, sorted by path).
-// A clip's subject is the part of its file name before the first '_' (CMU: "02_01.bvh" -> "02"),
-// or its parent folder's name when the name has no '_'. The default split is PROTOCOL.md's
-// (train 01 05 06 13 14, validation 07, test 02 08); a folder whose subjects are all outside it
-// is split by subject, deterministically: the subjects sorted by name, every 10th to validation
-// and every 10th + 1 to test, or, with fewer than three subjects, by clip in the same pattern.
+// A clip's group is what the split goes by: for a Bandai Namco file name
+// "dataset-N_{content}_{style}_{id}" its style; otherwise its subject, the part of its file name
+// before the first '_' (CMU: "02_01.bvh" -> "02"), or its parent folder's name when the name has
+// no '_'. The rules of PROTOCOL.md: a folder whose clips are all Bandai files is split by style
+// (test angry old proud, validation happy tired, train the rest); otherwise by CMU subject (train
+// 01 05 06 13 14, validation 07, test 02 08). A folder none of whose groups a rule names (the
+// user's own data) is split by group, deterministically: the groups sorted by name, every 10th to
+// validation and every 10th + 1 to test, or, with fewer than three groups, by clip in the same
+// pattern. A spec given by the caller replaces the folder's rule.
 // Prepared clips have cgspeed's reference T-pose frame dropped (io/reference_pose.hpp) and are
 // resampled to `fps` (30: every 4th frame of a 120 fps clip, exactly).
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,16 +32,21 @@ struct SplitSpec {
   std::vector<std::string> validation{"07"};
   std::vector<std::string> test{"02", "08"};
 };
+/// PROTOCOL.md's split of the Bandai Namco dataset, by style.
+SplitSpec bandai_split();
 
 struct ClipRef {
   std::string path;
-  std::string subject;
+  std::string subject;  // the split group: subject, or style for Bandai files
   Split split = Split::Train;
 };
 
+/// The style of a Bandai Namco file name ("dataset-1_walk_angry_001.bvh" -> "angry"), or "".
+std::string bandai_style(const std::string& path);
+/// The clip's split group (see above).
 std::string subject_of(const std::string& path);
-/// InputError when the folder is missing or holds no clips.
-std::vector<ClipRef> scan_clips(const std::string& folder, const SplitSpec& spec = {});
+/// With no `spec`, the folder's own rule (see above). InputError when the folder is missing or holds no clips.
+std::vector<ClipRef> scan_clips(const std::string& folder, const SplitSpec* spec = nullptr);
 
 struct DatasetClip {
   ClipRef ref;
@@ -46,7 +56,7 @@ struct DatasetClip {
 struct DatasetOptions {
   double fps = 30.0;
   bool drop_tpose = true;
-  SplitSpec split;
+  std::optional<SplitSpec> split;  // nullopt: each folder's own rule
   std::string smpl_model;
 };
 

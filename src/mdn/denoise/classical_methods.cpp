@@ -28,6 +28,7 @@ class TrackMethod : public Method {
 
  protected:
   void run(const TrackView& in, TrackSpan out, const TrackInfo& info) const override { out = f_(Track(in), info.fps); }
+  Track run_track(const Track& in, const TrackInfo& info) const override { return f_(in, info.fps); }
 
  private:
   std::string name_;

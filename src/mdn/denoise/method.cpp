@@ -36,8 +36,15 @@ void Method::denoise(const TrackView& in, TrackSpan out, const TrackInfo& info) 
 }
 
 Track Method::denoise(const Track& in, const TrackInfo& info) const {
+  check_track(info, in.cols());
+  Track out = run_track(in, info);
+  if (out.rows() != in.rows() || out.cols() != in.cols()) throw std::logic_error(name() + " returned a track of another shape");
+  return out;
+}
+
+Track Method::run_track(const Track& in, const TrackInfo& info) const {
   Track out(in.rows(), in.cols());
-  denoise(view_of(in), span_of(out), info);
+  run(view_of(in), span_of(out), info);
   return out;
 }
 

@@ -73,6 +73,9 @@ class Method {
  protected:
   /// The offline run on a checked track; the default runs the method's stream over it.
   virtual void run(const TrackView& in, TrackSpan out, const TrackInfo& info) const;
+  /// The same on a track the caller owns, returning a new one: methods that compute into a
+  /// Track of their own override it to save the copies through views.
+  virtual Track run_track(const Track& in, const TrackInfo& info) const;
   /// Streaming methods: a new stream over `channels` values per frame.
   virtual std::unique_ptr<Stream> make_stream(const TrackInfo& info, int channels) const;
 

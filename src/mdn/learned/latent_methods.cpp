@@ -34,9 +34,10 @@ class LatentMethod : public Method {
   const MethodRequirements& requirements() const override { return req_; }
 
  protected:
-  void run(const TrackView& noisy, TrackSpan out, const TrackInfo&) const override {
+  void run(const TrackView& noisy, TrackSpan out, const TrackInfo& info) const override { out = run_track(Track(noisy), info); }
+  Track run_track(const Track& noisy, const TrackInfo&) const override {
     int index = 0;
-    out = denoise_windowed(Track(noisy), req_.window, req_.window / 3, WindowFunction([&](const Track& w) { return window(w, index++); }));
+    return denoise_windowed(noisy, req_.window, req_.window / 3, WindowFunction([&](const Track& w) { return window(w, index++); }));
   }
   /// One window; `index` counts the windows of this run from 0.
   virtual PoseMatrix window(const PoseMatrix& y, int index) const = 0;

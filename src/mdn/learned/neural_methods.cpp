@@ -23,6 +23,7 @@ class NeuralMethod : public Method {
 
  protected:
   void run(const TrackView& noisy, TrackSpan out, const TrackInfo&) const override { out = model_->denoise(Track(noisy)); }
+  Track run_track(const Track& noisy, const TrackInfo&) const override { return model_->denoise(noisy); }
 
  private:
   std::string name_;

@@ -8,7 +8,7 @@ namespace mdn {
 namespace {
 
 PriorData load_impl(const std::string& folder, const DatasetOptions& options, const std::vector<std::string>* names, bool quiet) {
-  auto refs = scan_clips(folder, options.split);
+  auto refs = scan_clips(folder, options.split ? &*options.split : nullptr);
   Progress bar("loading clips", static_cast<long>(refs.size()), quiet);
   auto clips = load_clips(refs, options, [&](int done, int) { bar.update(done); });
   bar.finish();
