@@ -1,6 +1,7 @@
 // The method layer (denoise/method.hpp) on the protocol's window shape (60 frames, 48 body-pose
 // values): each classical method made from its string and run through Method::denoise, against
-// the bare filter call, so that the interface's cost shows; and One-Euro pushed frame by frame
+// the bare filter call, so that the interface's cost shows (through caller views, and through the
+// value-returning call); and One-Euro pushed frame by frame
 // as a stream (per-frame latency).
 #include <benchmark/benchmark.h>
 
@@ -44,6 +45,15 @@ void run_method(benchmark::State& state, const char* spec) {
   state.SetItemsProcessed(state.iterations() * y.rows());
 }
 
+// The value-returning entry point the clip driver and the evaluation use.
+void run_method_track(benchmark::State& state, const char* spec) {
+  const auto m = registry().make(spec);
+  const Track y = window();
+  TrackInfo info;
+  for (auto _ : state) benchmark::DoNotOptimize(m->denoise(y, info));
+  state.SetItemsProcessed(state.iterations() * y.rows());
+}
+
 }  // namespace
 
 static void BM_GaussianFilterBare(benchmark::State& state) {
@@ -53,6 +63,7 @@ static void BM_GaussianFilterBare(benchmark::State& state) {
 }
 BENCHMARK(BM_GaussianFilterBare)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(run_method, gaussian, "gaussian")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(run_method_track, gaussian, "gaussian")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(run_method, savgol, "savgol")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(run_method, butterworth, "butterworth")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(run_method, laplacian, "laplacian")->Unit(benchmark::kMicrosecond);
@@ -64,6 +75,7 @@ static void BM_OneEuroFilterBare(benchmark::State& state) {
 }
 BENCHMARK(BM_OneEuroFilterBare)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(run_method, one_euro, "one-euro")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(run_method_track, one_euro, "one-euro")->Unit(benchmark::kMicrosecond);
 
 // One frame of 48 values pushed through an open One-Euro stream.
 static void BM_OneEuroStreamPush(benchmark::State& state) {
