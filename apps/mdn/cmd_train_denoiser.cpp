@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "training_flags.hpp"
 #include "mdn/train/denoiser_trainer.hpp"
 
 namespace mdn::cli {
@@ -52,14 +53,9 @@ void add_train_denoiser(CLI::App& app, Cli& cli) {
   cmd->add_option("--sigma-max", opt->o.sigma_max, "Largest sigma after the curriculum")->capture_default_str();
   cmd->add_option("--curriculum", opt->o.curriculum, "Fraction of the epochs over which sigma rises")->capture_default_str();
   cmd->add_option("--augment", opt->o.augment, "Speed, time-reversal and mirror augmentation of training windows (true/false)")->capture_default_str();
-  cmd->add_option("--patience", opt->o.patience, "Stop after N epochs without validation improvement (0: never)")->capture_default_str();
-  cmd->add_option("--stop-after", opt->o.stop_after, "Stop this run after N epochs (resume later)");
-  cmd->add_option("--seed", opt->o.seed, "Random seed")->capture_default_str();
-  cmd->add_option("--threads", opt->o.threads, "LibTorch intra-op threads")->capture_default_str();
-  cmd->add_option("--device", opt->device, "cpu | cuda")->capture_default_str();
-  cmd->add_flag("--resume", opt->o.resume, "Continue from the newest good checkpoint");
+  add_training_run_flags(cmd, opt->o, opt->device);
   cmd->callback([opt, &cli] {
-    if (opt->device != "cpu") throw std::runtime_error("--device " + opt->device + ": this build trains on the CPU only");
+    check_training_device(opt->device);
     apply_recipe(opt->recipe, opt->o);
     opt->o.quiet = cli.quiet;
     opt->o.command_line = cli.command_line;

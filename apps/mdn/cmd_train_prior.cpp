@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "training_flags.hpp"
 #include "mdn/train/prior_trainer.hpp"
 
 namespace mdn::cli {
@@ -36,14 +37,9 @@ void add_train_prior(CLI::App& app, Cli& cli) {
   cmd->add_option("--input-noise", opt->o.input_noise, "Std of noise added to encoder inputs, radians")->capture_default_str();
   cmd->add_option("--position-metric", opt->o.position_metric, "Weight of joint positions in the metric of the linear path's initial fit (0: plain PCA)")->capture_default_str();
   cmd->add_option("--mirror", opt->o.mirror, "Augment with left/right mirrored poses (true/false)")->capture_default_str();
-  cmd->add_option("--patience", opt->o.patience, "Stop after N epochs without validation improvement (0: never)")->capture_default_str();
-  cmd->add_option("--stop-after", opt->o.stop_after, "Stop this run after N epochs (resume later)");
-  cmd->add_option("--seed", opt->o.seed, "Random seed")->capture_default_str();
-  cmd->add_option("--threads", opt->o.threads, "LibTorch intra-op threads")->capture_default_str();
-  cmd->add_option("--device", opt->device, "cpu | cuda")->capture_default_str();
-  cmd->add_flag("--resume", opt->o.resume, "Continue from the newest good checkpoint");
+  add_training_run_flags(cmd, opt->o, opt->device);
   cmd->callback([opt, &cli] {
-    if (opt->device != "cpu") throw std::runtime_error("--device " + opt->device + ": this build trains on the CPU only");
+    check_training_device(opt->device);
     opt->o.quiet = cli.quiet;
     opt->o.command_line = cli.command_line;
     const auto r = train_prior(opt->o);
