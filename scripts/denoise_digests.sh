@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Prints, for every method on three shared clips, the exit code and the SHA-256 of what
 # `mdn denoise` writes: the table tests/cli/denoise_identity_test.cpp checks the binary against.
-# It was written once by the binary before the core redesign (issue 14); rerunning it with a
-# later binary shows what changed. Usage: scripts/denoise_digests.sh MDN_BINARY [DATA] > table.tsv
+# It was written once by the binary before the core redesign (issue 14), its Bandai rows once more
+# when Bandai's Hips became the motion root (issue 15); rerunning it with a later binary shows what
+# changed. Usage: scripts/denoise_digests.sh MDN_BINARY [DATA] > table.tsv
 # The CPU kernels of OpenBLAS and ATen are pinned (AVX2), so that learned methods give the same
 # bytes on any x86-64 machine that has AVX2 and FMA.
 set -uo pipefail

@@ -14,7 +14,7 @@ namespace mdn::cli {
 void add_noise(CLI::App& app, Cli& cli) {
   auto* cmd = app.add_subcommand("noise", "Add noise to a clip's body pose (the paper's i.i.d. axis-angle noise by default)");
   struct Options {
-    std::string in, out, model = "gaussian";
+    std::string in, out, model = "gaussian", space = "auto";
     unsigned long long seed = 0;
     bool force = false;
     NoiseSpec spec;
@@ -33,6 +33,7 @@ void add_noise(CLI::App& app, Cli& cli) {
   cmd->add_option("--dropout-max-frames", opt->spec.dropout_max_frames, "Dropout: longest run of held frames")->capture_default_str();
   cmd->add_option("--root-position-sigma", opt->spec.root_position_sigma, "Also jitter the root position (file units)");
   cmd->add_option("--root-rotation-sigma", opt->spec.root_rotation_sigma, "Also jitter the root orientation (radians)");
+  cmd->add_option("--space", opt->space, "auto | axis-angle | rotation: add to the axis-angle vectors (the paper's noise) or perturb each rotation as R exp(e) in the joint's own frame; auto: axis-angle on skeletons whose frames are aligned (CMU, SMPL), rotation otherwise (Bandai)")->capture_default_str();
   cmd->add_option("--joints", opt->joints, "Joints to corrupt (default: the body joints)")->delimiter(',');
   cmd->add_option("--seed", opt->seed, "Random seed")->capture_default_str();
   cmd->add_flag("--force", opt->force, "Allow OUT to be the same file as IN");
@@ -51,6 +52,11 @@ void add_noise(CLI::App& app, Cli& cli) {
       body = default_body_joints(m);
     } else {
       body = joints_by_name(m.skeleton(), opt->joints, opt->in);
+    }
+    try {
+      opt->spec.space = opt->space == "auto" ? default_noise_space({&m}, body) : parse_noise_space(opt->space);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--space", std::string(e.what()) + " (or auto)");
     }
     Motion noisy = noisy_motion(m, body, opt->spec, opt->seed);
     write_motion(noisy, opt->out);

@@ -2,6 +2,10 @@
 // LF-only from three.js, a Bandai file with 6-channel joints), the very bytes the binary wrote
 // before the core redesign: tests/fixtures/denoise_digests.tsv holds their SHA-256 digests and
 // exit codes, made by scripts/denoise_digests.sh with that binary; this test reruns the script.
+// The Bandai rows were written anew once, on purpose, when the motion root became Bandai's Hips
+// below its static joint_Root (PROTOCOL.md; core/motion_analysis.hpp): Hips' rotation and the
+// body translation it carries are now filtered as the root, not Hips as a body joint. Every
+// other row is still the pre-redesign binary's.
 // LibTorch's kernels are pinned to AVX2 by the script; on a CPU without AVX2 and FMA the learned
 // rows cannot be reproduced bit for bit, and a build without LibTorch has no learned method: their
 // rows are then left out, saying so.

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
+#include "mdn/core/motion_analysis.hpp"
 #include "mdn/data/mirror.hpp"
 #include "mdn/io/input_error.hpp"
 #include "mdn/io/bvh.hpp"
@@ -80,4 +83,38 @@ TEST(Dataset, WindowsAndUnknownSubjects) {
   EXPECT_EQ(refs[0].split, Split::Train);
   EXPECT_EQ(refs[1].split, Split::Validation);
   EXPECT_EQ(refs[2].split, Split::Test);
+}
+
+// PROTOCOL.md's second dataset: split by style (33 / 22 / 119 clips, 5,692 / 3,755 / 22,467
+// frames), 20 body joints, the pelvis orientation carried by Hips below a static joint_Root.
+TEST(Dataset, BandaiSplitsByStyleAndItsRootIsHips) {
+  MDN_REQUIRE_DATA(data);
+  const auto refs = scan_clips(data + "/bandai");
+  ASSERT_EQ(refs.size(), 174u);
+  std::map<Split, int> clips;
+  for (const auto& r : refs) {
+    ++clips[r.split];
+    EXPECT_EQ(r.subject, bandai_style(r.path));
+    if (r.split == Split::Test) EXPECT_TRUE(r.subject == "angry" || r.subject == "old" || r.subject == "proud") << r.path;
+    if (r.split == Split::Validation) EXPECT_TRUE(r.subject == "happy" || r.subject == "tired") << r.path;
+  }
+  EXPECT_EQ(clips[Split::Test], 33);
+  EXPECT_EQ(clips[Split::Validation], 22);
+  EXPECT_EQ(clips[Split::Train], 119);
+  std::vector<ClipRef> test_refs;
+  for (const auto& r : refs)
+    if (r.split == Split::Test) test_refs.push_back(r);
+  const auto test = load_clips(test_refs, DatasetOptions{});
+  long frames = 0;
+  for (const auto& c : test) frames += c.motion.num_frames();
+  EXPECT_EQ(frames, 5692);
+  const Motion& m = test.front().motion;
+  EXPECT_EQ(m.skeleton().joint(motion_root(m)).name, "Hips");
+  const auto joints = select_moving_joints(test);
+  EXPECT_EQ(joints.size(), 20u);
+  for (int j : joints) EXPECT_NE(m.skeleton().joint(j).name, "Hips");
+  EXPECT_EQ(bandai_style("dataset-1_walk-back_not-confident_001.bvh"), "not-confident");
+  EXPECT_EQ(bandai_style("02_01.bvh"), "");
+  // A CMU clip's root is its own root.
+  EXPECT_EQ(motion_root(read_bvh(data + "/cmu/02/02_01.bvh")), 0);
 }

@@ -1,5 +1,6 @@
 #include "mdn/core/clip_description.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -26,6 +27,8 @@ std::string ClipDescription::summary() const {
   s << " at " << fps << " fps";
   return s.str();
 }
+
+bool same_fps(double a, double b) { return std::abs(a - b) <= 1e-5 * std::max(std::abs(a), std::abs(b)); }
 
 double check_fps(double fps, const std::string& what) {
   if (!std::isfinite(fps) || !(fps > 0)) {

@@ -37,5 +37,8 @@ struct ClipDescription {
 
 /// std::invalid_argument unless `fps` is finite and positive; `what` names the value in the message.
 double check_fps(double fps, const std::string& what = "frame rate");
+/// Whether two frame rates are the same rate as files write them: within 1e-5 of each other,
+/// relatively (BVH frame times carry 6 or 7 digits: "0.0333333" is 30.00003 fps).
+bool same_fps(double a, double b);
 
 }  // namespace mdn

@@ -81,7 +81,7 @@ Motion resample(const Motion& m, double fps) {
   check_fps(fps, "target frame rate");
   const double ratio = m.fps() / fps;
   const double rounded = std::round(ratio);
-  if (rounded >= 1 && std::abs(ratio - rounded) < 1e-6 * ratio) {
+  if (rounded >= 1 && same_fps(ratio, rounded)) {
     Motion out = m.decimate(0, static_cast<int>(rounded));
     out.set_fps(fps);
     return out;

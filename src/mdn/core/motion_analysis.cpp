@@ -4,6 +4,22 @@
 
 namespace mdn {
 
+int motion_root(const Motion& m) {
+  const Skeleton& sk = m.skeleton();
+  auto still = [&](int j, bool rotation_too) {
+    for (int f = 1; f < m.num_frames(); ++f)
+      if ((rotation_too && m.rotation(f, j).coeffs() != m.rotation(0, j).coeffs()) || m.translation(f, j) != m.translation(0, j)) return false;
+    return true;
+  };
+  int r = 0;
+  while (r < sk.num_joints() && m.num_frames() > 1 && still(r, true)) {
+    const auto kids = sk.children(r);
+    if (kids.size() != 1 || still(kids.front(), false)) break;
+    r = kids.front();
+  }
+  return r;
+}
+
 std::vector<int> animated_joints(const Motion& m, int begin, int end, double tolerance_rad) {
   if (end < 0) end = m.num_frames();
   std::vector<int> out;

@@ -108,7 +108,7 @@ std::vector<ClipRef> scan_clips(const std::string& folder, const SplitSpec* give
 
 Motion prepare_motion(const Motion& raw, const DatasetOptions& options) {
   Motion m = options.drop_tpose && has_reference_tpose(raw) ? raw.slice(1, raw.num_frames()) : raw;
-  if (std::abs(m.fps() - options.fps) > 1e-9 * options.fps) m = resample(m, options.fps);
+  if (!same_fps(m.fps(), options.fps)) m = resample(m, options.fps);
   return m;
 }
 
@@ -135,7 +135,8 @@ std::vector<int> select_moving_joints(const std::vector<DatasetClip>& clips, dou
   for (const auto& c : clips)
     for (int j : animated_joints(c.motion, 0, -1, tol)) moves[j] = true;
   std::vector<int> out;
-  for (int j = 1; j < sk.num_joints(); ++j)
+  const int root = motion_root(clips[0].motion);
+  for (int j = root + 1; j < sk.num_joints(); ++j)
     if (moves[j] && sk.has_full_rotation(j)) out.push_back(j);
   return out;
 }

@@ -11,7 +11,8 @@
 // validation and every 10th + 1 to test, or, with fewer than three groups, by clip in the same
 // pattern. A spec given by the caller replaces the folder's rule.
 // Prepared clips have cgspeed's reference T-pose frame dropped (io/reference_pose.hpp) and are
-// resampled to `fps` (30: every 4th frame of a 120 fps clip, exactly).
+// resampled to `fps` (30: every 4th frame of a 120 fps clip, exactly; a clip already at that rate,
+// as core/clip_description.hpp's same_fps reads it, is kept as it is).
 #pragma once
 
 #include <functional>

@@ -13,8 +13,9 @@ std::vector<int> default_body_joints(const Motion& m) {
     for (int j = 1; j <= 21; ++j) out.push_back(m.skeleton().find(smpl_joint_names()[j]));
     return out;
   }
+  const int root = motion_root(m);
   for (int j : animated_joints(m, has_reference_tpose(m) ? 1 : 0))
-    if (j != 0 && m.skeleton().has_full_rotation(j)) out.push_back(j);
+    if (j > root && m.skeleton().has_full_rotation(j)) out.push_back(j);
   return out;
 }
 

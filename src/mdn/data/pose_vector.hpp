@@ -18,8 +18,8 @@ namespace mdn {
 using PoseMatrix = Eigen::MatrixXd;
 
 /// The body joints of a single clip when no model says otherwise: SMPL joints 1..21 for an SMPL
-/// skeleton, else the non-root joints with three rotation channels that move in the clip
-/// (ignoring a cgspeed reference T-pose frame).
+/// skeleton, else the joints below the motion root (core/motion_analysis.hpp) with three rotation
+/// channels that move in the clip (ignoring a cgspeed reference T-pose frame).
 std::vector<int> default_body_joints(const Motion& m);
 
 PoseMatrix body_pose(const Motion& m, const std::vector<int>& joints);

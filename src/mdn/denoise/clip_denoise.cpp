@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "mdn/core/motion_analysis.hpp"
 #include "mdn/data/pose_vector.hpp"
 #include "mdn/io/reference_pose.hpp"
 #include "mdn/io/input_error.hpp"
@@ -13,12 +14,12 @@ namespace {
 // Axis-angle tracks of the root's position and orientation, or nothing when the method filters
 // only body poses.
 void denoise_root(const Method& method, const Motion& noisy, Motion& out, const std::string& name) {
-  const int F = noisy.num_frames();
+  const int F = noisy.num_frames(), r = motion_root(noisy);
   Track pos(F, 3), quat(F, 4);
-  Quat prev = noisy.rotation(0, 0);
+  Quat prev = noisy.rotation(0, r);
   for (int f = 0; f < F; ++f) {
-    pos.row(f) = noisy.translation(f, 0).transpose();
-    const Quat q = same_hemisphere(noisy.rotation(f, 0), prev);
+    pos.row(f) = noisy.translation(f, r).transpose();
+    const Quat q = same_hemisphere(noisy.rotation(f, r), prev);
     quat.row(f) << q.w(), q.x(), q.y(), q.z();
     prev = q;
   }
@@ -31,28 +32,28 @@ void denoise_root(const Method& method, const Motion& noisy, Motion& out, const 
   const Track fq = method.denoise(quat, info);
   // Only the root's position channels carry its translation; a root without them keeps its offset.
   bool has_position = false;
-  for (Channel c : noisy.skeleton().joint(0).channels) has_position = has_position || !is_rotation(c);
+  for (Channel c : noisy.skeleton().joint(r).channels) has_position = has_position || !is_rotation(c);
   for (int f = 0; f < F; ++f) {
-    if (has_position) out.translation(f, 0) = fp.row(f).transpose();
+    if (has_position) out.translation(f, r) = fp.row(f).transpose();
     const Quat q(fq(f, 0), fq(f, 1), fq(f, 2), fq(f, 3));
-    out.rotation(f, 0) = q.norm() > 1e-12 ? q.normalized() : noisy.rotation(f, 0);
+    out.rotation(f, r) = q.norm() > 1e-12 ? q.normalized() : noisy.rotation(f, r);
   }
 }
 
 Motion denoise_at_rate(const Method& d, const Motion& clip, const std::vector<int>& joints, const ClipDenoiseOptions& o, const std::string& name) {
   const double fps = d.requirements().fps;
-  if (fps <= 0 || std::abs(clip.fps() - fps) < 1e-6 * fps) return denoise_motion(d, clip, joints, o, name);
+  if (fps <= 0 || same_fps(clip.fps(), fps)) return denoise_motion(d, clip, joints, o, name);
   const Motion low = resample(clip, fps);
   const Motion den = denoise_motion(d, low, joints, o, name);
   const Motion back = resample(den, clip.fps());
   Motion out = clip;
-  const int n = back.num_frames();
+  const int n = back.num_frames(), r = motion_root(clip);
   for (int f = 0; f < out.num_frames() && n > 0; ++f) {
     const int g = std::min(f, n - 1);
     for (int j : joints) out.rotation(f, j) = back.rotation(g, j);
     if (!o.keep_root) {
-      out.rotation(f, 0) = back.rotation(g, 0);
-      out.translation(f, 0) = back.translation(g, 0);
+      out.rotation(f, r) = back.rotation(g, r);
+      out.translation(f, r) = back.translation(g, r);
     }
   }
   return out;
@@ -65,7 +66,7 @@ Keypoints denoise_keypoints(const Method& method, const Keypoints& clip, const s
   info.kind = TrackKind::Coordinates;
   info.fps = clip.fps();
   const double rate = method.requirements().fps;
-  if (rate > 0 && std::abs(rate - clip.fps()) > 1e-6 * rate)
+  if (rate > 0 && !same_fps(rate, clip.fps()))
     throw InputError(name, method.name() + " runs at " + std::to_string(rate) + " fps; keypoint clips are not resampled for it");
   info.layout = clip.shared_layout();
   info.name = name;

@@ -6,7 +6,8 @@
 //  - the joints: those given by name, else the method's own (a learned model's, in its order),
 //    else the non-root joints with three rotation channels that move (data/pose_vector.hpp);
 //  - their rotations become the body-pose track (continuous axis-angle) the method denoises;
-//    unless `keep_root` or the method takes only body poses, the root translation (per axis,
+//    unless `keep_root` or the method takes only body poses, the root's (the motion root of
+//    core/motion_analysis.hpp: Bandai's Hips below its static joint_Root) translation (per axis,
 //    where the root has position channels) and orientation (a sign-aligned quaternion track,
 //    re-normalised) go through the method too. Every other channel is passed through untouched;
 //  - the cgspeed reference T-pose frame, when present (io/reference_pose.hpp), is left exactly as

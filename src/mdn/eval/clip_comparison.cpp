@@ -12,7 +12,7 @@ void check_comparable(const Motion& clean, const Motion& est, const std::string&
   if (!diff.empty()) throw InputError(name, "skeleton differs from the clean clip's: " + diff);
   if (clean.num_frames() != est.num_frames())
     throw InputError(name, "has " + std::to_string(est.num_frames()) + " frames, the clean clip " + std::to_string(clean.num_frames()));
-  if (std::abs(clean.fps() - est.fps()) > 1e-6 * clean.fps()) throw InputError(name, "has another frame rate than the clean clip");
+  if (!same_fps(clean.fps(), est.fps())) throw InputError(name, "has another frame rate than the clean clip");
 }
 
 void motion_speed_accel(const Motion& m, std::vector<double>& speed, std::vector<double>& accel) {
@@ -41,6 +41,7 @@ ClipComparison compare_clip(const Motion& clean, const Motion& est, const std::v
   std::sort(frames.begin(), frames.end());
   if (!frames.empty()) {
     c.row.mpjpe_max = frames.back();
+    c.row.worst_window_mpjpe = c.row.mpjpe_mm;  // the clip is the one window
     c.row.mpjpe_p95 = frames[std::min(frames.size() - 1, static_cast<size_t>(0.95 * (frames.size() - 1) + 0.5))];
   }
   // The estimate's body joints on the clean root: the curves show only what the method changed.

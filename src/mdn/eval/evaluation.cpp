@@ -66,11 +66,29 @@ SplitClips load_split_clips(const std::string& data, bool with_validation, bool 
   return s;
 }
 
+NoiseSpace evaluation_noise_space(const SplitClips& clips, const std::string& choice) {
+  if (choice != "auto") {
+    try {
+      return parse_noise_space(choice);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--noise-space", std::string(e.what()) + " (or auto)");
+    }
+  }
+  std::vector<const Motion*> ms;
+  for (const auto& c : clips.train.empty() ? clips.test : clips.train) ms.push_back(&c.motion);
+  return default_noise_space(ms, clips.joints);
+}
+
 std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
   if (o.split != "test" && o.split != "validation") throw InputError("--split", "expected test or validation, got '" + o.split + "'");
   std::vector<std::string> titles;
-  const auto specs = protocol_specs(o.protocol, o.seed, o.windows, o.length, &titles);
+  auto specs = protocol_specs(o.protocol, o.seed, o.windows, o.length, &titles);
   const SplitClips clips = load_split_clips(o.data, true, o.quiet);
+  const NoiseSpace space = evaluation_noise_space(clips, o.noise_space);
+  for (size_t t = 0; t < specs.size(); ++t) {
+    specs[t].noise.space = space;
+    if (space == NoiseSpace::Rotation) titles[t] += " on rotations, R exp(e) (MSE: squared geodesic angle / 3)";
+  }
   const auto& val = clips.validation;
   const auto& test = clips.test;
   const std::vector<int>& joints = clips.joints;
@@ -149,14 +167,14 @@ std::string markdown_table(const EvalTable& t) {
     }
   std::string s = "### " + t.title + fmt::format(" ({} windows of {} frames, seed {}{})\n\n", t.spec.windows, t.spec.length, t.spec.seed,
                                                  t.split == "test" ? "" : ", " + t.split + " split");
-  s += "| method | MSE | grad | lap | MPJPE mm | accel mm/f^2 | MPJPE p95 | MPJPE max | ms/clip |";
+  s += "| method | MSE | grad | lap | MPJPE mm | accel mm/f^2 | MPJPE p95 | MPJPE max | worst window MPJPE | ms/clip |";
   if (gauss) s += " MSE vs best Gaussian | MPJPE vs best Gaussian |";
-  s += "\n|---|---|---|---|---|---|---|---|---|";
+  s += "\n|---|---|---|---|---|---|---|---|---|---|";
   if (gauss) s += "---|---|";
   s += "\n";
   for (const auto& r : t.rows) {
-    s += fmt::format("| {} | {:.5f} | {:.5f} | {:.5f} | {:.1f} | {:.2f} | {:.1f} | {:.1f} | {:.2f} |", r.method, r.mse, r.grad, r.lap,
-                     r.mpjpe_mm, r.accel, r.mpjpe_p95, r.mpjpe_max, r.ms_per_clip);
+    s += fmt::format("| {} | {:.5f} | {:.5f} | {:.5f} | {:.1f} | {:.2f} | {:.1f} | {:.1f} | {:.1f} | {:.2f} |", r.method, r.mse, r.grad, r.lap,
+                     r.mpjpe_mm, r.accel, r.mpjpe_p95, r.mpjpe_max, r.worst_window_mpjpe, r.ms_per_clip);
     if (gauss)
       s += fmt::format(" {:+.1f}% | {:+.1f}% |", 100.0 * (r.mse / gauss->mse - 1), 100.0 * (r.mpjpe_mm / gauss->mpjpe_mm - 1));
     s += "\n";
@@ -191,7 +209,7 @@ nlohmann::json tables_json(const std::vector<EvalTable>& tables, const EvalOptio
     for (const auto& r : t.rows)
       rows.push_back({{"method", r.method}, {"mse", r.mse}, {"grad", r.grad}, {"lap", r.lap}, {"mpjpe_mm", r.mpjpe_mm},
                       {"accel", r.accel}, {"ms_per_clip", r.ms_per_clip}, {"mpjpe_p95_mm", r.mpjpe_p95}, {"mpjpe_max_mm", r.mpjpe_max},
-                      {"chosen_on_validation", r.chosen_on_validation}, {"validation_scores", r.validation_scores}});
+                      {"worst_window_mpjpe_mm", r.worst_window_mpjpe}, {"chosen_on_validation", r.chosen_on_validation}, {"validation_scores", r.validation_scores}});
     ts.push_back({{"title", t.title}, {"noise", describe(t.spec.noise)}, {"windows", t.spec.windows}, {"length", t.spec.length}, {"rows", rows}});
   }
   out["tables"] = ts;
@@ -200,11 +218,11 @@ nlohmann::json tables_json(const std::vector<EvalTable>& tables, const EvalOptio
 }
 
 std::string tables_csv(const std::vector<EvalTable>& tables) {
-  std::string s = "table,noise,method,mse,grad,lap,mpjpe_mm,accel,ms_per_clip,mpjpe_p95_mm,mpjpe_max_mm,chosen_on_validation\n";
+  std::string s = "table,noise,method,mse,grad,lap,mpjpe_mm,accel,ms_per_clip,mpjpe_p95_mm,mpjpe_max_mm,worst_window_mpjpe_mm,chosen_on_validation\n";
   for (size_t i = 0; i < tables.size(); ++i)
     for (const auto& r : tables[i].rows)
-      s += fmt::format("{},\"{}\",{},{},{},{},{},{},{},{},{},{}\n", i, describe(tables[i].spec.noise), r.method, r.mse, r.grad, r.lap, r.mpjpe_mm,
-                       r.accel, r.ms_per_clip, r.mpjpe_p95, r.mpjpe_max, r.chosen_on_validation);
+      s += fmt::format("{},\"{}\",{},{},{},{},{},{},{},{},{},{},{}\n", i, describe(tables[i].spec.noise), r.method, r.mse, r.grad, r.lap, r.mpjpe_mm,
+                       r.accel, r.ms_per_clip, r.mpjpe_p95, r.mpjpe_max, r.worst_window_mpjpe, r.chosen_on_validation);
   return s;
 }
 

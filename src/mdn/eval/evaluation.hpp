@@ -45,6 +45,9 @@ struct EvalOptions {
   /// method is then measured on the validation windows, the very windows the grid methods were
   /// tuned on (when tune_windows is 0), which favours the tuned filters.
   std::string split = "test";
+  /// "auto" (noise/noise_model.hpp's default_noise_space on the training clips: axis-angle on CMU,
+  /// rotation on Bandai), "axis-angle" or "rotation".
+  std::string noise_space = "auto";
 };
 
 /// The clips of a data folder by the PROTOCOL.md subject split, prepared as the dataset prepares
@@ -56,6 +59,9 @@ struct SplitClips {
   std::vector<int> joints;
 };
 SplitClips load_split_clips(const std::string& data, bool with_validation, bool quiet);
+
+/// The noise space of a dataset's tables: `choice` unless "auto", else the training clips' default.
+NoiseSpace evaluation_noise_space(const SplitClips& clips, const std::string& choice);
 
 std::vector<WindowSetSpec> protocol_specs(const std::string& protocol, unsigned long long seed, int windows, int length,
                                           std::vector<std::string>* titles);

@@ -6,6 +6,17 @@ namespace mdn {
 
 double mean_squared_difference(const PoseMatrix& a, const PoseMatrix& b) { return a.size() ? (a - b).array().square().mean() : 0.0; }
 
+double mean_squared_geodesic(const PoseMatrix& a, const PoseMatrix& b) {
+  if (a.size() == 0) return 0.0;
+  double s = 0;
+  for (Eigen::Index f = 0; f < a.rows(); ++f)
+    for (Eigen::Index k = 0; k < a.cols() / 3; ++k) {
+      const double angle = rotation_angle_between(axis_angle_to_quat(a.block<1, 3>(f, 3 * k).transpose()), axis_angle_to_quat(b.block<1, 3>(f, 3 * k).transpose()));
+      s += angle * angle / 3;
+    }
+  return s / (static_cast<double>(a.rows()) * (a.cols() / 3));
+}
+
 double mean_squared_gradient(const PoseMatrix& x) {
   if (x.rows() < 2) return 0.0;
   return (x.bottomRows(x.rows() - 1) - x.topRows(x.rows() - 1)).array().square().mean();
@@ -25,9 +36,9 @@ Eigen::MatrixX3d positions_mm(const Motion& motion, const std::vector<int>& join
 }
 
 WindowMetrics measure_window(const Motion& clean_motion, const std::vector<int>& joints, const PoseMatrix& clean,
-                             const PoseMatrix& est, const Eigen::MatrixX3d* clean_pos) {
+                             const PoseMatrix& est, const Eigen::MatrixX3d* clean_pos, bool geodesic_mse) {
   WindowMetrics w;
-  w.mse = mean_squared_difference(est, clean);
+  w.mse = geodesic_mse ? mean_squared_geodesic(est, clean) : mean_squared_difference(est, clean);
   w.grad = mean_squared_gradient(est);
   w.lap = mean_squared_laplacian(est);
   const Eigen::MatrixX3d pc = clean_pos ? *clean_pos : positions_mm(clean_motion, joints, clean);

@@ -6,7 +6,10 @@
 // and components (grad and lap of the estimate); MPJPE is the mean Euclidean distance in mm over
 // every joint of the skeleton (End Sites excluded); accel the mean distance, mm per frame^2,
 // between second differences of the joint positions. `per_frame_mpjpe` lists each frame's MPJPE.
-// Millimetres use the skeleton's unit_mm (1 when unknown: file units).
+// Millimetres use the skeleton's unit_mm (1 when unknown: file units). With `geodesic_mse`
+// (PROTOCOL.md, skeletons whose frames carry large rest rotations), MSE is the mean over joints
+// and frames of the squared geodesic angle between estimate and clean, divided by 3 (the
+// axis-angle MSE for small errors).
 #pragma once
 
 #include <vector>
@@ -26,7 +29,9 @@ struct WindowMetrics {
 Eigen::MatrixX3d positions_mm(const Motion& motion, const std::vector<int>& joints, const PoseMatrix& pose);
 
 WindowMetrics measure_window(const Motion& clean_motion, const std::vector<int>& joints, const PoseMatrix& clean,
-                             const PoseMatrix& estimate, const Eigen::MatrixX3d* clean_positions_mm = nullptr);
+                             const PoseMatrix& estimate, const Eigen::MatrixX3d* clean_positions_mm = nullptr, bool geodesic_mse = false);
+/// Mean over joints and frames of (geodesic angle)^2 / 3.
+double mean_squared_geodesic(const PoseMatrix& a, const PoseMatrix& b);
 
 double mean_squared_difference(const PoseMatrix& a, const PoseMatrix& b);
 double mean_squared_gradient(const PoseMatrix& x);

@@ -47,7 +47,11 @@ MethodRow evaluate_method(const Method& method, const WindowSet& set) {
     const auto t0 = std::chrono::steady_clock::now();
     const PoseMatrix est = method.denoise(w.noisy, info);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const WindowMetrics m = measure_window(w.clean_motion, set.joints, w.clean, est, &w.clean_positions_mm);
+    const WindowMetrics m = measure_window(w.clean_motion, set.joints, w.clean, est, &w.clean_positions_mm, set.spec.noise.space == NoiseSpace::Rotation);
+    if (m.mpjpe_mm > row.worst_window_mpjpe || row.worst_window < 0) {
+      row.worst_window_mpjpe = m.mpjpe_mm;
+      row.worst_window = static_cast<int>(&w - set.windows.data());
+    }
     row.mse += m.mse;
     row.grad += m.grad;
     row.lap += m.lap;

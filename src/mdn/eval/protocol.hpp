@@ -48,7 +48,9 @@ struct MethodRow {
   std::string chosen_on_validation;  // parameters picked on validation ("" when given or none)
   std::vector<std::pair<std::string, double>> validation_scores;  // each grid candidate and its validation score
   double mse = 0, grad = 0, lap = 0, mpjpe_mm = 0, accel = 0, ms_per_clip = 0;
-  double mpjpe_p95 = 0, mpjpe_max = 0;
+  double mpjpe_p95 = 0, mpjpe_max = 0;  // over frames
+  double worst_window_mpjpe = 0;          // the largest window MPJPE (do-no-harm: compare with noisy's)
+  int worst_window = -1;                  // its index in the window set
 };
 
 MethodRow evaluate_method(const Method& method, const WindowSet& set);

@@ -1,5 +1,8 @@
 #include "mdn/noise/noise_model.hpp"
 
+#include "mdn/core/motion_analysis.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <stdexcept>
@@ -33,6 +36,7 @@ std::string describe(const NoiseSpec& s) {
   }
   if (s.root_position_sigma > 0 || s.root_rotation_sigma > 0)
     d += fmt::format(" root_position_sigma={:g} root_rotation_sigma={:g}", s.root_position_sigma, s.root_rotation_sigma);
+  if (s.space == NoiseSpace::Rotation) d += " (on rotations: R exp(e))";
   return d;
 }
 
@@ -54,8 +58,39 @@ Vec3 compose(const Vec3& v, const Vec3& delta) {
 
 }  // namespace
 
+NoiseSpace parse_noise_space(const std::string& name) {
+  if (name == "axis-angle") return NoiseSpace::AxisAngle;
+  if (name == "rotation") return NoiseSpace::Rotation;
+  throw std::invalid_argument("expected axis-angle or rotation, found '" + name + "'");
+}
+
+std::string noise_space_name(NoiseSpace s) { return s == NoiseSpace::AxisAngle ? "axis-angle" : "rotation"; }
+
+NoiseSpace default_noise_space(const std::vector<const Motion*>& clips, const std::vector<int>& joints) {
+  std::vector<double> angles;
+  for (const Motion* m : clips)
+    for (int f = 0; f < m->num_frames(); f += std::max(1, m->num_frames() / 200))
+      for (int j : joints) angles.push_back(rotation_angle_between(m->rotation(f, j), Quat::Identity()));
+  if (angles.empty()) return NoiseSpace::AxisAngle;
+  std::nth_element(angles.begin(), angles.begin() + angles.size() / 2, angles.end());
+  return angles[angles.size() / 2] < M_PI / 6 ? NoiseSpace::AxisAngle : NoiseSpace::Rotation;
+}
+
 void add_noise(PoseMatrix& pose, double fps, const NoiseSpec& s, std::mt19937_64& rng) {
   const int F = static_cast<int>(pose.rows()), C = static_cast<int>(pose.cols());
+  if (s.space == NoiseSpace::Rotation && s.kind != NoiseKind::Dropout) {
+    // The same draws as the axis-angle noise of a zero pose, applied as R exp([e]x).
+    NoiseSpec additive = s;
+    additive.space = NoiseSpace::AxisAngle;
+    PoseMatrix e = PoseMatrix::Zero(F, C);
+    add_noise(e, fps, additive, rng);
+    for (int f = 0; f < F; ++f)
+      for (int j = 0; j < C / 3; ++j) {
+        const Vec3 v = pose.block<1, 3>(f, 3 * j).transpose();
+        pose.block<1, 3>(f, 3 * j) = axis_angle_near(axis_angle_to_quat(v) * axis_angle_to_quat(e.block<1, 3>(f, 3 * j).transpose()), v).transpose();
+      }
+    return;
+  }
   std::normal_distribution<double> n(0.0, 1.0);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   switch (s.kind) {
@@ -111,10 +146,11 @@ void add_noise(PoseMatrix& pose, double fps, const NoiseSpec& s, std::mt19937_64
 void add_root_noise(Motion& m, const NoiseSpec& s, std::mt19937_64& rng) {
   if (s.root_position_sigma <= 0 && s.root_rotation_sigma <= 0) return;
   std::normal_distribution<double> n(0.0, 1.0);
+  const int r = motion_root(m);
   for (int f = 0; f < m.num_frames(); ++f) {
-    if (s.root_position_sigma > 0) m.translation(f, 0) += s.root_position_sigma * Vec3(n(rng), n(rng), n(rng));
+    if (s.root_position_sigma > 0) m.translation(f, r) += s.root_position_sigma * Vec3(n(rng), n(rng), n(rng));
     if (s.root_rotation_sigma > 0)
-      m.rotation(f, 0) = (axis_angle_to_quat(s.root_rotation_sigma * Vec3(n(rng), n(rng), n(rng))) * m.rotation(f, 0)).normalized();
+      m.rotation(f, r) = (axis_angle_to_quat(s.root_rotation_sigma * Vec3(n(rng), n(rng), n(rng))) * m.rotation(f, r)).normalized();
   }
 }
 

@@ -14,6 +14,16 @@
 //  - mixture:    one of the above per window, drawn uniformly (training only).
 // Root noise (optional, `root_position_sigma` in file units, `root_rotation_sigma` radians) is
 // applied to a Motion by `add_root_noise`.
+//
+// Space (PROTOCOL.md). "axis-angle": the perturbations are added to the axis-angle vectors (the
+// paper's noise; spikes compose on the parent side). "rotation": each joint's rotation becomes
+// R exp([e]x), the perturbation e (the same draws) applied in the joint's own frame, so that the
+// noise is the same on every joint whatever rest rotation its local frame carries; the result is
+// the axis-angle vector nearest the clean one. Dropout holds frames in either space.
+// `default_noise_space` picks axis-angle on skeletons whose local frames are aligned with their
+// parents' in the clip's poses (median body-joint rotation angle below 30 degrees: CMU, SMPL),
+// rotation otherwise (Bandai's frames carry 90-180 degree rest rotations); on aligned skeletons the
+// two agree to first order.
 #pragma once
 
 #include <random>
@@ -26,6 +36,7 @@
 namespace mdn {
 
 enum class NoiseKind { Gaussian, Correlated, Spikes, Dropout };
+enum class NoiseSpace { AxisAngle, Rotation };
 
 struct NoiseSpec {
   NoiseKind kind = NoiseKind::Gaussian;
@@ -37,7 +48,14 @@ struct NoiseSpec {
   int dropout_max_frames = 10;
   double root_position_sigma = 0.0;
   double root_rotation_sigma = 0.0;
+  NoiseSpace space = NoiseSpace::AxisAngle;
 };
+
+/// "axis-angle" | "rotation"; std::invalid_argument otherwise.
+NoiseSpace parse_noise_space(const std::string& name);
+std::string noise_space_name(NoiseSpace s);
+/// See above: axis-angle where the median local rotation angle of `joints` over the clips' frames is below 30 degrees.
+NoiseSpace default_noise_space(const std::vector<const Motion*>& clips, const std::vector<int>& joints);
 
 /// "gaussian" | "correlated" | "spikes" | "dropout"; std::invalid_argument otherwise.
 NoiseKind parse_noise_kind(const std::string& name);
