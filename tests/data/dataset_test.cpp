@@ -8,6 +8,7 @@
 #include "mdn/data/mirror.hpp"
 #include "mdn/io/input_error.hpp"
 #include "mdn/io/bvh.hpp"
+#include "mdn/io/reference_pose.hpp"
 #include "support/test_support.hpp"
 
 using namespace mdn;
@@ -35,15 +36,28 @@ TEST(Dataset, ProtocolSplitAndPreparation) {
   EXPECT_EQ(train, 85);
   EXPECT_EQ(val, 12);
   EXPECT_EQ(test, 21);
-  // 02_01: 344 frames with the T-pose; 343 captured frames at 120 fps -> frames 1, 5, ..., 341: 86.
+  // 02_01: 344 frames with the T-pose; the T-pose and the converter's blend into the take are raw
+  // frames 0-8 (io/reference_pose.hpp); PROTOCOL.md's grid of every 4th frame from raw frame 1,
+  // from the take on: frames 9, 13, ..., 341: 84.
   const Motion raw = read_bvh(data + "/cmu/02/02_01.bvh");
+  EXPECT_EQ(frames_before_take(raw), 9);
   const Motion m = prepare_motion(raw, DatasetOptions{});
-  EXPECT_EQ(m.num_frames(), 86);
+  EXPECT_EQ(m.num_frames(), 84);
   EXPECT_NEAR(m.fps(), 30.0, 1e-9);
   for (int j = 0; j < m.num_joints(); ++j) {
-    EXPECT_EQ(m.rotation(0, j).coeffs(), raw.rotation(1, j).coeffs());
-    EXPECT_EQ(m.rotation(2, j).coeffs(), raw.rotation(9, j).coeffs());
+    EXPECT_EQ(m.rotation(0, j).coeffs(), raw.rotation(9, j).coeffs());
+    EXPECT_EQ(m.rotation(2, j).coeffs(), raw.rotation(17, j).coeffs());
   }
+  // The blend is no motion: every joint turns by up to 0.4 rad per frame at 120 fps there, a few
+  // hundredths of a radian in the take.
+  auto fastest_turn = [&](int f) {
+    double most = 0;
+    for (int j = 1; j < raw.num_joints(); ++j) most = std::max(most, rotation_angle_between(raw.rotation(f, j), raw.rotation(f + 1, j)));
+    return most;
+  };
+  EXPECT_GT(fastest_turn(1), 0.3);
+  EXPECT_LT(fastest_turn(9), 0.05);
+  EXPECT_EQ(frames_before_take(read_bvh(data + "/bandai/dataset-1_walk_normal_001.bvh")), 0);
 }
 
 TEST(Dataset, TheSixteenMovingJointsOfTheTrainingSplit) {

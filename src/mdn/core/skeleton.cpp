@@ -77,17 +77,30 @@ EulerOrder Skeleton::euler_order(int j) const {
 }
 
 double Skeleton::rest_height() const {
-  std::vector<Vec3> world(joints_.size());
+  // The figure starts at the first joint that branches: the offsets of a chain above it (a
+  // ground-level root over the hips, as Bandai's joint_Root over Hips) place the figure, they do
+  // not size it.
+  int body = 0;
+  for (std::vector<int> kids = children(0); kids.size() == 1; kids = children(body)) body = kids.front();
+  if (children(body).empty()) body = 0;  // a chain that never branches: all of it is the figure
+  std::vector<Vec3> world(joints_.size(), Vec3::Zero());
+  std::vector<bool> inside(joints_.size(), false);
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   auto grow = [&](const Vec3& p) {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   };
   for (size_t j = 0; j < joints_.size(); ++j) {
-    world[j] = (joints_[j].parent < 0 ? Vec3::Zero() : world[joints_[j].parent]) + (j == 0 ? Vec3::Zero() : joints_[j].offset);
-    grow(world[j]);
+    if (static_cast<int>(j) == body) {
+      inside[j] = true;
+    } else if (joints_[j].parent >= 0 && inside[joints_[j].parent]) {
+      inside[j] = true;
+      world[j] = world[joints_[j].parent] + joints_[j].offset;
+    }
+    if (inside[j]) grow(world[j]);
   }
-  for (const EndSite& e : end_sites_) grow(world[e.parent] + e.offset);
+  for (const EndSite& e : end_sites_)
+    if (inside[e.parent]) grow(world[e.parent] + e.offset);
   return (hi - lo).maxCoeff();
 }
 

@@ -62,7 +62,9 @@ class Skeleton {
   double unit_mm() const { return unit_mm_; }
   void set_unit_mm(double u) { unit_mm_ = u; }
 
-  /// Extent of the rest pose (joints and End Sites) along its largest axis, in file units.
+  /// Extent of the rest pose (joints and End Sites) along its largest axis, in file units, from the
+  /// first joint that branches down (a chain of single children above it only places the figure;
+  /// a skeleton that never branches is measured whole).
   double rest_height() const;
 
   /// Same names, parents and channel layout (offsets may differ). Empty string when equal,

@@ -107,7 +107,8 @@ std::vector<ClipRef> scan_clips(const std::string& folder, const SplitSpec* give
 }
 
 Motion prepare_motion(const Motion& raw, const DatasetOptions& options) {
-  Motion m = options.drop_tpose && has_reference_tpose(raw) ? raw.slice(1, raw.num_frames()) : raw;
+  const int skip = options.drop_tpose ? frames_before_take(raw) : 0;
+  Motion m = skip > 0 ? raw.slice(skip, raw.num_frames()) : raw;
   if (!same_fps(m.fps(), options.fps)) m = resample(m, options.fps);
   return m;
 }

@@ -10,7 +10,9 @@
 // user's own data) is split by group, deterministically: the groups sorted by name, every 10th to
 // validation and every 10th + 1 to test, or, with fewer than three groups, by clip in the same
 // pattern. A spec given by the caller replaces the folder's rule.
-// Prepared clips have cgspeed's reference T-pose frame dropped (io/reference_pose.hpp) and are
+// Prepared clips have cgspeed's reference T-pose frame and the converter's blend from it into the
+// take dropped (io/reference_pose.hpp: frames_before_take, 9 frames at 120 fps; the 30 fps frames
+// kept are still raw frames 1 + 4k, PROTOCOL.md's grid, from raw frame 9 on) and are
 // resampled to `fps` (30: every 4th frame of a 120 fps clip, exactly; a clip already at that rate,
 // as core/clip_description.hpp's same_fps reads it, is kept as it is).
 #pragma once

@@ -1,5 +1,6 @@
 #include "mdn/io/reference_pose.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mdn {
@@ -21,6 +22,11 @@ bool has_reference_tpose(const Motion& m) {
     for (size_t i = 0; i < sk.joint(j).channels.size(); ++i)
       if (is_rotation(sk.joint(j).channels[i]) && std::abs(src->values(0, sk.channel_offset(j) + i)) > 15.0) return false;
   return true;
+}
+
+int frames_before_take(const Motion& m) {
+  if (!has_reference_tpose(m)) return 0;
+  return std::min(m.num_frames(), 1 + static_cast<int>(std::lround(m.fps() / 15.0)));
 }
 
 }  // namespace mdn

@@ -1,7 +1,9 @@
 // The neural denoisers as methods: "mdn-denoiser" (the best shipped model, the default of
 // `mdn denoise`), "lstm-sinusoid" (the paper's model, shipped), and "neural" (any model file
 // trained by `mdn train-denoiser`, given with --model). Each runs on its model's body joints at
-// its model's rate, in windows of its model's length (nn/denoiser_model.hpp).
+// its model's rate, in windows of its model's length (nn/denoiser_model.hpp); "mdn-agnostic" and any
+// model file whose sidecar says "agnostic" run on whatever skeleton the clip has (nn/agnostic_model.hpp).
+#include "mdn/io/input_error.hpp"
 #include "mdn/learned/prior_cache.hpp"
 #include "mdn/learned/register_learned.hpp"
 
@@ -31,15 +33,47 @@ class NeuralMethod : public Method {
   MethodRequirements req_;
 };
 
+// The skeleton-agnostic model: any skeleton's body joints, given by the track's description.
+class AgnosticMethod : public Method {
+ public:
+  AgnosticMethod(std::string name, std::shared_ptr<const AgnosticModel> m) : name_(std::move(name)), model_(std::move(m)) {
+    req_.kinds = {ClipKind::Rotations};
+    req_.any_channels = false;
+    req_.fps = model_->config().fps;
+    req_.window = model_->config().window;
+  }
+  std::string name() const override { return name_; }
+  const MethodRequirements& requirements() const override { return req_; }
+
+ protected:
+  void run(const TrackView& noisy, TrackSpan out, const TrackInfo& info) const override { out = run_track(Track(noisy), info); }
+  Track run_track(const Track& noisy, const TrackInfo& info) const override {
+    if (!info.skeleton || info.joints.empty())
+      throw InputError(info.name, name_ + " needs the clip's skeleton and body joints (a body-pose track of a known skeleton)");
+    return model_->denoise(noisy, *info.skeleton, info.joints);
+  }
+
+ private:
+  std::string name_;
+  std::shared_ptr<const AgnosticModel> model_;
+  MethodRequirements req_;
+};
+
+std::unique_ptr<Method> trained_method(const std::string& name, const std::string& path, const ModelStore& store) {
+  if (AgnosticModel::is_agnostic(path)) return std::make_unique<AgnosticMethod>(name, shared_agnostic(path, store));
+  return std::make_unique<NeuralMethod>(name, shared_denoiser(path, store));
+}
+
 }  // namespace
 
 void register_neural_methods(MethodRegistry& r) {
-  for (const std::string name : {"mdn-denoiser", "lstm-sinusoid"}) {
+  for (const std::string name : {"mdn-denoiser", "lstm-sinusoid", "mdn-agnostic"}) {
     MethodInfo info{name, "neural",
-                    name == "mdn-denoiser" ? "The best shipped neural denoiser (models/mdn-denoiser.pt; see docs/models.md)"
-                                           : "The paper's denoiser: BiLSTM, sinusoid head, frozen VAE decoder (models/lstm-sinusoid.pt)",
+                    name == "mdn-denoiser"    ? "The best shipped neural denoiser for the CMU skeleton (models/mdn-denoiser.pt; see docs/models.md)"
+                    : name == "mdn-agnostic" ? "The skeleton-agnostic neural denoiser: any skeleton, any joint names and frames (models/mdn-agnostic.pt)"
+                                             : "The paper's denoiser: BiLSTM, sinusoid head, frozen VAE decoder (models/lstm-sinusoid.pt)",
                     {}, {}, [name](const MethodSpec&, const MethodContext&, const ModelStore& store) {
-                      return std::make_unique<NeuralMethod>(name, shared_denoiser(store.models_dir + "/" + name + ".pt", store));
+                      return trained_method(name, store.models_dir + "/" + name + ".pt", store);
                     }};
     info.shipped_model = name + ".pt";
     r.add(std::move(info));
@@ -47,7 +81,7 @@ void register_neural_methods(MethodRegistry& r) {
   r.add({"neural", "neural", "A model trained by `mdn train-denoiser`, given with --model PATH", {}, {},
          [](const MethodSpec&, const MethodContext& c, const ModelStore& store) {
            if (c.model.empty()) throw std::invalid_argument("method 'neural' needs --model PATH");
-           return std::make_unique<NeuralMethod>("neural:" + c.model, shared_denoiser(c.model, store));
+           return trained_method("neural:" + c.model, c.model, store);
          }});
 }
 

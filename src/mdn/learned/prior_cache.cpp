@@ -11,4 +11,8 @@ std::shared_ptr<const DenoiserModel> shared_denoiser(const std::string& path, co
   return store.cache.get<DenoiserModel>(path, [&] { return DenoiserModel::load(path); });
 }
 
+std::shared_ptr<const AgnosticModel> shared_agnostic(const std::string& path, const ModelStore& store) {
+  return store.cache.get<AgnosticModel>(path, [&] { return AgnosticModel::load(path); });
+}
+
 }  // namespace mdn

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "mdn/denoise/registry.hpp"
+#include "mdn/nn/agnostic_model.hpp"
 #include "mdn/nn/denoiser_model.hpp"
 #include "mdn/nn/prior.hpp"
 
@@ -15,5 +16,6 @@ namespace mdn {
 /// The prior at `path`, or the shipped CMU prior `models_dir/cmu_prior.pt` when `path` is empty.
 std::shared_ptr<const Prior> shared_prior(const std::string& path, const ModelStore& store);
 std::shared_ptr<const DenoiserModel> shared_denoiser(const std::string& path, const ModelStore& store);
+std::shared_ptr<const AgnosticModel> shared_agnostic(const std::string& path, const ModelStore& store);
 
 }  // namespace mdn

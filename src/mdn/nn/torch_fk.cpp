@@ -76,14 +76,16 @@ TorchFk::TorchFk(const Skeleton& sk, const std::vector<int>& body, const std::ve
 }
 
 torch::Tensor TorchFk::positions(const torch::Tensor& pose) const {
-  auto lead = pose.sizes().vec();
-  lead.pop_back();
-  const int64_t K = pose.size(-1) / 3;
-  auto body_shape = lead;
-  body_shape.push_back(K);
+  auto body_shape = pose.sizes().vec();
+  body_shape.back() = pose.size(-1) / 3;
   body_shape.push_back(3);
-  const auto R_body = axis_angle_to_matrix(pose.reshape(body_shape));  // [..., K, 3, 3]
-  const auto opts = pose.options();
+  return positions_from_rotations(axis_angle_to_matrix(pose.reshape(body_shape)));
+}
+
+torch::Tensor TorchFk::positions_from_rotations(const torch::Tensor& R_body) const {
+  auto lead = R_body.sizes().vec();
+  lead.resize(lead.size() - 3);
+  const auto opts = R_body.options();
   const auto offsets = offsets_.to(opts);
   const auto fixed = fixed_.to(opts);
   const int64_t nd = static_cast<int64_t>(lead.size());

@@ -23,6 +23,8 @@ class TorchFk {
   TorchFk() = default;
   TorchFk(const Skeleton& skeleton, const std::vector<int>& body_joints, const std::vector<Quat>& fixed_rotations);
   torch::Tensor positions(const torch::Tensor& pose) const;
+  /// The same from the body joints' local rotation matrices [..., K, 3, 3].
+  torch::Tensor positions_from_rotations(const torch::Tensor& body_rotations) const;
   int num_joints() const { return static_cast<int>(parents_.size()); }
 
  private:

@@ -66,14 +66,29 @@ NoiseSpace parse_noise_space(const std::string& name) {
 
 std::string noise_space_name(NoiseSpace s) { return s == NoiseSpace::AxisAngle ? "axis-angle" : "rotation"; }
 
+namespace {
+NoiseSpace space_of_angles(std::vector<double> angles) {
+  if (angles.empty()) return NoiseSpace::AxisAngle;
+  std::nth_element(angles.begin(), angles.begin() + angles.size() / 2, angles.end());
+  return angles[angles.size() / 2] < M_PI / 6 ? NoiseSpace::AxisAngle : NoiseSpace::Rotation;
+}
+}  // namespace
+
 NoiseSpace default_noise_space(const std::vector<const Motion*>& clips, const std::vector<int>& joints) {
   std::vector<double> angles;
   for (const Motion* m : clips)
     for (int f = 0; f < m->num_frames(); f += std::max(1, m->num_frames() / 200))
       for (int j : joints) angles.push_back(rotation_angle_between(m->rotation(f, j), Quat::Identity()));
-  if (angles.empty()) return NoiseSpace::AxisAngle;
-  std::nth_element(angles.begin(), angles.begin() + angles.size() / 2, angles.end());
-  return angles[angles.size() / 2] < M_PI / 6 ? NoiseSpace::AxisAngle : NoiseSpace::Rotation;
+  return space_of_angles(std::move(angles));
+}
+
+NoiseSpace default_noise_space(const std::vector<PoseMatrix>& poses) {
+  std::vector<double> angles;
+  for (const auto& p : poses)
+    for (Eigen::Index f = 0; f < p.rows(); f += std::max<Eigen::Index>(1, p.rows() / 200))
+      for (Eigen::Index k = 0; k < p.cols() / 3; ++k)
+        angles.push_back(rotation_angle_between(axis_angle_to_quat(p.block<1, 3>(f, 3 * k).transpose()), Quat::Identity()));
+  return space_of_angles(std::move(angles));
 }
 
 void add_noise(PoseMatrix& pose, double fps, const NoiseSpec& s, std::mt19937_64& rng) {

@@ -56,6 +56,8 @@ NoiseSpace parse_noise_space(const std::string& name);
 std::string noise_space_name(NoiseSpace s);
 /// See above: axis-angle where the median local rotation angle of `joints` over the clips' frames is below 30 degrees.
 NoiseSpace default_noise_space(const std::vector<const Motion*>& clips, const std::vector<int>& joints);
+/// The same from body-pose matrices (their rows' rotations).
+NoiseSpace default_noise_space(const std::vector<PoseMatrix>& poses);
 
 /// "gaussian" | "correlated" | "spikes" | "dropout"; std::invalid_argument otherwise.
 NoiseKind parse_noise_kind(const std::string& name);

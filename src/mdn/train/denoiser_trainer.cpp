@@ -13,8 +13,10 @@
 #include "mdn/nn/prior.hpp"
 #include "mdn/nn/torch_threads.hpp"
 #include "mdn/noise/noise_model.hpp"
+#include "mdn/train/agnostic_trainer.hpp"
 #include "mdn/train/checkpoint.hpp"
 #include "mdn/train/prior_data.hpp"
+#include "mdn/train/training_windows.hpp"
 #include "mdn/io/skeleton_json.hpp"
 #include "mdn/util/progress.hpp"
 
@@ -36,87 +38,6 @@ namespace {
 struct Batch {
   torch::Tensor noisy, clean;
 };
-
-// Training windows: a clip in proportion to its length, a start uniform; with augmentation, the
-// window is played at a speed uniform in [0.8, 1.25] (linear resampling of the continuous
-// axis-angle tracks), reversed in time half of the time, and mirrored left/right half of the time.
-class WindowSampler {
- public:
-  WindowSampler(const std::vector<PoseMatrix>& clips, int T, const Mirror* mirror)
-      : clips_(clips), T_(T), mirror_(mirror) {
-    for (size_t i = 0; i < clips.size(); ++i)
-      if (clips[i].rows() >= 2 * T) {
-        eligible_.push_back(static_cast<int>(i));
-        weights_.push_back(static_cast<double>(clips[i].rows() - T + 1));
-      }
-    if (eligible_.empty()) throw InputError("--data", "no training clip is twice as long as the window (" + std::to_string(T) + " frames)");
-  }
-  PoseMatrix draw(std::mt19937_64& rng) const {
-    std::discrete_distribution<int> pick(weights_.begin(), weights_.end());
-    std::uniform_real_distribution<double> u(0, 1);
-    const PoseMatrix& c = clips_[eligible_[pick(rng)]];
-    const double speed = mirror_ ? 0.8 * std::pow(1.25 / 0.8, u(rng)) : 1.0;
-    const double span = (T_ - 1) * speed;
-    const double start = u(rng) * (c.rows() - 1 - span);
-    PoseMatrix w(T_, c.cols());
-    for (int t = 0; t < T_; ++t) {
-      const double x = start + t * speed;
-      const int i = std::min(static_cast<int>(x), static_cast<int>(c.rows()) - 2);
-      const double a = x - i;
-      w.row(t) = (1 - a) * c.row(i) + a * c.row(i + 1);
-    }
-    if (mirror_) {
-      if (u(rng) < 0.5) w = w.colwise().reverse().eval();
-      if (mirror_->valid && u(rng) < 0.5) w = mirror_pose(w, *mirror_);
-    }
-    make_axis_angle_continuous(w);
-    return w;
-  }
-
- private:
-  const std::vector<PoseMatrix>& clips_;
-  int T_;
-  const Mirror* mirror_;  // null: no augmentation
-  std::vector<int> eligible_;
-  std::vector<double> weights_;
-};
-
-// The mixture's other noise models, from --mixture-noises; InputError for a name that is not one.
-std::vector<NoiseKind> mixture_kinds(const DenoiserTrainOptions& o) {
-  if (o.mixture_noises.empty()) throw InputError("--mixture-noises", "name at least one of correlated, spikes, dropout");
-  std::vector<NoiseKind> kinds;
-  for (const auto& k : o.mixture_noises) {
-    NoiseKind kind = NoiseKind::Gaussian;
-    try {
-      kind = parse_noise_kind(k);
-    } catch (const std::invalid_argument&) {
-    }
-    if (kind == NoiseKind::Gaussian) throw InputError("--mixture-noises", "expected correlated, spikes or dropout, found '" + k + "'");
-    kinds.push_back(kind);
-  }
-  return kinds;
-}
-
-NoiseSpec draw_noise(const DenoiserTrainOptions& o, const std::vector<NoiseKind>& others, double sigma_hi, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u(0, 1);
-  NoiseSpec n;
-  n.sigma = o.sigma_draw == "log" ? o.sigma_min * std::pow(sigma_hi / o.sigma_min, u(rng)) : o.sigma_min + (sigma_hi - o.sigma_min) * u(rng);
-  if (o.noise == "gaussian") return n;
-  const double r = u(rng);
-  const double g = o.gaussian_share, rest = (1 - g) / static_cast<double>(others.size());
-  if (r < g) return n;
-  n.kind = others[std::min(others.size() - 1, static_cast<size_t>((r - g) / rest))];
-  if (n.kind == NoiseKind::Correlated) {
-    n.correlation_time = 0.03 + 0.2 * u(rng);
-  } else if (n.kind == NoiseKind::Spikes) {
-    n.spike_probability = 0.005 + 0.05 * u(rng);
-    n.spike_magnitude = 0.2 + 0.8 * u(rng);
-  } else if (n.kind == NoiseKind::Dropout) {
-    n.dropout_probability = 0.005 + 0.05 * u(rng);
-    n.dropout_max_frames = 2 + static_cast<int>(13 * u(rng));
-  }
-  return n;
-}
 
 torch::Tensor second_difference(const torch::Tensor& p) {  // [B, T, ...] -> [B, T-2, ...]
   const int64_t T = p.size(1);
@@ -161,6 +82,7 @@ ValFigures validate(DenoiserNet& net, const TorchFk& fk, const torch::Tensor& no
 }  // namespace
 
 DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
+  if (o.net.arch == "graph") return train_agnostic_denoiser(o);
   const auto t0 = std::chrono::steady_clock::now();
   set_torch_threads(o.threads);
   torch::manual_seed(o.seed);
@@ -172,7 +94,15 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
   if (o.net.gate && (o.net.arch != "bigru" || !(o.net.base_sigma > 0)))
     throw InputError("--gate", "needs --arch bigru with a base (--base-sigma > 0)");
   if (o.pos_loss != "mse" && o.pos_loss != "mpjpe") throw InputError("--pos-loss", "expected mse or mpjpe, found '" + o.pos_loss + "'");
-  const std::vector<NoiseKind> others = mixture_kinds(o);
+  NoiseDraw draw;
+  draw.noise = o.noise;
+  draw.sigma_draw = o.sigma_draw;
+  draw.mixture_jitter = o.mixture_jitter;
+  draw.sigma_min = o.sigma_min;
+  draw.gaussian_share = o.gaussian_share;
+  draw.others = mixture_kinds(o.mixture_noises);
+  if (o.data.size() != 1) throw InputError("--data", "the " + o.net.arch + " denoiser trains on one folder (one skeleton); --arch graph takes several");
+  const std::string& folder = o.data.front();
   if (o.mixture_jitter != "uniform" && o.mixture_jitter != "log" && o.mixture_jitter != "none")
     throw InputError("--mixture-jitter", "expected uniform, log or none, found '" + o.mixture_jitter + "'");
   if (o.mixture_jitter == "log" && !(o.sigma_min > 0)) throw InputError("--sigma-min", "must be positive with --mixture-jitter log");
@@ -188,9 +118,9 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
     throw InputError("--prior", o.net.arch + " needs a prior (--prior PATH)");
   }
   DatasetOptions dopt;
-  PriorData data = have_prior ? PriorData::load_with_joints(o.data, dopt, prior.body_joint_names(), o.quiet) : PriorData::load(o.data, dopt, o.quiet);
-  if (have_prior) prior.match_clip(data.skeleton, o.data);
-  if (data.validation.empty()) throw InputError(o.data, "no clip falls in the validation split");
+  PriorData data = have_prior ? PriorData::load_with_joints(folder, dopt, prior.body_joint_names(), o.quiet) : PriorData::load(folder, dopt, o.quiet);
+  if (have_prior) prior.match_clip(data.skeleton, folder);
+  if (data.validation.empty()) throw InputError(folder, "no clip falls in the validation split");
   PoseSpace space;
   space.skeleton = data.skeleton;
   space.body_joints = data.body_joints;
@@ -234,7 +164,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
     std::vector<int> lengths;
     for (const auto& c : data.validation) lengths.push_back(static_cast<int>(c.rows()));
     const auto refs = draw_windows(lengths, cfg.window, 100, 12345);
-    if (refs.empty()) throw InputError(o.data, "no validation clip is as long as the window");
+    if (refs.empty()) throw InputError(folder, "no validation clip is as long as the window");
     vnoisy = torch::empty({static_cast<int64_t>(refs.size()), cfg.window, cfg.input_dim});
     vclean = torch::empty_like(vnoisy);
     for (size_t i = 0; i < refs.size(); ++i) {
@@ -295,14 +225,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
       for (int b = 0; b < o.batch; ++b) {
         PoseMatrix w = train_windows.draw(rng);
         clean[b].copy_(to_tensor(w));
-        const NoiseSpec n = draw_noise(o, others, sigma_hi, rng);
-        add_noise(w, space.fps, n, rng);
-        if ((n.kind == NoiseKind::Spikes || n.kind == NoiseKind::Dropout) && o.mixture_jitter != "none") {
-          NoiseSpec g;
-          const double u = std::uniform_real_distribution<double>(0, 1)(rng);
-          g.sigma = o.mixture_jitter == "log" ? std::min(o.sigma_min, 0.05) * std::pow(0.05 / std::min(o.sigma_min, 0.05), u) : 0.05 * u;
-          add_noise(w, space.fps, g, rng);
-        }
+        corrupt_window(w, space.fps, draw, sigma_hi, rng);
         noisy[b].copy_(to_tensor(w));
       }
       torch::Tensor cpos;
@@ -358,7 +281,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
                                {"schedule", o.schedule}, {"batch", o.batch}, {"steps", o.steps}, {"epochs", o.epochs}, {"best_epoch", best_epoch},
                                {"seed", o.seed}, {"threads", o.threads}, {"noise", o.noise}, {"gaussian_share", o.gaussian_share}, {"mixture_jitter", o.mixture_jitter}, {"mixture_noises", o.mixture_noises}, {"sigma_draw", o.sigma_draw}, {"sigma_min", o.sigma_min}, {"sigma_max", o.sigma_max},
                                {"curriculum", o.curriculum}, {"augment", o.augment}, {"pos_loss", o.pos_loss}, {"weights", {{"pos", o.w_pos}, {"acc", o.w_acc}, {"amp", o.w_amp}}}};
-      m.sidecar["data"] = {{"folder", o.data}, {"fps", data.fps}, {"train_clips", data.train_clips}, {"validation_clips", data.validation_clips}};
+      m.sidecar["data"] = {{"folder", folder}, {"fps", data.fps}, {"train_clips", data.train_clips}, {"validation_clips", data.validation_clips}};
       m.sidecar["metrics"] = {{"validation_mse", v.mse}, {"validation_mpjpe_mm", v.mpjpe_mm}, {"validation_accel", v.accel}};
       m.sidecar["training_seconds"] = seconds;
       m.save(o.out);

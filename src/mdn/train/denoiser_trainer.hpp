@@ -24,7 +24,9 @@
 namespace mdn {
 
 struct DenoiserTrainOptions {
-  std::string data, prior, out, checkpoints;
+  std::vector<std::string> data;  // folders; arch "graph" takes several (any skeletons), the others one
+  std::string prior, out, checkpoints;
+  int kernel = 5;  // graph: temporal convolution width
   DenoiserNetConfig net;
   int epochs = 60;
   int steps = 200;  // per epoch

@@ -1,0 +1,37 @@
+// The skeleton-agnostic denoiser as a file pair: `NAME.pt` (LibTorch archive of the network) and
+// `NAME.json` (sidecar: kind "mdn-denoiser", "agnostic": true, the network configuration, the
+// command line, the data folders, the training record and the measured metrics). Unlike a
+// DenoiserModel it holds no pose space: it serves any skeleton.
+//
+// Contract. `denoise(noisy, skeleton, joints)` runs a body-pose track of any length (frames x 3K,
+// continuous axis-angle of `joints` of `skeleton`, at the model's fps) through windows of the
+// configured length with a third of overlap, batched and cross-faded (denoise/windowing.hpp);
+// tracks shorter than a window are reflected up to one. With test-time augmentation (`tta`,
+// the sidecar's "inference"), each window also runs time-reversed and the two are averaged.
+// The estimate of each joint and frame is the axis-angle vector nearest the noisy one.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "mdn/core/skeleton.hpp"
+#include "mdn/data/pose_vector.hpp"
+#include "mdn/nn/agnostic_net.hpp"
+
+namespace mdn {
+
+struct AgnosticModel {
+  AgnosticNet net{nullptr};
+  nlohmann::json sidecar;
+  bool tta = false;
+
+  const AgnosticNetConfig& config() const { return net->config(); }
+  /// Whether the sidecar at `model_path`'s is an agnostic model's.
+  static bool is_agnostic(const std::string& model_path);
+  static AgnosticModel load(const std::string& model_path);
+  void save(const std::string& model_path) const;
+  PoseMatrix denoise(const PoseMatrix& noisy, const Skeleton& skeleton, const std::vector<int>& joints) const;
+};
+
+}  // namespace mdn

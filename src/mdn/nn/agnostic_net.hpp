@@ -1,0 +1,71 @@
+// The skeleton-agnostic denoiser network: one set of weights for any skeleton, any joint count,
+// names, order and local-frame convention.
+//
+// Contract. `denoise(windows, graph)` maps windows of body-joint rotations (each T x 3K axis-angle,
+// radians, the K joints of `graph`) to their estimates as unit quaternions [B, T, K, 4] (w, x, y, z).
+// The representation frees it from each skeleton's conventions:
+//  - each joint's rotations are taken relative to their window mean: r_t = log(mean^-1 R_t), so a
+//    rest rotation a skeleton's frame carries (Bandai's 90-180 degrees) drops out;
+//  - r is expressed in the principal axes of its own window (PCA of the r_t, signs fixed by the
+//    third moment, right-handed), so a joint's local frame, however its exporter oriented it, drops
+//    out as well: re-expressing a frame by any fixed rotation leaves the network's input unchanged;
+//  - the network sees, per joint and frame, those three coordinates, the principal spreads, and the
+//    joint's graph descriptors (nn/joint_graph.hpp: depth, children, leaf, bone lengths);
+//  - `blocks` blocks each run a dilated depthwise temporal convolution along the window followed by
+//    a pointwise layer (the same for every joint), then a message-passing step along the kinematic
+//    tree (the joint, its parent plus the mean of its children, the mean of the whole body, through
+//    one linear layer), both residual, SiLU; depthwise-separable, so that a frame of 22 joints
+//    costs about 1.5 M multiply-adds at hidden 64;
+//  - a zero-initialised read-out adds a correction to the coordinates, which are mapped back
+//    through the same axes and mean: a fresh network returns its input.
+// Windows of any length work; the model is trained and run on `window` frames at `fps`.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "mdn/data/pose_vector.hpp"
+#include "mdn/nn/joint_graph.hpp"
+
+namespace mdn {
+
+struct AgnosticNetConfig {
+  int hidden = 64;
+  int blocks = 4;
+  int kernel = 5;
+  int window = 60;
+  double fps = 30.0;
+  nlohmann::json to_json() const;
+  static AgnosticNetConfig from_json(const nlohmann::json& j);
+};
+
+/// Each joint's window in its own frame (see above), computed in double precision with Eigen.
+struct CanonicalWindows {
+  torch::Tensor mean;    // [B, K, 4] the window's mean rotation
+  torch::Tensor axes;    // [B, K, 3, 3] principal axes (columns), right-handed
+  torch::Tensor z;       // [B, T, K, 3] coordinates of log(mean^-1 R_t) in those axes
+  torch::Tensor spread;  // [B, K, 3] standard deviation along each axis
+};
+CanonicalWindows canonical_windows(const std::vector<PoseMatrix>& windows);
+/// The rotations [B, T, K, 4] of coordinates `z` in the frames of `c` (differentiable in z).
+torch::Tensor rotations_in(const CanonicalWindows& c, const torch::Tensor& z);
+
+class AgnosticNetImpl : public torch::nn::Module {
+ public:
+  explicit AgnosticNetImpl(const AgnosticNetConfig& config);
+  const AgnosticNetConfig& config() const { return config_; }
+  /// The estimated coordinates [B, T, K, 3] in the frames of `c`.
+  torch::Tensor forward(const CanonicalWindows& c, const JointGraph& graph);
+  torch::Tensor denoise(const std::vector<PoseMatrix>& windows, const JointGraph& graph);
+
+ private:
+  AgnosticNetConfig config_;
+  torch::nn::Linear in_proj{nullptr}, out_proj{nullptr};
+  torch::nn::ParameterList taps{nullptr};  // per block: depthwise temporal kernel [kernel, H]
+  torch::nn::ModuleList pointwise{nullptr}, self_tree_mix{nullptr}, body_mix{nullptr};
+};
+TORCH_MODULE(AgnosticNet);
+
+}  // namespace mdn

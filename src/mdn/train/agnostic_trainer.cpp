@@ -1,0 +1,324 @@
+#include "mdn/train/agnostic_trainer.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+#include "mdn/io/input_error.hpp"
+#include "mdn/io/skeleton_json.hpp"
+#include "mdn/nn/agnostic_model.hpp"
+#include "mdn/nn/prior.hpp"
+#include "mdn/nn/torch_fk.hpp"
+#include "mdn/nn/torch_rotations.hpp"
+#include "mdn/nn/torch_threads.hpp"
+#include "mdn/train/checkpoint.hpp"
+#include "mdn/train/prior_data.hpp"
+#include "mdn/train/training_windows.hpp"
+#include "mdn/util/progress.hpp"
+
+namespace mdn {
+
+namespace {
+
+// One training folder with everything its steps need.
+struct Source {
+  std::string folder;
+  PriorData data;
+  TorchFk fk;
+  JointGraph graph;
+  Mirror mirror;
+  std::unique_ptr<WindowSampler> sampler;
+  NoiseSpace space = NoiseSpace::AxisAngle;
+  long frames = 0;
+  CanonicalWindows vnoisy;  // the fixed validation set
+  torch::Tensor vclean_q, vpos;
+};
+
+torch::Tensor windows_tensor(const std::vector<PoseMatrix>& ws) {  // [B, T, K, 3]
+  const int64_t B = static_cast<int64_t>(ws.size()), T = ws[0].rows(), K = ws[0].cols() / 3;
+  auto t = torch::empty({B, T, K, 3});
+  for (int64_t b = 0; b < B; ++b) t[b].copy_(to_tensor(ws[b]).reshape({T, K, 3}));
+  return t;
+}
+
+torch::Tensor second_difference(const torch::Tensor& p) {  // [B, T, ...] -> [B, T-2, ...]
+  const int64_t T = p.size(1);
+  return p.narrow(1, 2, T - 2) - 2 * p.narrow(1, 1, T - 2) + p.narrow(1, 0, T - 2);
+}
+
+struct Losses {
+  torch::Tensor rot, pos, acc, positions;
+};
+
+// q_hat: estimates [B, T, k, 4] of the joints `kept` (graph indices) of a source whose clean
+// rotations are clean_q [B, T, K, 4] and clean positions clean_pos.
+Losses losses(const Source& s, const torch::Tensor& q_hat, const torch::Tensor& kept, const torch::Tensor& clean_q, const torch::Tensor& clean_pos,
+              const std::string& pos_loss) {
+  Losses l;
+  const auto ck = clean_q.index_select(2, kept);
+  l.rot = (4.0 / 3.0) * (1 - (q_hat * ck).sum(-1).pow(2)).mean();
+  auto R = quat_to_matrix(clean_q).index_copy(2, kept, quat_to_matrix(q_hat));
+  l.positions = s.fk.positions_from_rotations(R);
+  const auto d = l.positions - clean_pos;
+  l.pos = pos_loss == "mpjpe" ? (d.pow(2).sum(-1) + 1e-10).sqrt().mean() : d.pow(2).mean();
+  l.acc = (second_difference(l.positions) - second_difference(clean_pos)).pow(2).mean();
+  return l;
+}
+
+struct ValFigures {
+  double mse = 0, mpjpe_mm = 0, accel = 0, objective = 0;
+};
+
+ValFigures validate(AgnosticNet& net, const Source& s, const DenoiserTrainOptions& o) {
+  torch::NoGradGuard ng;
+  net->eval();
+  const auto all = torch::arange(s.graph.size, torch::kLong);
+  const auto q = rotations_in(s.vnoisy, net->forward(s.vnoisy, s.graph));
+  const Losses l = losses(s, q, all, s.vclean_q, s.vpos, o.pos_loss);
+  ValFigures v;
+  v.mse = l.rot.item<double>();
+  v.mpjpe_mm = 1000 * (l.positions - s.vpos).norm(2, {-1}).mean().item<double>();
+  v.accel = 1000 * (second_difference(l.positions) - second_difference(s.vpos)).norm(2, {-1}).mean().item<double>();
+  v.objective = v.mse + o.w_pos * l.pos.item<double>() + o.w_acc * l.acc.item<double>();
+  net->train();
+  return v;
+}
+
+// On the heap: the sampler keeps a reference to the source's clips.
+std::unique_ptr<Source> load_source(const std::string& folder, const DenoiserTrainOptions& o, int T) {
+  auto owned = std::make_unique<Source>();
+  Source& s = *owned;
+  s.folder = folder;
+  s.data = PriorData::load(folder, DatasetOptions{}, o.quiet);
+  if (s.data.validation.empty()) throw InputError(folder, "no clip falls in the validation split");
+  s.fk = TorchFk(s.data.skeleton, s.data.body_joints, s.data.fixed_rotations);
+  s.graph = JointGraph::of(s.data.skeleton, s.data.body_joints);
+  s.mirror = find_mirror(s.data.skeleton, s.data.body_joints);
+  s.sampler = std::make_unique<WindowSampler>(s.data.train, T, o.augment ? &s.mirror : nullptr);
+  s.space = default_noise_space(s.data.train);
+  for (const auto& c : s.data.train) s.frames += c.rows();
+  std::vector<int> lengths;
+  for (const auto& c : s.data.validation) lengths.push_back(static_cast<int>(c.rows()));
+  const auto refs = draw_windows(lengths, T, 100, 12345);
+  if (refs.empty()) throw InputError(folder, "no validation clip is as long as the window");
+  std::vector<PoseMatrix> clean, noisy;
+  for (size_t i = 0; i < refs.size(); ++i) {
+    PoseMatrix w = s.data.validation[refs[i].clip].middleRows(refs[i].start, T);
+    make_axis_angle_continuous(w);
+    clean.push_back(w);
+    std::mt19937_64 vr(777 + i);
+    NoiseSpec n;
+    n.space = s.space;
+    add_noise(w, s.data.fps, n, vr);
+    noisy.push_back(w);
+  }
+  s.vnoisy = canonical_windows(noisy);
+  torch::NoGradGuard ng;
+  s.vclean_q = quat_from_axis_angle(windows_tensor(clean));
+  s.vpos = s.fk.positions_from_rotations(quat_to_matrix(s.vclean_q));
+  return owned;
+}
+
+}  // namespace
+
+DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  set_torch_threads(o.threads);
+  torch::manual_seed(o.seed);
+  std::mt19937_64 rng(o.seed * 7919 + 1);
+  if (o.data.empty()) throw InputError("--data", "name at least one folder");
+  if (o.optimizer != "adam") throw InputError("--optimizer", "the graph denoiser trains with adam");
+  if (o.sigma_draw != "uniform" && o.sigma_draw != "log") throw InputError("--sigma-draw", "expected uniform or log, found '" + o.sigma_draw + "'");
+  if (o.sigma_draw == "log" && !(o.sigma_min > 0)) throw InputError("--sigma-min", "must be positive with --sigma-draw log");
+  if (o.pos_loss != "mse" && o.pos_loss != "mpjpe") throw InputError("--pos-loss", "expected mse or mpjpe, found '" + o.pos_loss + "'");
+  if (o.noise != "mixture" && o.noise != "gaussian") throw InputError("--noise", "expected mixture or gaussian, found '" + o.noise + "'");
+  if (o.mixture_jitter != "uniform" && o.mixture_jitter != "log" && o.mixture_jitter != "none")
+    throw InputError("--mixture-jitter", "expected uniform, log or none, found '" + o.mixture_jitter + "'");
+  if (o.epochs < 1 || o.steps < 1 || o.batch < 1) throw InputError("--epochs/--steps/--batch", "must be positive");
+  NoiseDraw base;
+  base.noise = o.noise;
+  base.sigma_draw = o.sigma_draw;
+  base.mixture_jitter = o.mixture_jitter;
+  base.sigma_min = o.sigma_min;
+  base.gaussian_share = o.gaussian_share;
+  base.others = mixture_kinds(o.mixture_noises);
+
+  AgnosticNetConfig cfg;
+  cfg.hidden = o.net.hidden;
+  cfg.blocks = o.net.layers;
+  cfg.kernel = o.kernel;
+  cfg.window = o.net.window;
+  cfg.fps = DatasetOptions{}.fps;
+  if (cfg.kernel < 1 || cfg.kernel % 2 == 0) throw InputError("--kernel", "must be odd and positive");
+  std::vector<std::unique_ptr<Source>> sources;
+  for (const auto& f : o.data) sources.push_back(load_source(f, o, cfg.window));
+  std::vector<double> pick_weights;
+  for (const auto& s : sources) pick_weights.push_back(std::sqrt(static_cast<double>(s->frames)));
+
+  AgnosticNet net(cfg);
+  torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(o.lr).weight_decay(o.weight_decay));
+
+  const std::string ckpt = !o.checkpoints.empty() ? o.checkpoints : std::filesystem::path(o.out).replace_extension(".ckpt").string();
+  int start_epoch = 0, best_epoch = 0, since_best = 0;
+  double best = 1e300, seconds_before = 0;
+  nlohmann::json history = nlohmann::json::array();
+  if (o.resume) {
+    std::vector<std::string> warnings;
+    auto rec = load_latest_checkpoint(ckpt, *net, opt, &warnings);
+    for (const auto& w : warnings) fmt::print(stderr, "warning: {}\n", w);
+    if (rec) {
+      start_epoch = rec->epoch;
+      best = rec->state.at("best").get<double>();
+      best_epoch = rec->state.at("best_epoch").get<int>();
+      since_best = rec->state.at("since_best").get<int>();
+      history = rec->state.at("history");
+      seconds_before = rec->state.value("seconds", 0.0);
+      std::istringstream rs(rec->state.at("rng").get<std::string>());
+      rs >> rng;
+      if (!o.quiet) fmt::print(stderr, "resuming after epoch {} from {}\n", start_epoch, ckpt);
+    } else if (!o.quiet) {
+      fmt::print(stderr, "no checkpoint in {}; starting afresh\n", ckpt);
+    }
+  }
+
+  Progress bar("train-denoiser", static_cast<long>(o.epochs) * o.steps, o.quiet);
+  if (!o.quiet) {
+    int64_t n = 0;
+    for (auto& p : net->parameters()) n += p.numel();
+    std::string what;
+    for (const auto& s : sources)
+      what += fmt::format("{}{}: {} joints, {} training clips, noise on {}", what.empty() ? "" : "; ", s->folder, s->graph.size, s->data.train.size(),
+                          noise_space_name(s->space));
+    bar.log(fmt::format("train-denoiser: graph ({} parameters), windows of {} frames, batch {}, {} steps/epoch; {}", n, cfg.window, o.batch, o.steps, what));
+  }
+  net->train();
+  int run_epochs = 0;
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int epoch = start_epoch; epoch < o.epochs; ++epoch) {
+    const double progress = static_cast<double>(epoch) / o.epochs;
+    const double sigma_hi = o.curriculum > 0 ? o.sigma_start + (o.sigma_max - o.sigma_start) * std::min(1.0, progress / o.curriculum) : o.sigma_max;
+    const double factor = o.schedule == "cosine" ? 0.02 + 0.98 * 0.5 * (1 + std::cos(M_PI * progress)) : 1.0;
+    opt.param_groups()[0].options().set_lr(o.lr * factor);
+    double s_loss = 0, s_rot = 0, s_pos = 0, s_acc = 0;
+    for (int step = 0; step < o.steps; ++step) {
+      const Source& s = *sources[std::discrete_distribution<int>(pick_weights.begin(), pick_weights.end())(rng)];
+      NoiseDraw draw = base;
+      draw.space = s.space;
+      std::vector<PoseMatrix> clean, noisy;
+      for (int b = 0; b < o.batch; ++b) {
+        PoseMatrix w = s.sampler->draw(rng);
+        clean.push_back(w);
+        corrupt_window(w, s.data.fps, draw, sigma_hi, rng);
+        noisy.push_back(std::move(w));
+      }
+      // Leaf dropping: the graph of the joints kept.
+      std::vector<int> kept(s.graph.size);
+      for (int k = 0; k < s.graph.size; ++k) kept[k] = k;
+      if (o.augment && u(rng) < 0.25 && s.graph.leaves.size() > 1) {
+        std::vector<int> leaves = s.graph.leaves;
+        std::shuffle(leaves.begin(), leaves.end(), rng);
+        const int drop = 1 + static_cast<int>(u(rng) * std::min<size_t>(3, leaves.size() - 1));
+        for (int i = 0; i < drop; ++i) kept.erase(std::find(kept.begin(), kept.end(), leaves[i]));
+      }
+      std::vector<int> kept_joints;
+      for (int k : kept) kept_joints.push_back(s.data.body_joints[k]);
+      const JointGraph graph = kept.size() == static_cast<size_t>(s.graph.size) ? s.graph : JointGraph::of(s.data.skeleton, kept_joints);
+      const auto kept_t = torch::tensor(std::vector<int64_t>(kept.begin(), kept.end()), torch::kLong);
+      torch::Tensor clean_q, clean_pos;
+      {
+        torch::NoGradGuard ng;
+        clean_q = quat_from_axis_angle(windows_tensor(clean));
+        clean_pos = s.fk.positions_from_rotations(quat_to_matrix(clean_q));
+      }
+      if (kept.size() != static_cast<size_t>(s.graph.size))
+        for (auto& w : noisy) {
+          PoseMatrix sub(w.rows(), 3 * static_cast<Eigen::Index>(kept.size()));
+          for (size_t i = 0; i < kept.size(); ++i) sub.middleCols(3 * i, 3) = w.middleCols(3 * kept[i], 3);
+          w = std::move(sub);
+        }
+      const CanonicalWindows c = canonical_windows(noisy);
+      const auto q_hat = rotations_in(c, net->forward(c, graph));
+      const Losses l = losses(s, q_hat, kept_t, clean_q, clean_pos, o.pos_loss);
+      auto loss = l.rot + o.w_pos * l.pos + o.w_acc * l.acc;
+      opt.zero_grad();
+      loss.backward();
+      torch::nn::utils::clip_grad_norm_(net->parameters(), 10.0);
+      opt.step();
+      s_loss += loss.item<double>();
+      s_rot += l.rot.item<double>();
+      s_pos += l.pos.item<double>();
+      s_acc += l.acc.item<double>();
+      bar.update(static_cast<long>(epoch) * o.steps + step + 1,
+                 fmt::format("epoch {} loss {:.4g} rot {:.3g} sigma<={:.2f}", epoch + 1, s_loss / (step + 1), s_rot / (step + 1), sigma_hi));
+    }
+    double objective = 0;
+    nlohmann::json per_folder = nlohmann::json::array();
+    std::string line;
+    for (const auto& sp : sources) {
+      const Source& s = *sp;
+      const ValFigures v = validate(net, s, o);
+      objective += v.objective / static_cast<double>(sources.size());
+      per_folder.push_back({{"folder", s.folder}, {"val_mse", v.mse}, {"val_mpjpe_mm", v.mpjpe_mm}, {"val_accel", v.accel}, {"val_objective", v.objective}});
+      line += fmt::format("  {} mse {:.5f} mpjpe {:.1f} accel {:.2f}", std::filesystem::path(s.folder).filename().string(), v.mse, v.mpjpe_mm, v.accel);
+    }
+    const bool improved = objective < best;
+    if (improved) {
+      best = objective;
+      best_epoch = epoch + 1;
+      since_best = 0;
+    } else {
+      ++since_best;
+    }
+    const double seconds = seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    history.push_back({{"epoch", epoch + 1}, {"loss", s_loss / o.steps}, {"rot", s_rot / o.steps}, {"pos", s_pos / o.steps}, {"acc", s_acc / o.steps},
+                       {"sigma_max", sigma_hi}, {"val_objective", objective}, {"validation", per_folder}});
+    bar.log(fmt::format("epoch {:4d}  loss {:.5f}  | val{}{}", epoch + 1, s_loss / o.steps, line, improved ? " *" : ""));
+    if (improved) {
+      AgnosticModel m;
+      m.net = net;
+      m.tta = o.augment;
+      m.sidecar = {{"kind", "mdn-denoiser"}, {"format_version", 2}, {"agnostic", true}, {"config", cfg.to_json()}, {"inference", {{"tta", m.tta}}}};
+      m.sidecar["command"] = o.command_line;
+      m.sidecar["training"] = {{"optimizer", o.optimizer}, {"lr", o.lr}, {"schedule", o.schedule}, {"batch", o.batch}, {"steps", o.steps},
+                               {"epochs", o.epochs}, {"best_epoch", best_epoch}, {"seed", o.seed}, {"threads", o.threads}, {"noise", o.noise},
+                               {"gaussian_share", o.gaussian_share}, {"mixture_jitter", o.mixture_jitter}, {"mixture_noises", o.mixture_noises},
+                               {"sigma_draw", o.sigma_draw}, {"sigma_min", o.sigma_min}, {"sigma_max", o.sigma_max}, {"curriculum", o.curriculum},
+                               {"augment", o.augment}, {"pos_loss", o.pos_loss}, {"weights", {{"pos", o.w_pos}, {"acc", o.w_acc}}}};
+      nlohmann::json data = nlohmann::json::array();
+      for (const auto& s : sources)
+        data.push_back({{"folder", s->folder}, {"joints", s->graph.size}, {"noise_space", noise_space_name(s->space)}, {"train_clips", s->data.train_clips},
+                        {"validation_clips", s->data.validation_clips}});
+      m.sidecar["data"] = data;
+      m.sidecar["metrics"] = per_folder;
+      m.sidecar["training_seconds"] = seconds;
+      m.save(o.out);
+    }
+    CheckpointRecord rec;
+    rec.epoch = epoch + 1;
+    std::ostringstream rs;
+    rs << rng;
+    rec.state = {{"best", best}, {"best_epoch", best_epoch}, {"since_best", since_best}, {"history", history}, {"seconds", seconds}, {"rng", rs.str()}};
+    std::filesystem::create_directories(ckpt);
+    write_json_file((std::filesystem::path(ckpt) / "history.json").string(), history);
+    save_checkpoint(ckpt, rec, *net, opt);
+    ++run_epochs;
+    if (o.patience > 0 && since_best >= o.patience) {
+      bar.log(fmt::format("no improvement for {} epochs: stopping (best epoch {})", o.patience, best_epoch));
+      break;
+    }
+    if (o.stop_after > 0 && run_epochs >= o.stop_after) break;
+  }
+  bar.finish();
+  DenoiserTrainResult r;
+  r.epochs_run = run_epochs;
+  r.best_epoch = best_epoch;
+  r.best_objective = best;
+  r.history = history;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace mdn

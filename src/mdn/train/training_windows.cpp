@@ -1,0 +1,91 @@
+#include "mdn/train/training_windows.hpp"
+
+#include <cmath>
+
+#include "mdn/io/input_error.hpp"
+
+namespace mdn {
+
+WindowSampler::WindowSampler(const std::vector<PoseMatrix>& clips, int T, const Mirror* mirror) : clips_(clips), T_(T), mirror_(mirror) {
+    for (size_t i = 0; i < clips.size(); ++i)
+      if (clips[i].rows() >= 2 * T) {
+        eligible_.push_back(static_cast<int>(i));
+        weights_.push_back(static_cast<double>(clips[i].rows() - T + 1));
+      }
+    if (eligible_.empty()) throw InputError("--data", "no training clip is twice as long as the window (" + std::to_string(T) + " frames)");
+}
+
+PoseMatrix WindowSampler::draw(std::mt19937_64& rng) const {
+    std::discrete_distribution<int> pick(weights_.begin(), weights_.end());
+    std::uniform_real_distribution<double> u(0, 1);
+    const PoseMatrix& c = clips_[eligible_[pick(rng)]];
+    const double speed = mirror_ ? 0.8 * std::pow(1.25 / 0.8, u(rng)) : 1.0;
+    const double span = (T_ - 1) * speed;
+    const double start = u(rng) * (c.rows() - 1 - span);
+    PoseMatrix w(T_, c.cols());
+    for (int t = 0; t < T_; ++t) {
+      const double x = start + t * speed;
+      const int i = std::min(static_cast<int>(x), static_cast<int>(c.rows()) - 2);
+      const double a = x - i;
+      w.row(t) = (1 - a) * c.row(i) + a * c.row(i + 1);
+    }
+    if (mirror_) {
+      if (u(rng) < 0.5) w = w.colwise().reverse().eval();
+      if (mirror_->valid && u(rng) < 0.5) w = mirror_pose(w, *mirror_);
+    }
+    make_axis_angle_continuous(w);
+    return w;
+}
+
+std::vector<NoiseKind> mixture_kinds(const std::vector<std::string>& mixture_noises) {
+  if (mixture_noises.empty()) throw InputError("--mixture-noises", "name at least one of correlated, spikes, dropout");
+  std::vector<NoiseKind> kinds;
+  for (const auto& k : mixture_noises) {
+    NoiseKind kind = NoiseKind::Gaussian;
+    try {
+      kind = parse_noise_kind(k);
+    } catch (const std::invalid_argument&) {
+    }
+    if (kind == NoiseKind::Gaussian) throw InputError("--mixture-noises", "expected correlated, spikes or dropout, found '" + k + "'");
+    kinds.push_back(kind);
+  }
+  return kinds;
+}
+
+NoiseSpec draw_noise(const NoiseDraw& o, double sigma_hi, std::mt19937_64& rng) {
+  const std::vector<NoiseKind>& others = o.others;
+  std::uniform_real_distribution<double> u(0, 1);
+  NoiseSpec n;
+  n.space = o.space;
+  n.sigma = o.sigma_draw == "log" ? o.sigma_min * std::pow(sigma_hi / o.sigma_min, u(rng)) : o.sigma_min + (sigma_hi - o.sigma_min) * u(rng);
+  if (o.noise == "gaussian") return n;
+  const double r = u(rng);
+  const double g = o.gaussian_share, rest = (1 - g) / static_cast<double>(others.size());
+  if (r < g) return n;
+  n.kind = others[std::min(others.size() - 1, static_cast<size_t>((r - g) / rest))];
+  if (n.kind == NoiseKind::Correlated) {
+    n.correlation_time = 0.03 + 0.2 * u(rng);
+  } else if (n.kind == NoiseKind::Spikes) {
+    n.spike_probability = 0.005 + 0.05 * u(rng);
+    n.spike_magnitude = 0.2 + 0.8 * u(rng);
+  } else if (n.kind == NoiseKind::Dropout) {
+    n.dropout_probability = 0.005 + 0.05 * u(rng);
+    n.dropout_max_frames = 2 + static_cast<int>(13 * u(rng));
+  }
+  return n;
+}
+
+NoiseSpec corrupt_window(PoseMatrix& w, double fps, const NoiseDraw& o, double sigma_hi, std::mt19937_64& rng) {
+  const NoiseSpec n = draw_noise(o, sigma_hi, rng);
+  add_noise(w, fps, n, rng);
+  if ((n.kind == NoiseKind::Spikes || n.kind == NoiseKind::Dropout) && o.mixture_jitter != "none") {
+    NoiseSpec g;
+    g.space = o.space;
+    const double u = std::uniform_real_distribution<double>(0, 1)(rng);
+    g.sigma = o.mixture_jitter == "log" ? std::min(o.sigma_min, 0.05) * std::pow(0.05 / std::min(o.sigma_min, 0.05), u) : 0.05 * u;
+    add_noise(w, fps, g, rng);
+  }
+  return n;
+}
+
+}  // namespace mdn

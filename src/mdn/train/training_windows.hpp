@@ -1,0 +1,52 @@
+// What every denoiser trainer draws each step: training windows (with augmentation) and the noise
+// put on them.
+//
+// Contract. `WindowSampler::draw` picks a clip in proportion to its length and a start uniformly;
+// with augmentation the window is played at a speed uniform in [0.8, 1.25] (linear resampling of
+// the continuous axis-angle tracks), reversed in time half of the time, and mirrored left/right
+// half of the time where the selection has a mirror. `corrupt_window` draws one noise model:
+// i.i.d. Gaussian with sigma from `sigma_draw` ("uniform" in [sigma_min, sigma_hi] or "log"
+// log-uniform), and for a mixture, in the share 1 - gaussian_share, one of `others` with random
+// parameters; spikes and dropout windows get a light Gaussian on top ("uniform" U(0, 0.05), "log"
+// log-uniform in [sigma_min, 0.05], or "none"). The noise is added in `space` (noise/noise_model.hpp).
+#pragma once
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "mdn/data/mirror.hpp"
+#include "mdn/noise/noise_model.hpp"
+
+namespace mdn {
+
+class WindowSampler {
+ public:
+  /// InputError when no clip is twice as long as the window. `mirror` null: no augmentation.
+  WindowSampler(const std::vector<PoseMatrix>& clips, int T, const Mirror* mirror);
+  PoseMatrix draw(std::mt19937_64& rng) const;
+
+ private:
+  const std::vector<PoseMatrix>& clips_;
+  int T_;
+  const Mirror* mirror_;
+  std::vector<int> eligible_;
+  std::vector<double> weights_;
+};
+
+struct NoiseDraw {
+  std::string noise = "mixture";         // mixture | gaussian
+  std::string sigma_draw = "uniform";    // uniform | log
+  std::string mixture_jitter = "uniform";  // uniform | log | none
+  double sigma_min = 0.01, gaussian_share = 0.55;
+  std::vector<NoiseKind> others;          // the mixture's other models
+  NoiseSpace space = NoiseSpace::AxisAngle;
+};
+
+/// The mixture's other noise models from their names; InputError for a name that is not one.
+std::vector<NoiseKind> mixture_kinds(const std::vector<std::string>& names);
+NoiseSpec draw_noise(const NoiseDraw& d, double sigma_hi, std::mt19937_64& rng);
+/// Draws a noise model and adds it to `window`; returns what was drawn.
+NoiseSpec corrupt_window(PoseMatrix& window, double fps, const NoiseDraw& d, double sigma_hi, std::mt19937_64& rng);
+
+}  // namespace mdn
