@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "mdn/nn/agnostic_model.hpp"
 #include "mdn/nn/denoiser_model.hpp"
 #include "mdn/nn/torch_threads.hpp"
 
@@ -86,6 +87,55 @@ void BM_DefaultModelWholeTrack(benchmark::State& state) {
   state.SetLabel(model.tta ? "with test-time augmentation" : "single pass");
 }
 BENCHMARK(BM_DefaultModelWholeTrack)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The skeleton-agnostic model on Bandai's 22-joint skeleton (20 body joints below a static root
+// and the hips), an 1800-frame track, as the model ships (its own test-time augmentation setting).
+Skeleton bandai_shaped_skeleton() {
+  std::vector<Joint> j;
+  const std::vector<Channel> rot = {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation};
+  auto add = [&](const std::string& name, int parent, Vec3 offset) {
+    j.push_back({name, parent, offset, rot});
+    return static_cast<int>(j.size()) - 1;
+  };
+  const int root = add("joint_Root", -1, Vec3::Zero()), hips = add("Hips", root, Vec3(0, 94, 0));
+  int spine = add("Spine", hips, Vec3(0, 15, 0));
+  spine = add("Chest", spine, Vec3(0, 9, 0));
+  const int neck = add("Neck", spine, Vec3(0, 16, 0));
+  add("Head", neck, Vec3(0, 6, 0));
+  for (const char* side : {"_L", "_R"}) {
+    const double s = side[1] == 'L' ? 1 : -1;
+    int a = add(std::string("Shoulder") + side, spine, Vec3(s * 4, 14, 0));
+    a = add(std::string("UpperArm") + side, a, Vec3(s * 12, 0, 0));
+    a = add(std::string("LowerArm") + side, a, Vec3(s * 27, 0, 0));
+    add(std::string("Hand") + side, a, Vec3(s * 24, 0, 0));
+    int l = add(std::string("UpperLeg") + side, hips, Vec3(s * 9, -5, 0));
+    l = add(std::string("LowerLeg") + side, l, Vec3(0, -42, 0));
+    l = add(std::string("Foot") + side, l, Vec3(0, -41, 0));
+    add(std::string("Toes") + side, l, Vec3(0, -6, 12));
+  }
+  return Skeleton(j, {});
+}
+
+void BM_AgnosticModelWholeTrack(benchmark::State& state) {
+  set_torch_threads(1);
+  const std::string path = std::string(MDN_SOURCE_DIR) + "/models/mdn-agnostic.pt";
+  if (!std::ifstream(path)) {
+    state.SkipWithError("models/mdn-agnostic.pt is absent");
+    return;
+  }
+  const auto model = AgnosticModel::load(path);
+  const Skeleton sk = bandai_shaped_skeleton();
+  std::vector<int> body;
+  for (int k = 2; k < sk.num_joints(); ++k) body.push_back(k);
+  const int T = 1800, D = 3 * static_cast<int>(body.size());
+  PoseMatrix y(T, D);
+  for (int t = 0; t < T; ++t)
+    for (int d = 0; d < D; ++d) y(t, d) = 0.5 * (d % 3 == 0) + 0.4 * std::sin(0.05 * t * (1 + d % 5) + d) + 0.05 * std::cos(1.3 * t + d);
+  for (auto _ : state) benchmark::DoNotOptimize(model.denoise(y, sk, body));
+  state.SetItemsProcessed(state.iterations() * T);
+  state.SetLabel(std::to_string(sk.num_joints()) + " joints, " + (model.tta ? "with" : "without") + " test-time augmentation");
+}
+BENCHMARK(BM_AgnosticModelWholeTrack)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

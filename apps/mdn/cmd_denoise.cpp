@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "mdn/data/pose_vector.hpp"
 #include "mdn/denoise/clip_denoise.hpp"
+#include "mdn/denoise/default_method.hpp"
 #include "mdn/denoise/registry.hpp"
 #include "mdn/io/input_error.hpp"
 #include "method_context.hpp"
@@ -26,7 +27,7 @@ void add_denoise(CLI::App& app, Cli& cli) {
   auto opt = std::make_shared<Options>();
   cmd->add_option("IN", opt->in, "Input .bvh or .npz")->required();
   cmd->add_option("OUT", opt->out, "Output .bvh or .npz")->required();
-  cmd->add_option("--method", opt->method, "Method, optionally with parameters: gaussian:sigma=2 (see `mdn methods`); default: the best shipped one");
+  cmd->add_option("--method", opt->method, "Method, optionally with parameters: gaussian:sigma=2 (see `mdn methods`); default: the best shipped one for the clip (the CMU model on its skeleton, the skeleton-agnostic model on other human figures, the best classical filter otherwise)");
   cmd->add_option("--joints", opt->joints, "Joints to denoise (default: the method's body joints, or the clip's moving joints)")->delimiter(',');
   cmd->add_flag("--keep-root", opt->keep_root, "Leave root translation and orientation as they are");
   cmd->add_flag("--force", opt->force, "Allow OUT to be the same file as IN");
@@ -34,17 +35,23 @@ void add_denoise(CLI::App& app, Cli& cli) {
   add_model_flags(cmd, opt->models);
   cmd->callback([opt, &cli] {
     check_output(opt->out, {opt->in}, opt->force);
-    const std::string m = opt->method.empty() ? cli.registry.default_method() : opt->method;
-    auto denoiser = make_method(cli, m, opt->models);
+    std::unique_ptr<const Method> denoiser;
+    if (!opt->method.empty()) denoiser = make_method(cli, opt->method, opt->models);  // a bad method fails before the file is read
     Motion clip = read_input(cli, opt->in, opt->flags);
     if (opt->flags.fill) clip = fill_nonfinite(clip, opt->in);
+    std::string why;
+    if (!denoiser) {
+      const DefaultChoice choice = choose_default_method(cli.registry, Clip(clip));
+      denoiser = make_method(cli, choice.method, opt->models);
+      why = " (default: " + choice.reason + ")";
+    }
     std::vector<int> body = select_joints(*denoiser, clip, opt->joints, opt->in);
     const auto t0 = std::chrono::steady_clock::now();
     Motion result = denoise_clip(*denoiser, clip, body, ClipDenoiseOptions{opt->keep_root});
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_motion(result, opt->out);
     if (!cli.quiet)
-      fmt::print(stderr, "denoise: {} on {} joints, {} frames in {:.1f} ms -> {}\n", denoiser->name(), body.size(), clip.num_frames(),
+      fmt::print(stderr, "denoise: {}{} on {} joints, {} frames in {:.1f} ms -> {}\n", denoiser->name(), why, body.size(), clip.num_frames(),
                  secs * 1000, opt->out);
   });
 }

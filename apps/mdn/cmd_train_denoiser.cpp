@@ -20,6 +20,7 @@ void add_train_denoiser(CLI::App& app, Cli& cli) {
   cmd->add_option("--prior", opt->o.prior, "VAE prior (needed by lstm-sinusoid and bigru-prior; its joint selection is used)");
   cmd->add_option("--arch", opt->o.net.arch, "lstm-sinusoid | bigru | bigru-prior | mixer | graph (skeleton-agnostic: any skeleton, several folders)")->capture_default_str();
   cmd->add_option("--kernel", opt->o.kernel, "graph: width of the temporal convolutions (odd)")->capture_default_str();
+  cmd->add_option("--temporal", opt->o.temporal, "graph: temporal layer, conv (dilated depthwise convolution) or fc (a T x T mixing of the window)")->capture_default_str();
   cmd->add_option("--out", opt->o.out, "Model path (NAME.pt; NAME.json beside it)")->required();
   cmd->add_option("--checkpoints", opt->o.checkpoints, "Checkpoint folder (default NAME.ckpt)");
   cmd->add_option("--recipe", opt->recipe, "paper: SGD Nesterov 0.9, lr 0.1, Gaussian noise with curriculum, L1 amplitudes");

@@ -9,7 +9,7 @@
 //   methods     denoise/registry.hpp (MethodRegistry, the method strings of `mdn methods`),
 //               denoise/method.hpp (Method, Stream, TrackInfo), denoise/requirements.hpp,
 //               denoise/method_spec.hpp, denoise/model_cache.hpp, filters/track.hpp (views)
-//   driving     denoise/clip_denoise.hpp (a method over a whole clip)
+//   driving     denoise/clip_denoise.hpp (a method over a whole clip), denoise/default_method.hpp
 // Learned methods: learned/register_learned.hpp (`standard_registry`), in `mdn_torch`.
 // None of these headers includes LibTorch, cairo, cgif, libzip, zlib, fmt or nlohmann-json
 // (tests/public_api checks it).
@@ -23,6 +23,7 @@
 #include "mdn/core/rotation.hpp"
 #include "mdn/core/skeleton.hpp"
 #include "mdn/denoise/clip_denoise.hpp"
+#include "mdn/denoise/default_method.hpp"
 #include "mdn/denoise/method.hpp"
 #include "mdn/denoise/method_spec.hpp"
 #include "mdn/denoise/model_cache.hpp"

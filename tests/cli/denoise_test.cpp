@@ -12,35 +12,13 @@
 using namespace mdn;
 using namespace mdn::test;
 
-namespace {
-std::vector<std::vector<std::string>> motion_tokens(const std::string& text) {
-  std::istringstream in(text);
-  std::string line;
-  bool motion = false;
-  std::vector<std::vector<std::string>> rows;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.rfind("Frame Time", 0) == 0) {
-      motion = true;
-      continue;
-    }
-    if (!motion || line.empty()) continue;
-    std::istringstream ls(line);
-    std::vector<std::string> t;
-    std::string tok;
-    while (ls >> tok) t.push_back(tok);
-    rows.push_back(t);
-  }
-  return rows;
-}
-}  // namespace
 
 TEST(Denoise, GaussianKeepsUntouchedChannelsByteForByteAndSmoothsTheBody) {
   MDN_REQUIRE_DATA(data);
   const std::string in = data + "/cmu/02/02_01.bvh", d = temp_dir("denoise"), out = d + "/out.bvh";
   const RunResult r = run_mdn({"denoise", in, out, "--method", "gaussian"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto a = motion_tokens(read_text(in)), b = motion_tokens(read_text(out));
+  const auto a = bvh_motion_tokens(read_text(in)), b = bvh_motion_tokens(read_text(out));
   ASSERT_EQ(a.size(), b.size());
   const Motion src = read_bvh(in), den = read_bvh(out);
   const auto body = default_body_joints(src);
@@ -63,7 +41,7 @@ TEST(Denoise, GaussianKeepsUntouchedChannelsByteForByteAndSmoothsTheBody) {
   // --keep-root leaves the root channels alone as well.
   const RunResult k = run_mdn({"denoise", in, d + "/keep.bvh", "--method", "gaussian", "--keep-root"});
   ASSERT_EQ(k.exit_code, 0) << k.err;
-  const auto kk = motion_tokens(read_text(d + "/keep.bvh"));
+  const auto kk = bvh_motion_tokens(read_text(d + "/keep.bvh"));
   for (size_t f = 0; f < a.size(); ++f)
     for (int c = 0; c < 6; ++c) ASSERT_EQ(a[f][c], kk[f][c]);
 }

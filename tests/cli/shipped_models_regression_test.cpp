@@ -1,6 +1,6 @@
 // ACL-style regression of the shipped models: each entry of models/regression.json names a model,
-// the command that measures it on the test split (`mdn eval` on the paper protocol, or `mdn
-// eval-prior`), and the largest figures it may show. A retrained or edited model that measures
+// the command that measures it on the test split (`mdn eval` on the paper protocol of its "data"
+// folder, CMU unless it says otherwise, or `mdn eval-prior`), and the largest figures it may show. A retrained or edited model that measures
 // worse fails here. Skipped when the shared data is absent.
 #include <gtest/gtest.h>
 
@@ -39,13 +39,14 @@ TEST(ShippedModels, TestSplitFiguresStayWithinTheirThresholds) {
   const std::string tmp = temp_dir("regression");
   const auto entries = regression_entries();
   for (const auto& [model, entry] : entries.items()) {
-    const std::string path = kModels + "/" + model, json = tmp + "/" + model + ".json";
+    // An entry's key is its model file unless it names one ("model"): one model, several folders.
+    const std::string path = kModels + "/" + entry.value("model", model), json = tmp + "/" + model + ".json";
     RunResult r;
     if (entry.at("measure") == "eval-prior") {
       r = run_mdn({"-q", "eval-prior", "--model", path, "--data", data + "/cmu", "--json", json});
     } else {
-      r = run_mdn({"-q", "eval", "--data", data + "/cmu", "--protocol", "paper", "--methods", entry.at("method").get<std::string>(),
-                   "--model", path, "--json", json});
+      r = run_mdn({"-q", "eval", "--data", data + "/" + entry.value("data", "cmu"), "--protocol", "paper", "--methods",
+                   entry.at("method").get<std::string>(), "--model", path, "--json", json});
     }
     ASSERT_EQ(r.exit_code, 0) << model << ": " << r.err;
     const auto out = nlohmann::json::parse(read_text(json));

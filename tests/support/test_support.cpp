@@ -129,4 +129,25 @@ MethodRegistry classical_registry() {
   return r;
 }
 
+std::vector<std::vector<std::string>> bvh_motion_tokens(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  bool motion = false;
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.rfind("Frame Time", 0) == 0) {
+      motion = true;
+      continue;
+    }
+    if (!motion || line.empty()) continue;
+    std::istringstream ls(line);
+    std::vector<std::string> t;
+    std::string tok;
+    while (ls >> tok) t.push_back(tok);
+    rows.push_back(t);
+  }
+  return rows;
+}
+
 }  // namespace mdn::test

@@ -48,6 +48,9 @@ void write_text(const std::string& path, const std::string& text);
 std::string read_text(const std::string& path);
 bool file_exists(const std::string& path);
 
+/// The values of a BVH text's MOTION lines, as written, one row per frame.
+std::vector<std::vector<std::string>> bvh_motion_tokens(const std::string& text);
+
 /// A registry of the classical methods (no models folder).
 MethodRegistry classical_registry();
 

@@ -22,7 +22,7 @@ torch::Tensor linear(torch::nn::Module& m, const torch::Tensor& x) {
 }  // namespace
 
 nlohmann::json AgnosticNetConfig::to_json() const {
-  return {{"arch", "graph"}, {"hidden", hidden}, {"blocks", blocks}, {"kernel", kernel}, {"window", window}, {"fps", fps}};
+  return {{"arch", "graph"}, {"hidden", hidden}, {"blocks", blocks}, {"kernel", kernel}, {"window", window}, {"fps", fps}, {"temporal", temporal}};
 }
 
 AgnosticNetConfig AgnosticNetConfig::from_json(const nlohmann::json& j) {
@@ -32,6 +32,8 @@ AgnosticNetConfig AgnosticNetConfig::from_json(const nlohmann::json& j) {
   c.kernel = j.at("kernel").get<int>();
   c.window = j.at("window").get<int>();
   c.fps = j.at("fps").get<double>();
+  c.temporal = j.value("temporal", "conv");
+  if (c.temporal != "conv" && c.temporal != "fc") throw std::invalid_argument("graph denoiser: temporal is conv or fc, not '" + c.temporal + "'");
   if (c.hidden < 1 || c.blocks < 1 || c.kernel < 1 || c.kernel % 2 == 0 || c.window < 3 || !(c.fps > 0))
     throw std::invalid_argument("graph denoiser: hidden, blocks > 0, an odd kernel, a window of 3 frames or more and a positive fps");
   return c;
@@ -41,11 +43,15 @@ AgnosticNetImpl::AgnosticNetImpl(const AgnosticNetConfig& c) : config_(c) {
   const int H = c.hidden;
   in_proj = register_module("in_proj", torch::nn::Linear(6 + JointGraph::kFeatures, H));
   taps = register_module("taps", torch::nn::ParameterList());
+  time_fc = register_module("time_fc", torch::nn::ModuleList());
   pointwise = register_module("pointwise", torch::nn::ModuleList());
   self_tree_mix = register_module("self_tree_mix", torch::nn::ModuleList());
   body_mix = register_module("body_mix", torch::nn::ModuleList());
   for (int b = 0; b < c.blocks; ++b) {
-    taps->append(torch::randn({c.kernel, H}) / std::sqrt(static_cast<double>(c.kernel)));
+    if (c.temporal == "fc")
+      time_fc->push_back(torch::nn::Linear(c.window, c.window));
+    else
+      taps->append(torch::randn({c.kernel, H}) / std::sqrt(static_cast<double>(c.kernel)));
     pointwise->push_back(torch::nn::Linear(H, H));
     self_tree_mix->push_back(torch::nn::Linear(H, 2 * H));  // the joint's own term and what it sends along the tree
     body_mix->push_back(torch::nn::Linear(torch::nn::LinearOptions(H, H).bias(false)));
@@ -124,6 +130,8 @@ torch::Tensor AgnosticNetImpl::forward(const CanonicalWindows& c, const JointGra
   const int64_t B = z.size(0), T = z.size(1), K = z.size(2), H = config_.hidden;
   if (K != g.size) throw std::invalid_argument("graph denoiser: the window has " + std::to_string(K) + " joints, the graph " + std::to_string(g.size));
   const torch::Tensor& spread = c.spread;
+  if (config_.temporal == "fc" && T != config_.window)
+    throw std::invalid_argument("graph denoiser: windows of " + std::to_string(T) + " frames, the fc layers take " + std::to_string(config_.window));
   auto feat = torch::cat({z, spread.unsqueeze(1).expand({B, T, K, 3}), g.features.unsqueeze(0).unsqueeze(0).expand({B, T, K, JointGraph::kFeatures})}, -1);
   auto h = linear(*in_proj, feat);                                        // [B, T, K, H]
   const auto zero_row = torch::zeros({B, T, 1, H});
@@ -131,13 +139,20 @@ torch::Tensor AgnosticNetImpl::forward(const CanonicalWindows& c, const JointGra
   // Children scatter into their parents' rows; a joint without a body parent into a spare row K.
   const auto scale = g.child_scale;
   for (int b = 0; b < config_.blocks; ++b) {
-    // Depthwise temporal convolution as a sum of shifted copies (zero padding): no layout changes.
-    const int64_t d = int64_t{1} << (b % 3);
-    const auto& w = taps[b];
-    const auto padded = torch::constant_pad_nd(h, {0, 0, 0, 0, R * d, R * d});  // pads T
-    auto conv = padded.narrow(1, 0, T) * w[0];
-    for (int64_t i = 1; i < config_.kernel; ++i) conv.addcmul_(padded.narrow(1, i * d, T), w[i]);
-    h = h + torch::silu(linear(*pointwise[b], conv));
+    torch::Tensor temporal;
+    if (config_.temporal == "fc") {
+      // The whole window mixed by one T x T matrix: [T, T] @ [B, T, K H], no layout changes.
+      const auto& fc = *time_fc[b]->as<torch::nn::Linear>();
+      temporal = (torch::matmul(fc.weight, h.reshape({B, T, K * H})) + fc.bias.view({1, T, 1})).reshape({B, T, K, H});
+    } else {
+      // Depthwise temporal convolution as a sum of shifted copies (zero padding): no layout changes.
+      const int64_t d = int64_t{1} << (b % 3);
+      const auto& w = taps[b];
+      const auto padded = torch::constant_pad_nd(h, {0, 0, 0, 0, R * d, R * d});  // pads T
+      temporal = padded.narrow(1, 0, T) * w[0];
+      for (int64_t i = 1; i < config_.kernel; ++i) temporal.addcmul_(padded.narrow(1, i * d, T), w[i]);
+    }
+    h = h + torch::silu(linear(*pointwise[b], temporal));
     const auto u = linear(*self_tree_mix[b], h);  // [B, T, K, 2H]
     const auto own = u.narrow(-1, 0, H), send = u.narrow(-1, H, H);
     const auto from_parent = torch::cat({send, zero_row}, 2).index_select(2, g.parent);

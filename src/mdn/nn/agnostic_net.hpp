@@ -11,8 +11,9 @@
 //    out as well: re-expressing a frame by any fixed rotation leaves the network's input unchanged;
 //  - the network sees, per joint and frame, those three coordinates, the principal spreads, and the
 //    joint's graph descriptors (nn/joint_graph.hpp: depth, children, leaf, bone lengths);
-//  - `blocks` blocks each run a dilated depthwise temporal convolution along the window followed by
-//    a pointwise layer (the same for every joint), then a message-passing step along the kinematic
+//  - `blocks` blocks each run a temporal layer along the window (`temporal`: a dilated depthwise
+//    convolution, or a T x T mixing of the whole window) followed by a pointwise layer (the same
+//    for every joint), then a message-passing step along the kinematic
 //    tree (the joint, its parent plus the mean of its children, the mean of the whole body, through
 //    one linear layer), both residual, SiLU; depthwise-separable, so that a frame of 22 joints
 //    costs about 1.5 M multiply-adds at hidden 64;
@@ -36,6 +37,10 @@ struct AgnosticNetConfig {
   int blocks = 4;
   int kernel = 5;
   int window = 60;
+  /// The temporal layer of each block: "conv" (a dilated depthwise convolution of `kernel` taps,
+  /// any window length) or "fc" (a learned T x T mixing of the whole window, shared by every joint
+  /// and channel, as SmoothNet's temporal layers; windows of exactly `window` frames).
+  std::string temporal = "conv";
   double fps = 30.0;
   nlohmann::json to_json() const;
   static AgnosticNetConfig from_json(const nlohmann::json& j);
@@ -63,7 +68,8 @@ class AgnosticNetImpl : public torch::nn::Module {
  private:
   AgnosticNetConfig config_;
   torch::nn::Linear in_proj{nullptr}, out_proj{nullptr};
-  torch::nn::ParameterList taps{nullptr};  // per block: depthwise temporal kernel [kernel, H]
+  torch::nn::ParameterList taps{nullptr};  // per block: depthwise temporal kernel [kernel, H] ("conv")
+  torch::nn::ModuleList time_fc{nullptr};   // per block: T x T mixing ("fc")
   torch::nn::ModuleList pointwise{nullptr}, self_tree_mix{nullptr}, body_mix{nullptr};
 };
 TORCH_MODULE(AgnosticNet);

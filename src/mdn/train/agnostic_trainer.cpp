@@ -150,6 +150,8 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
   cfg.hidden = o.net.hidden;
   cfg.blocks = o.net.layers;
   cfg.kernel = o.kernel;
+  cfg.temporal = o.temporal;
+  if (cfg.temporal != "conv" && cfg.temporal != "fc") throw InputError("--temporal", "expected conv or fc, found '" + cfg.temporal + "'");
   cfg.window = o.net.window;
   cfg.fps = DatasetOptions{}.fps;
   if (cfg.kernel < 1 || cfg.kernel % 2 == 0) throw InputError("--kernel", "must be odd and positive");

@@ -1,0 +1,45 @@
+#include "mdn/denoise/default_method.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mdn/data/pose_vector.hpp"
+
+namespace mdn {
+
+const char* const kBestClassicalMethod = "laplacian:lambda=0.5";
+
+std::string not_humanoid_reason(const Skeleton& sk, const std::vector<int>& body) {
+  if (body.size() < 8) return std::to_string(body.size()) + " moving joint" + (body.size() == 1 ? "" : "s") + " where a human figure has at least 8";
+  int leaves = 0, deepest = 0;
+  std::vector<int> depth(sk.num_joints(), 0);
+  for (int j = 1; j < sk.num_joints(); ++j) depth[j] = depth[sk.parent(j)] + 1;
+  for (int j = 0; j < sk.num_joints(); ++j)
+    if (sk.children(j).empty()) {
+      ++leaves;
+      deepest = std::max(deepest, depth[j]);
+    }
+  if (leaves < 4) return std::to_string(leaves) + " limb ends where a human figure has head, hands and feet";
+  if (deepest < 3) return "limbs at most " + std::to_string(deepest) + " joints deep";
+  return {};
+}
+
+DefaultChoice choose_default_method(const MethodRegistry& registry, const Clip& clip) {
+  if (clip.kind() != ClipKind::Rotations) return {kBestClassicalMethod, "the best classical filter: no learned keypoint model ships yet"};
+  const Motion& m = clip.motion();
+  if (registry.available("mdn-denoiser") && registry.make("mdn-denoiser")->requirements().check(clip.description()).empty())
+    return {"mdn-denoiser", "the CMU-skeleton model: the clip has its joints"};
+  if (registry.available("mdn-agnostic")) {
+    const auto agnostic = registry.make("mdn-agnostic");
+    const double rate = agnostic->requirements().run_fps(m.fps());
+    const int frames = static_cast<int>(std::floor(m.num_frames() * rate / m.fps()));
+    const std::string why = not_humanoid_reason(m.skeleton(), default_body_joints(m));
+    if (!why.empty()) return {kBestClassicalMethod, "the best classical filter: not a human figure to the learned models, " + why};
+    if (frames < kMinModelFrames)
+      return {kBestClassicalMethod, "the best classical filter: " + std::to_string(m.num_frames()) + " frames are too few for the learned models"};
+    return {"mdn-agnostic", "the skeleton-agnostic model: a skeleton the CMU model does not know"};
+  }
+  return {kBestClassicalMethod, "the best classical filter: no learned model is shipped for this skeleton"};
+}
+
+}  // namespace mdn

@@ -1,0 +1,38 @@
+// The method `mdn denoise IN OUT` uses when none is named: the best shipped one that can serve the
+// clip, so that the default never turns a user away. Public header (include/mdn/mdn.hpp).
+//
+// Contract. In order:
+//  1. "mdn-denoiser", the CMU-specific ensemble, when its model is in the registry's folder and
+//     the clip's skeleton has its joints (it beats everything on that skeleton);
+//  2. "mdn-agnostic", the skeleton-agnostic model, when its model is there and the clip looks like
+//     a human figure (`not_humanoid_reason` is empty) with at least `kMinModelFrames` frames at
+//     the model's rate;
+//  3. otherwise the best classical filter, "laplacian:lambda=0.5" (keypoint clips too, until a
+//     learned keypoint model ships).
+// `reason` says which rule chose it, in words, for the command's one-line summary.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mdn/core/clip.hpp"
+#include "mdn/denoise/registry.hpp"
+
+namespace mdn {
+
+constexpr int kMinModelFrames = 10;
+extern const char* const kBestClassicalMethod;
+
+struct DefaultChoice {
+  std::string method;
+  std::string reason;
+};
+
+DefaultChoice choose_default_method(const MethodRegistry& registry, const Clip& clip);
+
+/// Empty when the skeleton and its moving joints `body` look like a human figure: at least 8 body
+/// joints, at least 4 leaves (head, hands, feet) and chains at least 3 joints deep below the
+/// branching point; otherwise the first rule that fails, in words.
+std::string not_humanoid_reason(const Skeleton& skeleton, const std::vector<int>& body);
+
+}  // namespace mdn

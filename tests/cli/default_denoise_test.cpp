@@ -1,0 +1,93 @@
+// `mdn denoise IN OUT` with no method never turns a file away (issue 15): on every BVH of the
+// shared data (CMU, Bandai, the odd skeletons of other/: 24 to 120 fps, 4 to 71 joints, 6-channel
+// joints, mixed orders) and on an SMPL-H .npz written by `mdn convert`, it exits 0, says which
+// method it chose and why, keeps the frame count and the skeleton, and writes the channels of every
+// joint that does not move, and cgspeed's reference T-pose frame, byte for byte as read.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "mdn/core/motion_analysis.hpp"
+#include "mdn/io/bvh.hpp"
+#include "mdn/io/motion_file.hpp"
+#include "mdn/io/reference_pose.hpp"
+#include "support/test_support.hpp"
+
+using namespace mdn;
+using namespace mdn::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+void check_folder(const std::string& folder) {
+  const std::string out = temp_dir("default") + "/out.bvh";
+  int files = 0;
+  std::vector<std::string> paths;
+  for (const auto& e : fs::recursive_directory_iterator(folder))
+    if (e.path().extension() == ".bvh") paths.push_back(e.path().string());
+  std::sort(paths.begin(), paths.end());
+  for (const auto& in : paths) {
+    fs::remove(out);
+    const RunResult r = run_mdn({"denoise", in, out});
+    ASSERT_EQ(r.exit_code, 0) << in << ": " << r.err;
+    EXPECT_NE(r.err.find("(default: "), std::string::npos) << r.err;
+    const std::string a = read_text(in), b = read_text(out);
+    const auto ta = bvh_motion_tokens(a), tb = bvh_motion_tokens(b);
+    const Motion m = read_bvh(in), o = read_bvh(out);
+    EXPECT_EQ(o.skeleton().topology_difference(m.skeleton()), "") << in;
+    for (int j = 0; j < m.num_joints(); ++j) EXPECT_EQ(o.skeleton().joint(j).offset, m.skeleton().joint(j).offset) << in;
+    ASSERT_EQ(static_cast<int>(tb.size()), m.num_frames()) << in;
+    const int first = has_reference_tpose(m) ? 1 : 0;
+    const auto moving = animated_joints(m, first);
+    std::vector<bool> still(m.num_joints(), true);
+    for (int j : moving) still[j] = false;
+    for (int f = 0; f < m.num_frames(); ++f)
+      for (int j = 0; j < m.num_joints(); ++j) {
+        if (!still[j] && f >= first) continue;
+        const int c0 = m.skeleton().channel_offset(j), n = static_cast<int>(m.skeleton().joint(j).channels.size());
+        for (int c = c0; c < c0 + n; ++c) ASSERT_EQ(ta[f][c], tb[f][c]) << in << " frame " << f << " joint " << m.skeleton().joint(j).name;
+      }
+    ++files;
+  }
+  EXPECT_GT(files, 0);
+  std::cout << folder << ": " << files << " files\n";
+}
+
+}  // namespace
+
+TEST(DefaultDenoise, EveryOddSkeletonOfTheSharedData) {
+  MDN_REQUIRE_DATA(data);
+  check_folder(data + "/other");
+}
+
+TEST(DefaultDenoise, EveryBandaiClip) {
+  MDN_REQUIRE_DATA(data);
+  check_folder(data + "/bandai");
+}
+
+TEST(DefaultDenoise, EveryCmuClip) {
+  MDN_REQUIRE_DATA(data);
+  check_folder(data + "/cmu");
+}
+
+TEST(DefaultDenoise, AnSmplHNpzWrittenByConvert) {
+  if (!python_has("numpy")) GTEST_SKIP() << "/usr/bin/python3 has no numpy";
+  const std::string d = temp_dir("smplh");
+  // 120 frames at 60 fps of smooth SMPL-H poses (52 joints x 3), a root walking forward.
+  const RunResult made = run_shell("/usr/bin/python3 -c \"import numpy as np; t=np.arange(120)[:,None]/60.0; k=np.arange(156)[None,:]; "
+                                   "p=0.3*np.sin(2*np.pi*(0.5+0.01*k)*t+k)*(k<66)+0.05*np.random.default_rng(1).normal(size=(120,156)); "
+                                   "tr=np.concatenate([0*t, 0.9+0*t, 1.2*t],1); "
+                                   "np.savez('" + d + "/raw.npz', poses=p, trans=tr, mocap_framerate=np.array(60.0), betas=np.zeros(16), gender=np.array('female'))\"");
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  RunResult r = run_mdn({"convert", d + "/raw.npz", d + "/clip.bvh"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_mdn({"convert", d + "/clip.bvh", d + "/clip.npz"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_mdn({"denoise", d + "/clip.npz", d + "/clean.npz"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("(default: "), std::string::npos) << r.err;
+  const Motion in = read_motion(d + "/clip.npz"), out = read_motion(d + "/clean.npz");
+  EXPECT_EQ(out.num_frames(), in.num_frames());
+  EXPECT_EQ(out.skeleton().topology_difference(in.skeleton()), "");
+}
