@@ -42,8 +42,11 @@ AgnosticNetConfig AgnosticNetConfig::from_json(const nlohmann::json& j) {
 AgnosticNetImpl::AgnosticNetImpl(const AgnosticNetConfig& c) : config_(c) {
   const int H = c.hidden;
   in_proj = register_module("in_proj", torch::nn::Linear(6 + JointGraph::kFeatures, H));
-  taps = register_module("taps", torch::nn::ParameterList());
-  time_fc = register_module("time_fc", torch::nn::ModuleList());
+  // Only the temporal layers of the configured kind are registered: archives hold those alone.
+  if (c.temporal == "fc")
+    time_fc = register_module("time_fc", torch::nn::ModuleList());
+  else
+    taps = register_module("taps", torch::nn::ParameterList());
   pointwise = register_module("pointwise", torch::nn::ModuleList());
   self_tree_mix = register_module("self_tree_mix", torch::nn::ModuleList());
   body_mix = register_module("body_mix", torch::nn::ModuleList());
