@@ -27,7 +27,7 @@ void add_train_denoiser(CLI::App& app, Cli& cli) {
   cmd->add_option("--window", opt->o.net.window, "Frames per window")->capture_default_str();
   cmd->add_option("--hidden", opt->o.net.hidden, "Recurrent hidden size")->capture_default_str();
   cmd->add_flag("--gate", opt->o.net.gate, "bigru: gated pass-through of the noisy input and a speed input (see denoiser_nets.hpp)");
-  cmd->add_option("--base-sigma", opt->o.net.base_sigma, "bigru/mixer: Gaussian sigma (frames) of the base the correction is added to (0: the noisy input)")->capture_default_str();
+  cmd->add_option("--base-sigma", opt->o.net.base_sigma, "bigru/mixer/graph: Gaussian sigma (frames) of the base the correction is added to (0: the noisy input)")->capture_default_str();
   cmd->add_option("--layers", opt->o.net.layers, "Recurrent layers")->capture_default_str();
   cmd->add_option("--fc", opt->o.net.fc, "lstm-sinusoid: fully connected width")->capture_default_str();
   cmd->add_option("--harmonics", opt->o.net.sinusoid.harmonics, "lstm-sinusoid: harmonics Nh")->capture_default_str();

@@ -5,6 +5,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "mdn/filters/gaussian_filter.hpp"
+#include "mdn/nn/prior.hpp"
 #include "mdn/nn/torch_rotations.hpp"
 
 namespace mdn {
@@ -22,7 +24,7 @@ torch::Tensor linear(torch::nn::Module& m, const torch::Tensor& x) {
 }  // namespace
 
 nlohmann::json AgnosticNetConfig::to_json() const {
-  return {{"arch", "graph"}, {"hidden", hidden}, {"blocks", blocks}, {"kernel", kernel}, {"window", window}, {"fps", fps}, {"temporal", temporal}};
+  return {{"arch", "graph"}, {"hidden", hidden}, {"blocks", blocks}, {"kernel", kernel}, {"window", window}, {"fps", fps}, {"temporal", temporal}, {"base_sigma", base_sigma}};
 }
 
 AgnosticNetConfig AgnosticNetConfig::from_json(const nlohmann::json& j) {
@@ -33,6 +35,7 @@ AgnosticNetConfig AgnosticNetConfig::from_json(const nlohmann::json& j) {
   c.window = j.at("window").get<int>();
   c.fps = j.at("fps").get<double>();
   c.temporal = j.value("temporal", "conv");
+  c.base_sigma = j.value("base_sigma", 0.0);
   if (c.temporal != "conv" && c.temporal != "fc") throw std::invalid_argument("graph denoiser: temporal is conv or fc, not '" + c.temporal + "'");
   if (c.hidden < 1 || c.blocks < 1 || c.kernel < 1 || c.kernel % 2 == 0 || c.window < 3 || !(c.fps > 0))
     throw std::invalid_argument("graph denoiser: hidden, blocks > 0, an odd kernel, a window of 3 frames or more and a positive fps");
@@ -41,7 +44,12 @@ AgnosticNetConfig AgnosticNetConfig::from_json(const nlohmann::json& j) {
 
 AgnosticNetImpl::AgnosticNetImpl(const AgnosticNetConfig& c) : config_(c) {
   const int H = c.hidden;
-  in_proj = register_module("in_proj", torch::nn::Linear(6 + JointGraph::kFeatures, H));
+  in_proj = register_module("in_proj", torch::nn::Linear((c.base_sigma > 0 ? 9 : 6) + JointGraph::kFeatures, H));
+  if (c.base_sigma > 0) {
+    // Row t of S @ z is the Gaussian-smoothed z at t: the filter of an impulse at each frame.
+    const Track S = gaussian_filter(Track::Identity(c.window, c.window), c.base_sigma);
+    smoothing = register_buffer("smoothing", to_tensor(S));
+  }
   // Only the temporal layers of the configured kind are registered: archives hold those alone.
   if (c.temporal == "fc")
     time_fc = register_module("time_fc", torch::nn::ModuleList());
@@ -135,7 +143,14 @@ torch::Tensor AgnosticNetImpl::forward(const CanonicalWindows& c, const JointGra
   const torch::Tensor& spread = c.spread;
   if (config_.temporal == "fc" && T != config_.window)
     throw std::invalid_argument("graph denoiser: windows of " + std::to_string(T) + " frames, the fc layers take " + std::to_string(config_.window));
-  auto feat = torch::cat({z, spread.unsqueeze(1).expand({B, T, K, 3}), g.features.unsqueeze(0).unsqueeze(0).expand({B, T, K, JointGraph::kFeatures})}, -1);
+  if (config_.base_sigma > 0 && T != config_.window)
+    throw std::invalid_argument("graph denoiser: windows of " + std::to_string(T) + " frames, its Gaussian base takes " + std::to_string(config_.window));
+  const torch::Tensor base = config_.base_sigma > 0 ? torch::matmul(smoothing, z.reshape({B, T, K * 3})).reshape({B, T, K, 3}) : z;
+  std::vector<torch::Tensor> parts = {z};
+  if (config_.base_sigma > 0) parts.push_back(base);
+  parts.push_back(spread.unsqueeze(1).expand({B, T, K, 3}));
+  parts.push_back(g.features.unsqueeze(0).unsqueeze(0).expand({B, T, K, JointGraph::kFeatures}));
+  auto feat = torch::cat(parts, -1);
   auto h = linear(*in_proj, feat);                                        // [B, T, K, H]
   const auto zero_row = torch::zeros({B, T, 1, H});
   const int64_t R = config_.kernel / 2;
@@ -165,7 +180,7 @@ torch::Tensor AgnosticNetImpl::forward(const CanonicalWindows& c, const JointGra
     sum.add_(from_children).add_(body);
     h = h + torch::silu(sum);
   }
-  return z + linear(*out_proj, h);
+  return base + linear(*out_proj, h);
 }
 
 }  // namespace mdn

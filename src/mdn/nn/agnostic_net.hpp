@@ -18,7 +18,10 @@
 //    one linear layer), both residual, SiLU; depthwise-separable, so that a frame of 22 joints
 //    costs about 1.5 M multiply-adds at hidden 64;
 //  - a zero-initialised read-out adds a correction to the coordinates, which are mapped back
-//    through the same axes and mean: a fresh network returns its input.
+//    through the same axes and mean: a fresh network returns its input, or, with `base_sigma`
+//    > 0, its input smoothed along time by a Gaussian of that many frames (half-sample
+//    reflection at the window's ends, filters/gaussian_filter.hpp), which it then sees as well:
+//    the network starts as that filter and learns what it gets wrong.
 // Windows of any length work; the model is trained and run on `window` frames at `fps`.
 #pragma once
 
@@ -41,6 +44,7 @@ struct AgnosticNetConfig {
   /// any window length) or "fc" (a learned T x T mixing of the whole window, shared by every joint
   /// and channel, as SmoothNet's temporal layers; windows of exactly `window` frames).
   std::string temporal = "conv";
+  double base_sigma = 0.0;
   double fps = 30.0;
   nlohmann::json to_json() const;
   static AgnosticNetConfig from_json(const nlohmann::json& j);
@@ -71,6 +75,7 @@ class AgnosticNetImpl : public torch::nn::Module {
   torch::nn::ParameterList taps{nullptr};  // per block: depthwise temporal kernel [kernel, H] ("conv")
   torch::nn::ModuleList time_fc{nullptr};   // per block: T x T mixing ("fc")
   torch::nn::ModuleList pointwise{nullptr}, self_tree_mix{nullptr}, body_mix{nullptr};
+  torch::Tensor smoothing;  // [T, T] Gaussian smoothing along the window (base_sigma > 0)
 };
 TORCH_MODULE(AgnosticNet);
 

@@ -151,6 +151,7 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
   cfg.blocks = o.net.layers;
   cfg.kernel = o.kernel;
   cfg.temporal = o.temporal;
+  cfg.base_sigma = o.net.base_sigma;
   if (cfg.temporal != "conv" && cfg.temporal != "fc") throw InputError("--temporal", "expected conv or fc, found '" + cfg.temporal + "'");
   cfg.window = o.net.window;
   cfg.fps = DatasetOptions{}.fps;
