@@ -2,8 +2,9 @@
 # Prints, for every method on three shared clips, the exit code and the SHA-256 of what
 # `mdn denoise` writes: the table tests/cli/denoise_identity_test.cpp checks the binary against.
 # It was written once by the binary before the core redesign (issue 14), its Bandai rows once more
-# when Bandai's Hips became the motion root (issue 15); rerunning it with a later binary shows what
-# changed. Usage: scripts/denoise_digests.sh MDN_BINARY [DATA] > table.tsv
+# when Bandai's Hips became the motion root (issue 15), and the rows of the fixed-rate methods on
+# the two 120 fps clips once more when those came to read every phase of a faster clip (issue 15,
+# 18 rows); rerunning it with a later binary shows what changed. Usage: scripts/denoise_digests.sh MDN_BINARY [DATA] > table.tsv
 # The CPU kernels of OpenBLAS and ATen are pinned (AVX2), so that learned methods give the same
 # bytes on any x86-64 machine that has AVX2 and FMA.
 set -uo pipefail

@@ -2,12 +2,15 @@
 // shared data (CMU, Bandai, the odd skeletons of other/: 24 to 120 fps, 4 to 71 joints, 6-channel
 // joints, mixed orders) and on an SMPL-H .npz written by `mdn convert`, it exits 0, says which
 // method it chose and why, keeps the frame count and the skeleton, and writes the channels of every
-// joint that does not move, and cgspeed's reference T-pose frame, byte for byte as read.
+// joint that does not move, and cgspeed's reference T-pose frame, byte for byte as read; every
+// output, imported into headless Blender (where it is installed), puts each joint where mdn's
+// forward kinematics does over its first 30 frames.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
 
+#include "blender_check.hpp"
 #include "mdn/core/motion_analysis.hpp"
 #include "mdn/io/bvh.hpp"
 #include "mdn/io/motion_file.hpp"
@@ -21,14 +24,15 @@ namespace fs = std::filesystem;
 namespace {
 
 void check_folder(const std::string& folder) {
-  const std::string out = temp_dir("default") + "/out.bvh";
+  const std::string dir = temp_dir("default");
   int files = 0;
   std::vector<std::string> paths;
   for (const auto& e : fs::recursive_directory_iterator(folder))
     if (e.path().extension() == ".bvh") paths.push_back(e.path().string());
   std::sort(paths.begin(), paths.end());
+  std::vector<std::string> outputs;
   for (const auto& in : paths) {
-    fs::remove(out);
+    const std::string out = dir + "/" + std::to_string(files) + ".bvh";
     const RunResult r = run_mdn({"denoise", in, out});
     ASSERT_EQ(r.exit_code, 0) << in << ": " << r.err;
     EXPECT_NE(r.err.find("(default: "), std::string::npos) << r.err;
@@ -48,10 +52,26 @@ void check_folder(const std::string& folder) {
         const int c0 = m.skeleton().channel_offset(j), n = static_cast<int>(m.skeleton().joint(j).channels.size());
         for (int c = c0; c < c0 + n; ++c) ASSERT_EQ(ta[f][c], tb[f][c]) << in << " frame " << f << " joint " << m.skeleton().joint(j).name;
       }
+    outputs.push_back(out);
     ++files;
   }
   EXPECT_GT(files, 0);
   std::cout << folder << ": " << files << " files\n";
+  if (!blender_available()) {
+    std::cout << "Blender is not installed: the outputs were not read back in Blender\n";
+    return;
+  }
+  const auto read_back = compare_with_blender(outputs, 30);
+  double worst_relative = 0;
+  for (size_t i = 0; i < read_back.size(); ++i) {
+    const auto& c = read_back[i];
+    EXPECT_EQ(c.error, "") << paths[i];
+    EXPECT_EQ(c.compared, c.expected) << paths[i];
+    EXPECT_LT(c.worst, 1e-4 * c.height) << paths[i] << ": Blender puts a joint " << c.worst << " file units from mdn's position";
+    worst_relative = std::max(worst_relative, c.worst / c.height);
+  }
+  std::cout << "Blender read back " << read_back.size() << " outputs; largest joint-position difference " << worst_relative << " x the rest height\n";
+
 }
 
 }  // namespace
@@ -90,4 +110,24 @@ TEST(DefaultDenoise, AnSmplHNpzWrittenByConvert) {
   const Motion in = read_motion(d + "/clip.npz"), out = read_motion(d + "/clean.npz");
   EXPECT_EQ(out.num_frames(), in.num_frames());
   EXPECT_EQ(out.skeleton().topology_difference(in.skeleton()), "");
+}
+
+TEST(DefaultDenoise, AModelForAnotherSkeletonNamesTheFileAndTheMissingJoint) {
+  MDN_REQUIRE_DATA(data);
+  if (run_mdn({"methods"}).out.find("mdn-denoiser") == std::string::npos) GTEST_SKIP() << "this mdn was built without LibTorch";
+  const std::string in = data + "/bandai/" + "dataset-1_walk_normal_001.bvh";
+  ASSERT_TRUE(file_exists(in)) << in;
+  const std::string out = temp_dir("wrong_model") + "/out.bvh";
+  const std::string cmu_model = std::string(MDN_SOURCE_DIR) + "/models/mdn-denoiser.pt";
+  for (const std::vector<std::string>& method : {std::vector<std::string>{"--method", "mdn-denoiser"},
+                                                 std::vector<std::string>{"--method", "neural", "--model", cmu_model}}) {
+    std::vector<std::string> args = {"denoise", in, out};
+    args.insert(args.end(), method.begin(), method.end());
+    const RunResult r = run_mdn(args);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(in), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("has no joint 'abdomen'"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(file_exists(out));
+  }
 }

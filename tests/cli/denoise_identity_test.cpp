@@ -4,8 +4,10 @@
 // exit codes, made by scripts/denoise_digests.sh with that binary; this test reruns the script.
 // The Bandai rows were written anew once, on purpose, when the motion root became Bandai's Hips
 // below its static joint_Root (PROTOCOL.md; core/motion_analysis.hpp): Hips' rotation and the
-// body translation it carries are now filtered as the root, not Hips as a body joint. Every
-// other row is still the pre-redesign binary's.
+// body translation it carries are now filtered as the root, not Hips as a body joint. The rows
+// of the methods that run at 30 fps (learned, latent, sinusoid-dict) on the two 120 fps clips were
+// written anew when they came to read all four phases of such a clip, not every 4th frame alone
+// (denoise/clip_denoise.hpp). Every other row is still the pre-redesign binary's.
 // LibTorch's kernels are pinned to AVX2 by the script; on a CPU without AVX2 and FMA the learned
 // rows cannot be reproduced bit for bit, and a build without LibTorch has no learned method: their
 // rows are then left out, saying so.

@@ -42,6 +42,17 @@ class PoseOnly : public Method {
   MethodRequirements req_;
 };
 
+// At 30 fps, every frame of its output is the mean of its input track: what it returns shows which
+// input frames it was given.
+class MeanAt30 : public PoseOnly {
+ protected:
+  void run(const TrackView& in, TrackSpan out, const TrackInfo&) const override {
+    for (Eigen::Index c = 0; c < in.cols(); ++c) out.col(c).setConstant(in.col(c).mean());
+  }
+};
+
+double angle_of(const Quat& q) { return 2 * std::atan2(q.vec().norm(), std::abs(q.w())); }
+
 }  // namespace
 
 TEST(Requirements, EachRuleNamesWhatIsWrong) {
@@ -126,6 +137,29 @@ TEST(ClipDriver, KeypointsAreFilteredPerCoordinateAndConfidencesKept) {
       for (int f = 0; f < 50; ++f) EXPECT_DOUBLE_EQ(y.point(f, p)[d], expect(f, 0)) << f << " " << p << " " << d;
     }
   for (int f = 0; f < 50; ++f) EXPECT_EQ(y.confidence(f, 1), k.confidence(f, 1));
+}
+
+TEST(ClipDriver, AFixedRateMethodSeesEveryFrameOfAFasterClip) {
+  // 120 fps, joint a turned 0.4 rad about z on every 4th frame and not at all on the others: read
+  // at 30 fps from frame 0 alone, the clip would look turned throughout; its four phases see the
+  // mean turn, 0.1 rad (0.0998 as the normalised quaternion sum of one 0.4 and three 0 turns), on
+  // the frames all four phases span (3 to 76).
+  Motion m(test::chain_skeleton(), 120, 80);
+  for (int f = 0; f < 80; ++f) m.rotation(f, 1) = Quat(Eigen::AngleAxisd(f % 4 == 0 ? 0.4 : 0.0, Vec3::UnitZ()));
+  const Motion out = denoise_clip(MeanAt30(), Clip(m), {}, {}, "fast.bvh").motion();
+  const double expect = 2 * std::atan(std::sin(0.2) / (std::cos(0.2) + 3));
+  for (int f = 3; f <= 76; ++f) EXPECT_NEAR(angle_of(out.rotation(f, 1)), expect, 1e-9) << f;
+  for (int f = 0; f < 80; ++f) EXPECT_EQ(out.rotation(f, 3).coeffs(), m.rotation(f, 3).coeffs()) << "joint c is not the method's";
+}
+
+TEST(ClipDriver, AFixedRateIdentityOnAFasterClipKeepsASteadyTurn) {
+  // 100 fps (not a multiple of 30): three phases read by interpolation, each sampled back and
+  // averaged where they span the frame; a turn at constant speed comes back as it was, up to the
+  // last frame a phase reaches (later ones hold it).
+  Motion m(test::chain_skeleton(), 100, 90);
+  for (int f = 0; f < 90; ++f) m.rotation(f, 2) = Quat(Eigen::AngleAxisd(0.01 * f, Vec3(1, 2, 2).normalized()));
+  const Motion out = denoise_clip(PoseOnly(), Clip(m), {}, {}, "fast.bvh").motion();
+  for (int f = 0; f <= 87; ++f) EXPECT_LT(out.rotation(f, 2).angularDistance(m.rotation(f, 2)), 1e-9) << f;
 }
 
 TEST(TrackViews, ACallersRowMajorBufferIsReadAndWrittenInPlace) {

@@ -1,5 +1,6 @@
 #include "mdn/core/motion.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -87,11 +88,17 @@ Motion resample(const Motion& m, double fps) {
     return out;
   }
   const int n = m.num_frames() == 0 ? 0 : static_cast<int>(std::floor((m.num_frames() - 1) / ratio + 1e-9)) + 1;
-  Motion out(m.shared_skeleton(), fps, n);
-  for (int i = 0; i < n; ++i) {
-    const double t = i * ratio;
-    const int f0 = std::min(static_cast<int>(std::floor(t)), m.num_frames() - 1);
-    const int f1 = std::min(f0 + 1, m.num_frames() - 1);
+  return sample_frames(m, 0.0, ratio, n, fps);
+}
+
+Motion sample_frames(const Motion& m, double first, double step, int n, double fps) {
+  check_fps(fps, "target frame rate");
+  Motion out(m.shared_skeleton(), fps, m.num_frames() == 0 ? 0 : n);
+  const int last = m.num_frames() - 1;
+  for (int i = 0; i < out.num_frames(); ++i) {
+    const double t = std::clamp(first + i * step, 0.0, static_cast<double>(last));
+    const int f0 = std::min(static_cast<int>(std::floor(t)), last);
+    const int f1 = std::min(f0 + 1, last);
     const double w = t - f0;
     for (int j = 0; j < m.num_joints(); ++j) {
       out.rotation(i, j) = slerp(m.rotation(f0, j), m.rotation(f1, j), w);

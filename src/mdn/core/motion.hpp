@@ -86,4 +86,9 @@ class Motion {
 /// exactly (the protocol's "every 4th frame" at 120 -> 30 fps) and their source rows kept.
 Motion resample(const Motion& m, double fps);
 
+/// `n` frames at `fps` sampled at input positions first, first + step, ... (in input frames,
+/// clamped to the first and last frame): rotations by slerp, translations linearly. `resample`
+/// is its case first = 0, step = input fps / fps.
+Motion sample_frames(const Motion& m, double first, double step, int n, double fps);
+
 }  // namespace mdn

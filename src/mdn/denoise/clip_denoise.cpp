@@ -1,5 +1,6 @@
 #include "mdn/denoise/clip_denoise.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "mdn/core/motion_analysis.hpp"
@@ -40,20 +41,57 @@ void denoise_root(const Method& method, const Motion& noisy, Motion& out, const 
   }
 }
 
+// A fixed-rate method on a clip of another rate. Above the method's rate (ratio r = clip fps /
+// method fps of 1.5 or more) the clip is read in k = round(r) phases, phase p sampled at the
+// method's rate from input position p r / k on (120 -> 30 fps: frames p, p + 4, ..., exactly), so
+// that every input frame is seen; each phase's result is sampled back at the clip's frames and the
+// k estimates are averaged (rotations: the normalised sum on one hemisphere). Otherwise one
+// resample to the method's rate and back.
 Motion denoise_at_rate(const Method& d, const Motion& clip, const std::vector<int>& joints, const ClipDenoiseOptions& o, const std::string& name) {
   const double fps = d.requirements().fps;
   if (fps <= 0 || same_fps(clip.fps(), fps)) return denoise_motion(d, clip, joints, o, name);
-  const Motion low = resample(clip, fps);
-  const Motion den = denoise_motion(d, low, joints, o, name);
-  const Motion back = resample(den, clip.fps());
+  const int F = clip.num_frames(), r = motion_root(clip);
+  const double ratio = clip.fps() / fps;
+  const int phases = ratio >= 1.5 ? static_cast<int>(std::lround(ratio)) : 1;
+  struct Phase {
+    Motion back;         // the phase's result sampled at every frame of the clip
+    double first, last;  // the clip frames its samples span
+  };
+  std::vector<Phase> done;
+  for (int p = 0; p < phases; ++p) {
+    const double first = p * ratio / phases;
+    if (F == 0 || first > F - 1) break;
+    const int n = static_cast<int>(std::floor((F - 1 - first) / ratio + 1e-9)) + 1;
+    const Motion den = denoise_motion(d, sample_frames(clip, first, ratio, n, fps), joints, o, name);
+    done.push_back({sample_frames(den, -first / ratio, 1.0 / ratio, F, clip.fps()), first, first + (n - 1) * ratio});
+  }
+  std::vector<int> changed = joints;
+  if (!o.keep_root && std::find(changed.begin(), changed.end(), r) == changed.end()) changed.push_back(r);
   Motion out = clip;
-  const int n = back.num_frames(), r = motion_root(clip);
-  for (int f = 0; f < out.num_frames() && n > 0; ++f) {
-    const int g = std::min(f, n - 1);
-    for (int j : joints) out.rotation(f, j) = back.rotation(g, j);
-    if (!o.keep_root) {
-      out.rotation(f, r) = back.rotation(g, r);
-      out.translation(f, r) = back.translation(g, r);
+  std::vector<const Motion*> use;
+  for (int f = 0; f < F && !done.empty(); ++f) {
+    // A frame takes the phases whose samples span it; a frame past them all, every phase (held).
+    use.clear();
+    for (const Phase& ph : done)
+      if (f >= ph.first - 1e-9 && f <= ph.last + 1e-9) use.push_back(&ph.back);
+    if (use.empty())
+      for (const Phase& ph : done) use.push_back(&ph.back);
+    for (int j : changed) {
+      const bool moves_root = j == r && !o.keep_root;
+      if (use.size() == 1) {
+        out.rotation(f, j) = use[0]->rotation(f, j);
+        if (moves_root) out.translation(f, j) = use[0]->translation(f, j);
+        continue;
+      }
+      Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+      Vec3 position = Vec3::Zero();
+      const Quat ref = use[0]->rotation(f, j);
+      for (const Motion* b : use) {
+        sum += same_hemisphere(b->rotation(f, j), ref).coeffs();
+        position += b->translation(f, j);
+      }
+      out.rotation(f, j) = Quat(sum.normalized());
+      if (moves_root) out.translation(f, j) = position / static_cast<double>(use.size());
     }
   }
   return out;

@@ -13,7 +13,9 @@
 //  - the cgspeed reference T-pose frame, when present (io/reference_pose.hpp), is left exactly as
 //    it is and kept out of the filtering;
 //  - a method that runs at another frame rate gets a resampled copy whose result is resampled
-//    back to the clip's own frames.
+//    back to the clip's own frames; on a clip 1.5 times its rate or faster, round(ratio) copies
+//    that start at evenly spaced phases (120 -> 30 fps: frames p, p + 4, ..., p = 0..3), so that
+//    no input frame goes unread, their results averaged on each frame they span.
 // For keypoints, every coordinate of every point is one channel of the track (methods with
 // `any_channels`); confidences are passed through.
 // `fill_nonfinite` interpolates NaN/inf frames of a motion (readers refuse them otherwise).
