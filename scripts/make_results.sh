@@ -1,10 +1,23 @@
 #!/usr/bin/env bash
 # Regenerates docs/results.md: every table is written by `mdn eval --markdown` (nothing typed).
-# Usage: scripts/make_results.sh [--with-latent]   (the latent methods add about 20 minutes)
+# Usage: scripts/make_results.sh [--with-latent] [--only PART,...]
+#   parts: cmu bandai cross seams latent (default: all but latent; --with-latent adds it, about
+#   20 minutes). docs/results.md is always assembled from every table file there is, so one part
+#   can be measured again without the others.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 data="${MDN_DATA:-../shared/data}/cmu"
 bandai="${MDN_DATA:-../shared/data}/bandai"
+parts="cmu bandai cross seams"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --with-latent) parts="$parts latent" ;;
+    --only) parts="${2//,/ }"; shift ;;
+    *) echo "make_results.sh: unknown argument '$1'" >&2; exit 2 ;;
+  esac
+  shift
+done
+want() { [[ " $parts " == *" $1 "* ]]; }
 # The skeleton-agnostic model's rows, where it ships; the cross-dataset models, where they are.
 agnostic=""
 [ -f models/mdn-agnostic.pt ] && agnostic=",mdn-agnostic"
@@ -12,31 +25,40 @@ mdn=./build/release/mdn
 out=docs/results
 mkdir -p "$out"
 classical=noisy,keyframe-linear,gaussian:sigma=2,gaussian,savgol,butterworth,one-euro,laplacian
-"$mdn" -q eval --data "$data" --protocol paper --methods "$classical,lstm-sinusoid,mdn-denoiser$agnostic" --markdown "$out/paper.md" > /dev/null
-"$mdn" -q eval --data "$data" --protocol extended --methods "noisy,gaussian,savgol,butterworth,one-euro,laplacian,mdn-denoiser$agnostic" \
-  --markdown "$out/extended.md" > /dev/null
-"$mdn" -q eval --data "$data" --protocol extended --split validation --methods "noisy,gaussian,savgol,butterworth,one-euro,laplacian,mdn-denoiser$agnostic" \
-  --markdown "$out/extended_validation.md" > /dev/null
-"$mdn" -q eval --data "$bandai" --protocol paper --methods "noisy,keyframe-linear,gaussian,savgol,butterworth,one-euro,laplacian$agnostic" \
-  --markdown "$out/bandai_paper.md" > /dev/null
-"$mdn" -q eval --data "$bandai" --protocol extended --methods "noisy,gaussian,savgol,butterworth,one-euro,laplacian$agnostic" \
-  --markdown "$out/bandai_extended.md" > /dev/null
-rm -f "$out/cross.md"
-for model in models/cross/*.pt; do
-  [ -f "$model" ] || continue
-  for d in "$data" "$bandai"; do
-    echo "#### $(basename "$model" .pt) on $(basename "$d") test" >> "$out/cross.md"
-    "$mdn" -q eval --data "$d" --protocol paper --methods noisy,laplacian,neural --model "$model" | sed -n '3,$p' >> "$out/cross.md"
-    echo >> "$out/cross.md"
+if want cmu; then
+  "$mdn" -q eval --data "$data" --protocol paper --methods "$classical,lstm-sinusoid,mdn-denoiser$agnostic" --markdown "$out/paper.md" > /dev/null
+  "$mdn" -q eval --data "$data" --protocol extended --methods "noisy,gaussian,savgol,butterworth,one-euro,laplacian,mdn-denoiser$agnostic" \
+    --markdown "$out/extended.md" > /dev/null
+  "$mdn" -q eval --data "$data" --protocol extended --split validation --methods "noisy,gaussian,savgol,butterworth,one-euro,laplacian,mdn-denoiser$agnostic" \
+    --markdown "$out/extended_validation.md" > /dev/null
+fi
+if want bandai; then
+  "$mdn" -q eval --data "$bandai" --protocol paper --methods "noisy,keyframe-linear,gaussian,savgol,butterworth,one-euro,laplacian$agnostic" \
+    --markdown "$out/bandai_paper.md" > /dev/null
+  "$mdn" -q eval --data "$bandai" --protocol extended --methods "noisy,gaussian,savgol,butterworth,one-euro,laplacian$agnostic" \
+    --markdown "$out/bandai_extended.md" > /dev/null
+  "$mdn" -q eval --data "$bandai" --protocol extended --split validation --methods "noisy,gaussian,savgol,butterworth,one-euro,laplacian$agnostic" \
+    --markdown "$out/bandai_extended_validation.md" > /dev/null
+fi
+if want cross; then
+  rm -f "$out/cross.md"
+  for model in models/cross/*.pt; do
+    [ -f "$model" ] || continue
+    for d in "$data" "$bandai"; do
+      echo "#### $(basename "$model" .pt) (\`neural\`) on $(basename "$d") test" >> "$out/cross.md"
+      "$mdn" -q eval --data "$d" --protocol paper --methods "noisy,laplacian,neural$agnostic" --model "$model" | sed -n '3,$p' >> "$out/cross.md"
+      echo >> "$out/cross.md"
+    done
   done
-done
-"$mdn" -q eval --data "$data" --seams --methods noisy,gaussian:sigma=2,laplacian,mdn-denoiser --markdown "$out/seams.md" > /dev/null
-if [ "${1:-}" = "--with-latent" ]; then
+fi
+want seams && "$mdn" -q eval --data "$data" --seams --methods "noisy,gaussian:sigma=2,laplacian,mdn-denoiser$agnostic" --markdown "$out/seams.md" > /dev/null
+if want latent; then
   "$mdn" -q eval --data "$data" --protocol paper --tune-windows 20 \
     --methods noisy,latent-interp-linear,latent-interp-cubic,latent-descent,sinusoid-dict,gaussian --markdown "$out/latent.md" > /dev/null
   "$mdn" -q eval --data "$data" --protocol paper --methods latent-interp-linear:step=10,latent-interp-cubic:step=10 \
     --markdown "$out/latent_paper_presets.md" > /dev/null
 fi
+show() { if [ -f "$out/$1.md" ]; then cat "$out/$1.md"; else echo "(not measured yet: scripts/make_results.sh writes $out/$1.md)"; fi; }
 {
   echo "# Results"
   echo
@@ -49,13 +71,13 @@ fi
   echo
   echo "## Paper protocol: classical filters and the neural denoisers"
   echo
-  cat "$out/paper.md"
+  show paper
   echo
   echo "## Extended protocol: other sigmas and noise models"
   echo
   echo "Every classical filter is tuned on validation for each table separately; mdn-denoiser is one model for all."
   echo
-  cat "$out/extended.md"
+  show extended
   echo
   echo "## Extended protocol on the validation split (how the default model was chosen)"
   echo
@@ -63,7 +85,7 @@ fi
   echo "among the trained models and ensembles by these tables, not by the test ones (docs/models.md). Each classical filter is"
   echo "measured here on the very windows it was tuned on, which favours it."
   echo
-  cat "$out/extended_validation.md"
+  show extended_validation
   echo
   echo "## The second skeleton: Bandai Namco Research Motiondataset-1 (PROTOCOL.md)"
   echo
@@ -71,14 +93,21 @@ fi
   echo "geodesic angle / 3 (the frames of this skeleton carry 90-180 degree rest rotations). Every classical filter is tuned on"
   echo "Bandai validation for each table."
   echo
-  cat "$out/bandai_paper.md"
+  show bandai_paper
   echo
-  cat "$out/bandai_extended.md"
+  show bandai_extended
+  if [ -f "$out/bandai_extended_validation.md" ]; then
+    echo
+    echo "The same Bandai tables on validation (happy, tired), by which the agnostic model was chosen:"
+    echo
+    cat "$out/bandai_extended_validation.md"
+  fi
   if [ -s "$out/cross.md" ]; then
     echo
     echo "## Across datasets (paper protocol, test splits)"
     echo
-    echo "The skeleton-agnostic model trained on one dataset (or both) and measured on each (models/cross/, docs/models.md)."
+    echo "The skeleton-agnostic recipe trained on one dataset (\`neural\`, models/cross/) against the shipped one trained on both"
+    echo "(\`mdn-agnostic\`), measured on each test split (docs/models.md)."
     echo
     cat "$out/cross.md"
   fi
@@ -88,7 +117,7 @@ fi
   echo "Acceleration error (mm/frame^2) within 5 frames of a window edge against elsewhere (eval/seam_analysis.hpp);"
   echo "methods without windows get the 60-frame layout, so their ratio shows how much the content alone varies."
   echo
-  cat "$out/seams.md"
+  show seams
   if [ -f "$out/latent.md" ]; then
     echo
     echo "## Latent-space methods (paper section 4), shipped prior"

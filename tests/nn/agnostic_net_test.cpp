@@ -1,11 +1,12 @@
 // The skeleton-agnostic denoiser (nn/agnostic_net.hpp, nn/agnostic_model.hpp): a fresh network
-// returns its input; re-expressing every joint's local frame by a fixed rotation (another
+// returns its input, or with a Gaussian base that filter; re-expressing every joint's local frame by a fixed rotation (another
 // exporter's convention) changes the estimate by exactly the same re-expression; the joints'
 // order does not matter; a model survives a save and load.
 #include <gtest/gtest.h>
 
 #include <random>
 
+#include "mdn/filters/gaussian_filter.hpp"
 #include "mdn/nn/agnostic_model.hpp"
 #include "support/test_support.hpp"
 
@@ -56,6 +57,32 @@ TEST(AgnosticNet, AFreshNetworkReturnsItsInput) {
   const PoseMatrix x = motion(50, 1);
   const PoseMatrix y = m.denoise(x, chain_skeleton(), {1, 2, 3});
   EXPECT_LT((y - x).cwiseAbs().maxCoeff(), 2e-5);
+}
+
+TEST(AgnosticNet, AFreshNetworkWithAGaussianBaseIsThatFilter) {
+  // Each joint turning about one fixed axis: relative to its mean rotation the window is that
+  // angle along that axis, so the Gaussian base over one window is the Gaussian filter of the angle.
+  AgnosticNetConfig c;
+  c.hidden = 8;
+  c.blocks = 1;
+  c.window = 20;
+  c.base_sigma = 1.0;
+  AgnosticModel m;
+  m.net = AgnosticNet(c);
+  m.net->eval();
+  const Vec3 axes[3] = {Vec3(1, 2, 2).normalized(), Vec3(0, 0, 1), Vec3(3, -4, 0).normalized()};
+  PoseMatrix x(20, 9);
+  Track angle(20, 3);
+  for (int t = 0; t < 20; ++t)
+    for (int k = 0; k < 3; ++k) {
+      angle(t, k) = 0.3 * k + 0.5 * std::sin(0.3 * t + k) + 0.05 * ((t * 7 + k) % 5 - 2);
+      x.block<1, 3>(t, 3 * k) = (angle(t, k) * axes[k]).transpose();
+    }
+  const Track expect = gaussian_filter(angle, 1.0);
+  const PoseMatrix y = m.denoise(x, chain_skeleton(), {1, 2, 3});
+  for (int t = 0; t < 20; ++t)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_LT((y.block<1, 3>(t, 3 * k).transpose() - expect(t, k) * axes[k]).norm(), 2e-5) << "frame " << t << " joint " << k;
 }
 
 TEST(AgnosticNet, AnotherLocalFrameConventionGivesTheSameMotion) {

@@ -2,11 +2,13 @@
 // mixture): the same seed on one thread gives the same curve; a run stopped after its first
 // epoch and resumed continues exactly as the uninterrupted one; the saved model loads, denoises,
 // and its sidecar records the command, the gate and the noise draw (spikes and dropped frames,
-// without jitter); bad options exit 2.
+// without jitter); bad options exit 2. The skeleton-agnostic graph denoiser trains on two
+// skeletons in one run (CMU and Bandai folders, each split by its own rule) and serves a third.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
+#include "mdn/io/bvh.hpp"
 #include "mdn/io/skeleton_json.hpp"
 #include "mdn/nn/denoiser_model.hpp"
 #include "support/test_support.hpp"
@@ -82,4 +84,33 @@ TEST(DenoiserTraining, BadOptionsExitWithCode2) {
   EXPECT_NE(b.err.find("gate"), std::string::npos) << b.err;
   EXPECT_FALSE(file_exists(out + "/a.pt"));
   EXPECT_FALSE(file_exists(out + "/b.pt"));
+}
+
+TEST(DenoiserTraining, TheGraphDenoiserTrainsOnTwoSkeletonsAndServesAnUnseenOne) {
+  MDN_REQUIRE_DATA(data);
+  // CMU clips and Bandai clips (train styles active and normal, validation happy, test angry) in
+  // one run; the model then denoises a Mixamo-style file of another skeleton, joint names and rate.
+  const std::string cmu = small_cmu_data(data), bandai = temp_dir("bandaidata"), out = temp_dir("graph_out");
+  for (const char* c : {"dataset-1_walk_active_001.bvh", "dataset-1_walk_normal_001.bvh", "dataset-1_walk_happy_001.bvh",
+                        "dataset-1_walk_angry_001.bvh"})
+    fs::create_symlink(fs::absolute(fs::path(data) / "bandai" / c), fs::path(bandai) / c);
+  const RunResult t = run_mdn({"-q", "train-denoiser", "--arch", "graph", "--data", cmu, "--data", bandai, "--out", out + "/g.pt",
+                               "--epochs", "1", "--steps", "3", "--batch", "4", "--hidden", "8", "--layers", "1", "--base-sigma", "1",
+                               "--threads", "1"});
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  const auto side = nlohmann::json::parse(read_text(out + "/g.json"));
+  EXPECT_TRUE(side.at("agnostic").get<bool>());
+  EXPECT_EQ(side.at("config").at("temporal"), "fc");
+  EXPECT_EQ(side.at("config").at("base_sigma"), 1.0);
+  ASSERT_EQ(side.at("data").size(), 2u);
+  EXPECT_EQ(side.at("data")[0].at("noise_space"), "axis-angle");
+  EXPECT_EQ(side.at("data")[1].at("noise_space"), "rotation");
+  EXPECT_EQ(side.at("data")[1].at("train_clips").size(), 2u) << "active and normal train, happy validates, angry tests";
+  ASSERT_EQ(side.at("metrics").size(), 2u);
+  for (const auto& m : side.at("metrics")) EXPECT_GT(m.at("val_mpjpe_mm").get<double>(), 0) << m;
+
+  const std::string clip = data + "/other/animated_drawings/fair1_dab.bvh", clean = out + "/clean.bvh";
+  const RunResult den = run_mdn({"denoise", clip, clean, "--method", "neural", "--model", out + "/g.pt"});
+  ASSERT_EQ(den.exit_code, 0) << den.err;
+  EXPECT_EQ(read_bvh(clean).num_frames(), read_bvh(clip).num_frames());
 }

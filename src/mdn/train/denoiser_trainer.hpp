@@ -27,7 +27,7 @@ struct DenoiserTrainOptions {
   std::vector<std::string> data;  // folders; arch "graph" takes several (any skeletons), the others one
   std::string prior, out, checkpoints;
   int kernel = 5;  // graph: temporal convolution width
-  std::string temporal = "conv";  // graph: conv | fc
+  std::string temporal = "fc";  // graph: conv | fc (the shipped mdn-agnostic: fc)
   DenoiserNetConfig net;
   int epochs = 60;
   int steps = 200;  // per epoch
