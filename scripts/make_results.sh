@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # Regenerates docs/results.md: every table is written by `mdn eval --markdown` (nothing typed).
 # Usage: scripts/make_results.sh [--with-latent] [--only PART,...]
-#   parts: cmu bandai cross seams latent (default: all but latent; --with-latent adds it, about
+#   parts: cmu bandai cross unseen seams latent (default: all but latent; --with-latent adds it, about
 #   20 minutes). docs/results.md is always assembled from every table file there is, so one part
 #   can be measured again without the others.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 data="${MDN_DATA:-../shared/data}/cmu"
 bandai="${MDN_DATA:-../shared/data}/bandai"
-parts="cmu bandai cross seams"
+parts="cmu bandai cross unseen seams"
 while [ $# -gt 0 ]; do
   case "$1" in
     --with-latent) parts="$parts latent" ;;
@@ -51,6 +51,7 @@ if want cross; then
     done
   done
 fi
+want unseen && [ -f models/mdn-agnostic.pt ] && bash scripts/unseen_skeletons.sh > "$out/unseen.md"
 want seams && "$mdn" -q eval --data "$data" --seams --methods "noisy,gaussian:sigma=2,laplacian,mdn-denoiser$agnostic" --markdown "$out/seams.md" > /dev/null
 if want latent; then
   "$mdn" -q eval --data "$data" --protocol paper --tune-windows 20 \
@@ -110,6 +111,16 @@ show() { if [ -f "$out/$1.md" ]; then cat "$out/$1.md"; else echo "(not measured
     echo "(\`mdn-agnostic\`), measured on each test split (docs/models.md)."
     echo
     cat "$out/cross.md"
+  fi
+  if [ -f "$out/unseen.md" ]; then
+    echo
+    echo "## Skeletons no model was trained on (other/, scripts/unseen_skeletons.sh)"
+    echo
+    echo "Each file whole, noised once (sigma 0.1, seed 0, in the space mdn chooses for its skeleton) and measured against itself"
+    echo "as one window (\`mdn eval --clean\`). MPJPE and accel in the file's units as mdn reads them (mm for most; the"
+    echo "MotionBuilder CMU rigs are in other units), so compare within a row. The Laplacian is tuned on CMU and Bandai validation."
+    echo
+    cat "$out/unseen.md"
   fi
   echo
   echo "## Window seams (whole test clips, sigma 0.1)"

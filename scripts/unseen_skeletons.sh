@@ -24,7 +24,7 @@ for f in $files; do
   "$mdn" -q noise "$in" "$tmp/noisy.bvh" --sigma 0.1 --seed 0 2> /dev/null
   "$mdn" -q denoise "$tmp/noisy.bvh" "$tmp/lap.bvh" --method laplacian:lambda=0.5 2> /dev/null
   "$mdn" -q denoise "$tmp/noisy.bvh" "$tmp/agn.bvh" --method neural --model "$model" 2> /dev/null
-  chosen=$("$mdn" denoise "$tmp/noisy.bvh" "$tmp/def.bvh" 2>&1 | sed -n 's/.*(default: \([^)]*\)).*/\1/p' | head -1)
+  chosen=$("$mdn" denoise "$tmp/noisy.bvh" "$tmp/def.bvh" 2>&1 | sed -n 's/^denoise: \([^ ]*\) (default.*/\1/p' | head -1)
   "$mdn" -q eval --clean "$in" --noisy "$tmp/noisy.bvh" --denoised "$tmp/lap.bvh" "$tmp/agn.bvh" "$tmp/def.bvh" \
     --labels laplacian agnostic default --json "$tmp/e.json" > /dev/null 2>&1
   info=$("$mdn" info "$in" 2> /dev/null)

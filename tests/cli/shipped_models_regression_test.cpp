@@ -4,6 +4,9 @@
 // worse fails here. Skipped when the shared data is absent.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <set>
+
 #include <nlohmann/json.hpp>
 
 #include "support/test_support.hpp"
@@ -26,11 +29,21 @@ void check_limits(const std::string& model, const nlohmann::json& figures, const
 }  // namespace
 
 TEST(ShippedModels, RegressionFileNamesEveryShippedModel) {
+  // Every model of models/ (the ones methods load by name; models/cross/ holds the cross-dataset
+  // study's, measured in docs/results.md) has an entry, by key or by its "model" field.
   const auto entries = regression_entries();
-  for (const char* m : {"cmu_prior.pt", "lstm-sinusoid.pt", "mdn-denoiser.pt"}) {
-    ASSERT_TRUE(entries.contains(m)) << m;
-    EXPECT_TRUE(file_exists(kModels + "/" + m)) << m;
+  std::set<std::string> named;
+  for (const auto& [key, entry] : entries.items()) {
+    named.insert(entry.value("model", key));
+    EXPECT_TRUE(file_exists(kModels + "/" + entry.value("model", key))) << key;
   }
+  int models = 0;
+  for (const auto& e : std::filesystem::directory_iterator(kModels))
+    if (e.path().extension() == ".pt") {
+      ++models;
+      EXPECT_TRUE(named.count(e.path().filename().string())) << e.path() << " has no entry in models/regression.json";
+    }
+  EXPECT_GE(models, 4);
 }
 
 TEST(ShippedModels, TestSplitFiguresStayWithinTheirThresholds) {
