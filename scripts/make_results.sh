@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Regenerates docs/results.md: every table is written by `mdn eval --markdown` (nothing typed).
 # Usage: scripts/make_results.sh [--with-latent] [--only PART,...]
-#   parts: cmu bandai cross unseen seams latent (default: all but latent; --with-latent adds it, about
-#   20 minutes). docs/results.md is always assembled from every table file there is, so one part
-#   can be measured again without the others.
+#   parts: cmu bandai cross unseen seams latent bandai_latent (default: all but the last two;
+#   --with-latent adds them, about 20 minutes). docs/results.md is always assembled from every
+#   table file there is, so one part can be measured again without the others.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 data="${MDN_DATA:-../shared/data}/cmu"
@@ -11,7 +11,7 @@ bandai="${MDN_DATA:-../shared/data}/bandai"
 parts="cmu bandai cross unseen seams"
 while [ $# -gt 0 ]; do
   case "$1" in
-    --with-latent) parts="$parts latent" ;;
+    --with-latent) parts="$parts latent bandai_latent" ;;
     --only) parts="${2//,/ }"; shift ;;
     *) echo "make_results.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
@@ -58,6 +58,16 @@ if want latent; then
     --methods noisy,latent-interp-linear,latent-interp-cubic,latent-descent,sinusoid-dict,gaussian --markdown "$out/latent.md" > /dev/null
   "$mdn" -q eval --data "$data" --protocol paper --methods latent-interp-linear:step=10,latent-interp-cubic:step=10 \
     --markdown "$out/latent_paper_presets.md" > /dev/null
+fi
+# The paper's models on the second skeleton: its own prior and lstm-sinusoid, where they ship.
+if want bandai_latent; then
+  if [ -f models/bandai_prior.pt ]; then
+    paper_net="" model_args=()
+    [ -f models/bandai_lstm-sinusoid.pt ] && { paper_net=",neural"; model_args=(--model models/bandai_lstm-sinusoid.pt); }
+    "$mdn" -q eval --data "$bandai" --protocol paper --tune-windows 20 --prior models/bandai_prior.pt "${model_args[@]}" \
+      --methods "noisy,latent-interp-linear,latent-interp-cubic,latent-descent,sinusoid-dict,gaussian,laplacian$paper_net$agnostic" \
+      --markdown "$out/bandai_latent.md" > /dev/null
+  fi
 fi
 show() { if [ -f "$out/$1.md" ]; then cat "$out/$1.md"; else echo "(not measured yet: scripts/make_results.sh writes $out/$1.md)"; fi; }
 {
@@ -137,6 +147,15 @@ show() { if [ -f "$out/$1.md" ]; then cat "$out/$1.md"; else echo "(not measured
     echo
     cat "$out/latent.md"
     [ -f "$out/latent_paper_presets.md" ] && { echo; echo "The paper's 1-in-10 keyframes:"; echo; cat "$out/latent_paper_presets.md"; }
+  fi
+  if [ -f "$out/bandai_latent.md" ]; then
+    echo
+    echo "## The paper's methods on the Bandai skeleton: its own prior (models/bandai_prior.pt) and lstm-sinusoid"
+    echo
+    echo "Prior and lstm-sinusoid trained on Bandai train with the CMU recipes (docs/models.md); \`neural\` is"
+    echo "models/bandai_lstm-sinusoid.pt. Tuned on 20 validation windows (\`--tune-windows 20\`)."
+    echo
+    cat "$out/bandai_latent.md"
   fi
 } > docs/results.md
 echo "wrote docs/results.md"

@@ -56,7 +56,7 @@ TEST(ShippedModels, TestSplitFiguresStayWithinTheirThresholds) {
     const std::string path = kModels + "/" + entry.value("model", model), json = tmp + "/" + model + ".json";
     RunResult r;
     if (entry.at("measure") == "eval-prior") {
-      r = run_mdn({"-q", "eval-prior", "--model", path, "--data", data + "/cmu", "--json", json});
+      r = run_mdn({"-q", "eval-prior", "--model", path, "--data", data + "/" + entry.value("data", "cmu"), "--json", json});
     } else {
       r = run_mdn({"-q", "eval", "--data", data + "/" + entry.value("data", "cmu"), "--protocol", "paper", "--methods",
                    entry.at("method").get<std::string>(), "--model", path, "--json", json});

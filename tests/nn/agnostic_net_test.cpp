@@ -42,18 +42,25 @@ PoseMatrix motion(int T, unsigned seed) {
   return x;
 }
 
+// An untrained network over windows of 20 frames (its read-out starts at zero).
+AgnosticModel fresh_model(double base_sigma) {
+  AgnosticNetConfig c;
+  c.hidden = 8;
+  c.blocks = 1;
+  c.window = 20;
+  c.base_sigma = base_sigma;
+  AgnosticModel m;
+  m.net = AgnosticNet(c);
+  m.net->eval();
+  return m;
+}
+
 Quat q_of(const PoseMatrix& p, int t, int k) { return axis_angle_to_quat(p.block<1, 3>(t, 3 * k).transpose()); }
 
 }  // namespace
 
 TEST(AgnosticNet, AFreshNetworkReturnsItsInput) {
-  AgnosticNetConfig c;
-  c.hidden = 8;
-  c.blocks = 1;
-  c.window = 20;
-  AgnosticModel m;
-  m.net = AgnosticNet(c);
-  m.net->eval();
+  const AgnosticModel m = fresh_model(0.0);
   const PoseMatrix x = motion(50, 1);
   const PoseMatrix y = m.denoise(x, chain_skeleton(), {1, 2, 3});
   EXPECT_LT((y - x).cwiseAbs().maxCoeff(), 2e-5);
@@ -62,14 +69,7 @@ TEST(AgnosticNet, AFreshNetworkReturnsItsInput) {
 TEST(AgnosticNet, AFreshNetworkWithAGaussianBaseIsThatFilter) {
   // Each joint turning about one fixed axis: relative to its mean rotation the window is that
   // angle along that axis, so the Gaussian base over one window is the Gaussian filter of the angle.
-  AgnosticNetConfig c;
-  c.hidden = 8;
-  c.blocks = 1;
-  c.window = 20;
-  c.base_sigma = 1.0;
-  AgnosticModel m;
-  m.net = AgnosticNet(c);
-  m.net->eval();
+  const AgnosticModel m = fresh_model(1.0);
   const Vec3 axes[3] = {Vec3(1, 2, 2).normalized(), Vec3(0, 0, 1), Vec3(3, -4, 0).normalized()};
   PoseMatrix x(20, 9);
   Track angle(20, 3);
