@@ -63,7 +63,7 @@ fi
 if want bandai_latent; then
   if [ -f models/bandai_prior.pt ]; then
     paper_net="" model_args=()
-    [ -f models/bandai_lstm-sinusoid.pt ] && { paper_net=",neural"; model_args=(--model models/bandai_lstm-sinusoid.pt); }
+    [ -f runs/bandai_lstm-sinusoid.pt ] && { paper_net=",neural"; model_args=(--model runs/bandai_lstm-sinusoid.pt); }
     "$mdn" -q eval --data "$bandai" --protocol paper --tune-windows 20 --prior models/bandai_prior.pt "${model_args[@]}" \
       --methods "noisy,latent-interp-linear,latent-interp-cubic,latent-descent,sinusoid-dict,gaussian,laplacian$paper_net$agnostic" \
       --markdown "$out/bandai_latent.md" > /dev/null
@@ -153,7 +153,8 @@ show() { if [ -f "$out/$1.md" ]; then cat "$out/$1.md"; else echo "(not measured
     echo "## The paper's methods on the Bandai skeleton: its own prior (models/bandai_prior.pt) and lstm-sinusoid"
     echo
     echo "Prior and lstm-sinusoid trained on Bandai train with the CMU recipes (docs/models.md); \`neural\` is"
-    echo "models/bandai_lstm-sinusoid.pt. Tuned on 20 validation windows (\`--tune-windows 20\`)."
+    echo "runs/bandai_lstm-sinusoid.pt, which is not shipped (29 MB, worse than the noisy input): its row appears where"
+    echo "docs/models.md's command has trained it. Tuned on 20 validation windows (\`--tune-windows 20\`)."
     echo
     cat "$out/bandai_latent.md"
   fi
