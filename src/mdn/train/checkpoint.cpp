@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "mdn/io/atomic_file.hpp"
 #include "mdn/io/skeleton_json.hpp"
@@ -127,6 +128,55 @@ std::optional<CheckpointRecord> load_latest_checkpoint(const std::string& folder
     }
   }
   return std::nullopt;
+}
+
+void TrainingRun::resume(const std::string& folder, torch::nn::Module& model, torch::optim::Optimizer& optimizer, std::mt19937_64& rng,
+                         bool quiet) {
+  std::vector<std::string> warnings;
+  auto rec = load_latest_checkpoint(folder, model, optimizer, &warnings);
+  for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  if (!rec) {
+    if (!quiet) std::fprintf(stderr, "no checkpoint in %s; starting afresh\n", folder.c_str());
+    return;
+  }
+  start_epoch = rec->epoch;
+  best = rec->state.at("best").get<double>();
+  best_epoch = rec->state.at("best_epoch").get<int>();
+  since_best = rec->state.at("since_best").get<int>();
+  history = rec->state.at("history");
+  seconds_before = rec->state.value("seconds", 0.0);
+  std::istringstream rs(rec->state.at("rng").get<std::string>());
+  rs >> rng;
+  if (!quiet) std::fprintf(stderr, "resuming after epoch %d from %s\n", start_epoch, folder.c_str());
+}
+
+bool TrainingRun::record(int epoch, double objective) {
+  if (objective < best) {
+    best = objective;
+    best_epoch = epoch + 1;
+    since_best = 0;
+    return true;
+  }
+  ++since_best;
+  return false;
+}
+
+bool TrainingRun::end_epoch(const std::string& folder, int epoch, double seconds, const std::mt19937_64& rng, torch::nn::Module& model,
+                            torch::optim::Optimizer& optimizer, int patience, int stop_after, std::string* why) {
+  CheckpointRecord rec;
+  rec.epoch = epoch + 1;
+  std::ostringstream rs;
+  rs << rng;
+  rec.state = {{"best", best}, {"best_epoch", best_epoch}, {"since_best", since_best}, {"history", history}, {"seconds", seconds}, {"rng", rs.str()}};
+  std::filesystem::create_directories(folder);
+  write_json_file((std::filesystem::path(folder) / "history.json").string(), history);
+  save_checkpoint(folder, rec, model, optimizer);
+  ++run_epochs;
+  if (patience > 0 && since_best >= patience) {
+    if (why) *why = "no improvement for " + std::to_string(patience) + " epochs: stopping (best epoch " + std::to_string(best_epoch) + ")";
+    return true;
+  }
+  return stop_after > 0 && run_epochs >= stop_after;
 }
 
 }  // namespace mdn

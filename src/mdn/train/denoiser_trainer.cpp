@@ -180,27 +180,8 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
   }
 
   const std::string ckpt = !o.checkpoints.empty() ? o.checkpoints : std::filesystem::path(o.out).replace_extension(".ckpt").string();
-  int start_epoch = 0, best_epoch = 0, since_best = 0;
-  double best = 1e300, seconds_before = 0;
-  nlohmann::json history = nlohmann::json::array();
-  if (o.resume) {
-    std::vector<std::string> warnings;
-    auto rec = load_latest_checkpoint(ckpt, *net, *opt, &warnings);
-    for (const auto& w : warnings) fmt::print(stderr, "warning: {}\n", w);
-    if (rec) {
-      start_epoch = rec->epoch;
-      best = rec->state.at("best").get<double>();
-      best_epoch = rec->state.at("best_epoch").get<int>();
-      since_best = rec->state.at("since_best").get<int>();
-      history = rec->state.at("history");
-      seconds_before = rec->state.value("seconds", 0.0);
-      std::istringstream rs(rec->state.at("rng").get<std::string>());
-      rs >> rng;
-      if (!o.quiet) fmt::print(stderr, "resuming after epoch {} from {}\n", start_epoch, ckpt);
-    } else if (!o.quiet) {
-      fmt::print(stderr, "no checkpoint in {}; starting afresh\n", ckpt);
-    }
-  }
+  TrainingRun run;
+  if (o.resume) run.resume(ckpt, *net, *opt, rng, o.quiet);
 
   Progress bar("train-denoiser", static_cast<long>(o.epochs) * o.steps, o.quiet);
   if (!o.quiet)
@@ -212,8 +193,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
                         }(),
                         data.train.size(), cfg.window, o.batch, o.steps, o.noise));
   net->train();
-  int run_epochs = 0;
-  for (int epoch = start_epoch; epoch < o.epochs; ++epoch) {
+  for (int epoch = run.start_epoch; epoch < o.epochs; ++epoch) {
     const double progress = static_cast<double>(epoch) / o.epochs;
     const double sigma_hi = o.curriculum > 0 ? o.sigma_start + (o.sigma_max - o.sigma_start) * std::min(1.0, progress / o.curriculum) : o.sigma_max;
     const double factor = o.schedule == "cosine" ? 0.02 + 0.98 * 0.5 * (1 + std::cos(M_PI * progress)) : 1.0;
@@ -249,16 +229,9 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
                  fmt::format("epoch {} loss {:.4g} rot {:.3g} sigma<={:.2f}", epoch + 1, s_loss / (step + 1), s_rot / (step + 1), sigma_hi));
     }
     const ValFigures v = validate(net, fk, vnoisy, vclean, vpos, o);
-    const bool improved = v.objective < best;
-    if (improved) {
-      best = v.objective;
-      best_epoch = epoch + 1;
-      since_best = 0;
-    } else {
-      ++since_best;
-    }
-    const double seconds = seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    history.push_back({{"epoch", epoch + 1}, {"loss", s_loss / o.steps}, {"rot", s_rot / o.steps}, {"pos", s_pos / o.steps}, {"acc", s_acc / o.steps},
+    const bool improved = run.record(epoch, v.objective);
+    const double seconds = run.seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    run.history.push_back({{"epoch", epoch + 1}, {"loss", s_loss / o.steps}, {"rot", s_rot / o.steps}, {"pos", s_pos / o.steps}, {"acc", s_acc / o.steps},
                        {"amp", s_amp / o.steps}, {"sigma_max", sigma_hi}, {"val_mse", v.mse}, {"val_mpjpe_mm", v.mpjpe_mm}, {"val_accel", v.accel},
                        {"val_objective", v.objective}});
     bar.log(fmt::format("epoch {:4d}  loss {:.5f}  rot {:.5f}  | val mse {:.5f} mpjpe {:.1f} mm accel {:.2f}{}  sigma<={:.2f}", epoch + 1,
@@ -278,7 +251,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
       }
       m.sidecar["command"] = o.command_line;
       m.sidecar["training"] = {{"optimizer", o.optimizer}, {"lr", o.lr}, {"momentum", o.momentum}, {"decoder_lr", o.decoder_lr},
-                               {"schedule", o.schedule}, {"batch", o.batch}, {"steps", o.steps}, {"epochs", o.epochs}, {"best_epoch", best_epoch},
+                               {"schedule", o.schedule}, {"batch", o.batch}, {"steps", o.steps}, {"epochs", o.epochs}, {"best_epoch", run.best_epoch},
                                {"seed", o.seed}, {"threads", o.threads}, {"noise", o.noise}, {"gaussian_share", o.gaussian_share}, {"mixture_jitter", o.mixture_jitter}, {"mixture_noises", o.mixture_noises}, {"sigma_draw", o.sigma_draw}, {"sigma_min", o.sigma_min}, {"sigma_max", o.sigma_max},
                                {"curriculum", o.curriculum}, {"augment", o.augment}, {"pos_loss", o.pos_loss}, {"weights", {{"pos", o.w_pos}, {"acc", o.w_acc}, {"amp", o.w_amp}}}};
       m.sidecar["data"] = {{"folder", folder}, {"fps", data.fps}, {"train_clips", data.train_clips}, {"validation_clips", data.validation_clips}};
@@ -286,29 +259,17 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
       m.sidecar["training_seconds"] = seconds;
       m.save(o.out);
     }
-    CheckpointRecord rec;
-    rec.epoch = epoch + 1;
-    std::ostringstream rs;
-    rs << rng;
-    rec.state = {{"best", best}, {"best_epoch", best_epoch}, {"since_best", since_best}, {"history", history}, {"seconds", seconds}, {"rng", rs.str()}};
-    // history.json first: the checkpoint's seal is the last act of an epoch, so a sealed epoch is
-    // always in history.json (after a kill, it may list one epoch more; --resume rewrites it).
-    std::filesystem::create_directories(ckpt);
-    write_json_file((std::filesystem::path(ckpt) / "history.json").string(), history);
-    save_checkpoint(ckpt, rec, *net, *opt);
-    ++run_epochs;
-    if (o.patience > 0 && since_best >= o.patience) {
-      bar.log(fmt::format("no improvement for {} epochs: stopping (best epoch {})", o.patience, best_epoch));
-      break;
-    }
-    if (o.stop_after > 0 && run_epochs >= o.stop_after) break;
+    std::string why;
+    const bool stop = run.end_epoch(ckpt, epoch, seconds, rng, *net, *opt, o.patience, o.stop_after, &why);
+    if (!why.empty()) bar.log(why);
+    if (stop) break;
   }
   bar.finish();
   DenoiserTrainResult r;
-  r.epochs_run = run_epochs;
-  r.best_epoch = best_epoch;
-  r.best_objective = best;
-  r.history = history;
+  r.epochs_run = run.run_epochs;
+  r.best_epoch = run.best_epoch;
+  r.best_objective = run.best;
+  r.history = run.history;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
