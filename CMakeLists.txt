@@ -51,7 +51,25 @@ add_library(mdn_eval STATIC ${MDN_EVAL_SOURCES})
 target_link_libraries(mdn_eval PUBLIC mdn_core nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
 file(GLOB MDN_VIZ_SOURCES CONFIGURE_DEPENDS src/mdn/viz/*.cpp)
 add_library(mdn_viz STATIC ${MDN_VIZ_SOURCES})
-target_link_libraries(mdn_viz PUBLIC mdn_eval PRIVATE fmt::fmt PkgConfig::CAIRO PkgConfig::CGIF)
+target_link_libraries(mdn_viz PUBLIC mdn_eval PRIVATE fmt::fmt PkgConfig::CAIRO PkgConfig::CGIF ZLIB::ZLIB)
+# The report's 3D viewer: viewer/src/viewer.js bundled with three.js into one script by esbuild,
+# both npm packages pinned in viewer/package-lock.json and installed by scripts/setup.sh. The
+# pages read the bundle at run time (viz/viewer_page.hpp); without the packages the viewer is
+# left out of the build and the pages say so.
+set(MDN_VIEWER_BUNDLE ${CMAKE_BINARY_DIR}/viewer/viewer.js)
+set(MDN_ESBUILD ${CMAKE_SOURCE_DIR}/viewer/node_modules/.bin/esbuild)
+if(EXISTS ${MDN_ESBUILD})
+  file(GLOB MDN_VIEWER_SOURCES CONFIGURE_DEPENDS viewer/src/*.js)
+  add_custom_command(OUTPUT ${MDN_VIEWER_BUNDLE}
+    COMMAND ${MDN_ESBUILD} src/viewer.js --bundle --minify --format=iife --legal-comments=eof --log-level=warning --outfile=${MDN_VIEWER_BUNDLE}
+    DEPENDS ${MDN_VIEWER_SOURCES} ${CMAKE_SOURCE_DIR}/viewer/package-lock.json
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/viewer
+    COMMENT "Bundling the 3D viewer (three.js)")
+  add_custom_target(mdn_viewer_bundle ALL DEPENDS ${MDN_VIEWER_BUNDLE})
+else()
+  message(STATUS "mdn: the 3D viewer is left out (no viewer/node_modules: run scripts/setup.sh)")
+endif()
+set_property(SOURCE src/mdn/viz/viewer_page.cpp APPEND PROPERTY COMPILE_DEFINITIONS MDN_VIEWER_BUNDLE="${MDN_VIEWER_BUNDLE}")
 # mdn_base: all of the above, for the command, the tests and the benchmarks.
 add_library(mdn_base INTERFACE)
 target_link_libraries(mdn_base INTERFACE mdn_core mdn_eval mdn_viz nlohmann_json::nlohmann_json fmt::fmt)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Installs every Debian package mdn needs (idempotent; run as root or with sudo available),
-# then configures and builds the release preset. Usage: bash scripts/setup.sh [--no-build]
+# Installs every Debian package mdn needs (idempotent; run as root or with sudo available) and
+# the viewer's npm packages, then configures and builds the release preset. Usage: bash scripts/setup.sh [--no-build]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -14,7 +14,9 @@ PKGS=(
   clang-14 libclang-rt-14-dev
   python3-numpy python3-torch
   blender
+  chromium
 )
+command -v npm > /dev/null || PKGS+=(nodejs npm)
 
 missing=()
 for p in "${PKGS[@]}"; do
@@ -28,6 +30,13 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 else
   echo "setup: all packages present"
+fi
+
+# The report's 3D viewer: three.js and esbuild (and the browser test's playwright-core and
+# pngjs), the versions pinned in viewer/package-lock.json. Without them mdn builds and works,
+# and its pages say the viewer was left out.
+if ! npm ci --prefix viewer --no-audit --no-fund --loglevel=error; then
+  echo "setup: warning: npm could not install viewer/'s packages; the 3D viewer will be left out" >&2
 fi
 
 if [ "${1:-}" != "--no-build" ]; then

@@ -10,4 +10,5 @@ for b in build/release/bench/bench_*; do
   [ -x "$b" ] || continue
   "$b" --benchmark_min_time=0.01 --benchmark_filter="${MDN_BENCH_FILTER:-.}" > /dev/null
 done
+bash bench/viewer_open.sh 2 > /dev/null  # the viewer's page-size and open-time benchmark, briefly
 echo "tests: all passed"

@@ -39,3 +39,14 @@ add_test(NAME Architecture.PublicHeadersIncludeNoPrivateDependency
 add_executable(public_api_consumer architecture/public_api_consumer.cpp)
 target_link_libraries(public_api_consumer PRIVATE mdn_core)
 add_test(NAME Architecture.AProgramOnThePublicSurfaceAlone COMMAND public_api_consumer ${CMAKE_CURRENT_BINARY_DIR})
+
+# The 3D viewer of the report pages in headless Chromium (viewer/test/browser_test.mjs; skipped,
+# saying why, without Chromium, the viewer's npm packages or the shared data).
+find_program(MDN_NODE node)
+if(MDN_NODE)
+  add_test(NAME Viewer.InHeadlessChromium
+    COMMAND ${MDN_NODE} ${CMAKE_SOURCE_DIR}/viewer/test/browser_test.mjs --mdn $<TARGET_FILE:mdn> --work ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser)
+else()
+  add_test(NAME Viewer.InHeadlessChromium COMMAND bash -c "echo 'SKIPPED: no node on PATH (scripts/setup.sh installs it)'; exit 77")
+endif()
+set_tests_properties(Viewer.InHeadlessChromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)

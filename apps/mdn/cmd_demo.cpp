@@ -129,6 +129,7 @@ void add_demo(CLI::App& app, Cli& cli) {
     bar.finish();
     in.title = "mdn demo: " + fmt::format("{} frames", T);
     const ReportOutput r = write_report(in, opt->out);
+    for (const auto& w : r.warnings) fmt::print(stderr, "warning: {}\n", w);
     // Best learned row (lowest MPJPE) against the noisy input and the best classical filter.
     const ClipComparison* best = nullptr;
     const ClipComparison* filter = &r.rows.back();

@@ -67,6 +67,7 @@ void add_report(CLI::App& app, Cli& cli) {
       in.joints = joints_by_name(in.clean.skeleton(), opt->joints, opt->clean);
     }
     const auto r = write_report(in, opt->out);
+    for (const auto& w : r.warnings) fmt::print(stderr, "warning: {}\n", w);
     if (!cli.quiet) fmt::print("report: {}\n", r.html_path);
   });
 }

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   mdn::cli::add_plot(app, cli);
   mdn::cli::add_report(app, cli);
   mdn::cli::add_demo(app, cli);
+  mdn::cli::add_view(app, cli);
 #ifdef MDN_WITH_TORCH
   mdn::cli::add_train_prior(app, cli);
   mdn::cli::add_eval_prior(app, cli);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "mdn/viz/viewer_page.hpp"
 #include "support/test_support.hpp"
 
 using namespace mdn::test;
@@ -40,6 +41,16 @@ TEST(Report, NumbersEqualEvalCleanAndEveryPartIsWritten) {
   const std::string html = read_text(d + "/rep/report.html");
   EXPECT_NE(html.find("data:image/gif;base64,"), std::string::npos);
   EXPECT_NE(html.find("data:image/png;base64,"), std::string::npos);
+  // Each column's best method is marked, and the recommended one is the lowest in MPJPE.
+  EXPECT_NE(html.find("<td class=\"best\">"), std::string::npos);
+  const std::string lowest = a[1]["mpjpe_mm"].get<double>() <= a[2]["mpjpe_mm"].get<double>() ? "gauss" : "lap";
+  EXPECT_NE(html.find("Recommended: " + lowest + ": the lowest MPJPE mm of the 2 methods"), std::string::npos);
+  // The 3D viewer is on the page where its script was built (viewer/test/browser_test.mjs opens it).
+  if (mdn::viewer_available()) {
+    EXPECT_NE(html.find("id=\"mdn-viewer-data\""), std::string::npos);
+  } else {
+    EXPECT_NE(html.find("3D viewer left out"), std::string::npos);
+  }
 }
 
 TEST(Demo, WritesTheReportWithItsNotesAndPrintsTheSummary) {

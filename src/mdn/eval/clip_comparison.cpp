@@ -32,7 +32,10 @@ void motion_speed_accel(const Motion& m, std::vector<double>& speed, std::vector
 ClipComparison compare_clip(const Motion& clean, const Motion& est, const std::vector<int>& joints, const std::string& label) {
   ClipComparison c;
   const PoseMatrix pc = body_pose(clean, joints), pe = body_pose(est, joints);
-  c.metrics = measure_window(clean, joints, pc, pe, nullptr, default_noise_space({&clean}, joints) == NoiseSpace::Rotation);
+  const Eigen::MatrixX3d clean_mm = positions_mm(clean, joints, pc);
+  Eigen::MatrixX3d est_mm;
+  c.metrics = measure_window(clean, joints, pc, pe, &clean_mm, default_noise_space({&clean}, joints) == NoiseSpace::Rotation, &est_mm);
+  c.accel_error_mm = accel_error_per_frame(est_mm, clean_mm, clean.num_frames(), clean.num_joints());
   c.row.method = label;
   c.row.mse = c.metrics.mse;
   c.row.grad = c.metrics.grad;

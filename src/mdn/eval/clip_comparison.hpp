@@ -18,6 +18,7 @@ struct ClipComparison {
   MethodRow row;                      // method = the label
   WindowMetrics metrics;
   std::vector<double> speed_mm, accel_mm;  // per frame: mean over joints of |dp| and |d2p| (mm/frame, mm/frame^2)
+  std::vector<double> accel_error_mm;      // per frame: the accel metric (eval/metrics.hpp), mm/frame^2
   bool has_feet = false;                   // row.feet holds the foot metrics
 };
 

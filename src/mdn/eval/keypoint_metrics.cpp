@@ -66,6 +66,8 @@ KeypointMetrics measure_keypoints(const Keypoints& c, const Keypoints& e, double
   const int T = c.num_frames(), P = c.num_points(), D = c.dims();
   double pa = 0;
   long acc_n = 0;
+  m.per_frame_mpjpe.assign(T, NAN);
+  m.per_frame_accel.assign(T, NAN);
   for (int f = 0; f < T; ++f) {
     std::vector<int> seen;
     for (int k = 0; k < P; ++k)
@@ -73,7 +75,9 @@ KeypointMetrics measure_keypoints(const Keypoints& c, const Keypoints& e, double
     if (seen.empty()) continue;
     Eigen::MatrixXd X(D, seen.size()), Y(D, seen.size());
     for (size_t i = 0; i < seen.size(); ++i) X.col(i) = vec(e, f, seen[i]), Y.col(i) = vec(c, f, seen[i]);
-    for (size_t i = 0; i < seen.size(); ++i) m.mpjpe += (X.col(i) - Y.col(i)).norm();
+    const double frame_sum = (X - Y).colwise().norm().sum();
+    m.mpjpe += frame_sum;
+    m.per_frame_mpjpe[f] = unit * frame_sum / seen.size();
     m.points += static_cast<long>(seen.size());
     if (seen.size() >= static_cast<size_t>(D)) {
       const Eigen::MatrixXd S = Eigen::umeyama(X, Y, true);
@@ -84,12 +88,18 @@ KeypointMetrics measure_keypoints(const Keypoints& c, const Keypoints& e, double
       pa += (X - Y).colwise().norm().sum();
     }
   }
-  for (int f = 1; f + 1 < T; ++f)
+  for (int f = 1; f + 1 < T; ++f) {
+    double frame_sum = 0;
+    int frame_n = 0;
     for (int k = 0; k < P; ++k)
       if (usable(c, e, f - 1, k) && usable(c, e, f, k) && usable(c, e, f + 1, k)) {
-        m.accel += ((vec(e, f + 1, k) - 2 * vec(e, f, k) + vec(e, f - 1, k)) - (vec(c, f + 1, k) - 2 * vec(c, f, k) + vec(c, f - 1, k))).norm();
-        ++acc_n;
+        frame_sum += ((vec(e, f + 1, k) - 2 * vec(e, f, k) + vec(e, f - 1, k)) - (vec(c, f + 1, k) - 2 * vec(c, f, k) + vec(c, f - 1, k))).norm();
+        ++frame_n;
       }
+    m.accel += frame_sum;
+    acc_n += frame_n;
+    if (frame_n) m.per_frame_accel[f] = unit * frame_sum / frame_n;
+  }
   m.mpjpe = m.points ? unit * m.mpjpe / m.points : 0;
   m.pa_mpjpe = m.points ? unit * pa / m.points : 0;
   m.accel = acc_n ? unit * m.accel / acc_n : 0;

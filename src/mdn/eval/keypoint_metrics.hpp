@@ -23,6 +23,7 @@ namespace mdn {
 struct KeypointMetrics {
   double mpjpe = 0, pa_mpjpe = 0, accel = 0, bone_std = 0, clean_bone_std = 0;
   long points = 0;  // point-frames measured
+  std::vector<double> per_frame_mpjpe, per_frame_accel;  // times unit; NaN on frames with no usable point
 };
 
 double keypoint_unit(const Keypoints& clean);

@@ -10,9 +10,11 @@
 #include "mdn/eval/keypoint_metrics.hpp"
 #include "mdn/io/atomic_file.hpp"
 #include "mdn/io/skeleton_json.hpp"
+#include "mdn/viz/metric_table.hpp"
 #include "mdn/viz/plot.hpp"
 #include "mdn/viz/report.hpp"
 #include "mdn/viz/stick_render.hpp"
+#include "mdn/viz/viewer_page.hpp"
 
 namespace fs = std::filesystem;
 
@@ -90,13 +92,17 @@ std::string write_keypoint_report(const KeypointReportInput& in, const std::stri
   render_gif(clips, folder + "/render.gif", ro);
   render_png(clips, folder + "/filmstrip.png", ro);
 
-  std::string table = fmt::format("| track | MPJPE {0} | PA-MPJPE {0} | accel {0}/frame^2 | bone length std {0} |\n|---|---|---|---|---|\n", u);
+  MetricTable table;
+  table.columns = {{"MPJPE " + u, {}, 1}, {"PA-MPJPE " + u, {}, 1}, {"accel " + u + "/frame²", {}, 2}, {"bone length std " + u, {}, 2}};
   nlohmann::json jrows = nlohmann::json::array();
   for (size_t i = 0; i < rows.size(); ++i) {
     const KeypointMetrics& m = metrics[i];
-    table += fmt::format("| {} | {:.1f} | {:.1f} | {:.2f} | {:.2f} |\n", names[i], m.mpjpe, m.pa_mpjpe, m.accel, m.bone_std);
+    table.rows.push_back(names[i]);
+    const double v[4] = {m.mpjpe, m.pa_mpjpe, m.accel, m.bone_std};
+    for (int k = 0; k < 4; ++k) table.columns[k].values.push_back(v[k]);
     jrows.push_back({{"method", names[i]}, {"mpjpe", m.mpjpe}, {"pa_mpjpe", m.pa_mpjpe}, {"accel", m.accel}, {"bone_std", m.bone_std}, {"unit", u}});
   }
+  const std::string recommendation = rows.size() > 1 ? "Recommended: " + recommend(table, 0, 2).why : "";
   write_json_file(folder + "/metrics.json", {{"frames", in.clean.num_frames()}, {"fps", in.clean.fps()}, {"layout", in.clean.layout().name()}, {"rows", jrows}});
   const std::vector<std::pair<std::string, std::string>> images = {{"Render (clean | noisy | denoised)", "render.gif"},
                                                                    {"Filmstrip", "filmstrip.png"},
@@ -105,15 +111,21 @@ std::string write_keypoint_report(const KeypointReportInput& in, const std::stri
   const std::string about = fmt::format("{} frames at {:g} fps, {} {}D points ({}); the clean track's own bone length std {:.2f} {}.",
                                         in.clean.num_frames(), in.clean.fps(), in.clean.num_points(), in.clean.dims(), in.clean.layout().name(),
                                         measure_keypoints(in.clean, in.clean, unit).clean_bone_std, u);
-  std::string md = "# " + in.title + "\n\n" + about + "\n\n" + table + "\n";
+  std::string md = "# " + in.title + "\n\n" + about + "\n\n" + table_markdown(table) + "\nBold: the best method of each column.\n\n" + recommendation + "\n\n";
   for (const auto& [title, file] : images) md += fmt::format("![{}]({})\n\n", title, file);
   write_file_atomically(folder + "/report.md", md);
-  std::string html = "<p>" + html_escape(about) + "</p><h2>Metrics</h2><table>";
-  html += fmt::format("<tr><th>track</th><th>MPJPE {0}</th><th>PA-MPJPE {0}</th><th>accel {0}/frame&sup2;</th><th>bone length std {0}</th></tr>", u);
-  for (size_t i = 0; i < rows.size(); ++i)
-    html += fmt::format("<tr><td>{}</td><td>{:.1f}</td><td>{:.1f}</td><td>{:.2f}</td><td>{:.2f}</td></tr>", html_escape(names[i]), metrics[i].mpjpe,
-                        metrics[i].pa_mpjpe, metrics[i].accel, metrics[i].bone_std);
-  html += "</table>";
+  std::string html = "<p>" + html_escape(about) + "</p><h2>Metrics</h2>" + table_html(table) + "<p>Bold: the best method of each column.</p><p><b>" +
+                     html_escape(recommendation) + "</b></p><h2>3D viewer</h2>";
+  if (viewer_available()) {
+    ViewerScene scene;
+    scene.reference = 0;
+    scene.clips.push_back({"clean", Clip(in.clean), {}});
+    for (size_t i = 0; i < rows.size(); ++i)
+      scene.clips.push_back({names[i], Clip(*rows[i]), {{"MPJPE " + u, metrics[i].per_frame_mpjpe}, {"accel err " + u + "/f²", metrics[i].per_frame_accel}}});
+    html += "<p>Drag to turn, wheel to zoom, right-drag to pan; space plays, arrows step.</p>" + viewer_html(scene);
+  } else {
+    html += "<p>" + html_escape("3D viewer left out: its script " + viewer_script_path() + " was not built (run scripts/setup.sh)") + ".</p>";
+  }
   return write_html_page(folder, in.title, html, images);
 }
 

@@ -9,8 +9,10 @@
 #include "mdn/io/atomic_file.hpp"
 #include "mdn/io/skeleton_json.hpp"
 #include "mdn/viz/foot_plot.hpp"
+#include "mdn/viz/metric_table.hpp"
 #include "mdn/viz/plot.hpp"
 #include "mdn/viz/stick_render.hpp"
+#include "mdn/viz/viewer_page.hpp"
 
 namespace mdn {
 
@@ -41,19 +43,24 @@ std::string base64(const std::string& in) {
 
 namespace {
 
-std::string table_md(const std::vector<ClipComparison>& rows) {
+MetricTable metric_table(const std::vector<ClipComparison>& rows, const PoseMatrix& clean) {
+  MetricTable t;
   const bool feet = !rows.empty() && rows[0].has_feet;
-  std::string s = "| clip | MSE | grad | lap | MPJPE mm | accel mm/f^2 | MPJPE p95 | MPJPE max | ms/clip |";
-  s += feet ? " foot skate mm/f | skating % | penetration % | depth mm |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n" : "\n|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& c : rows) {
-    s += fmt::format("| {} | {:.5f} | {:.5f} | {:.5f} | {:.1f} | {:.2f} | {:.1f} | {:.1f} | {} |", c.row.method, c.row.mse, c.row.grad, c.row.lap,
-                     c.row.mpjpe_mm, c.row.accel, c.row.mpjpe_p95, c.row.mpjpe_max, c.row.ms_per_clip > 0 ? fmt::format("{:.1f}", c.row.ms_per_clip) : "-");
-    if (feet)
-      s += fmt::format(" {:.2f} | {:.1f} | {:.1f} | {:.1f} |", c.row.feet.skate_mm, 100 * c.row.feet.skate_ratio, 100 * c.row.feet.penetration,
-                       c.row.feet.penetration_mm);
-    s += "\n";
+  t.columns = {{"MSE", {}, 5}, {"grad", {}, 5, mean_squared_gradient(clean)}, {"lap", {}, 5, mean_squared_laplacian(clean)}, {"MPJPE mm", {}, 1},
+               {"accel mm/f²", {}, 2}, {"MPJPE p95", {}, 1}, {"MPJPE max", {}, 1}, {"ms/clip", {}, 1}};
+  if (feet) {
+    for (const char* h : {"foot skate mm/f", "skating %", "penetration %", "depth mm"}) t.columns.push_back({h, {}, 1});
+    t.columns[8].decimals = 2;
   }
-  return s;
+  for (const auto& c : rows) {
+    t.rows.push_back(c.row.method);
+    std::vector<double> v = {c.row.mse, c.row.grad, c.row.lap, c.row.mpjpe_mm, c.row.accel, c.row.mpjpe_p95, c.row.mpjpe_max,
+                             c.row.ms_per_clip > 0 ? c.row.ms_per_clip : NAN};
+    if (feet)
+      for (double x : {c.row.feet.skate_mm, 100 * c.row.feet.skate_ratio, 100 * c.row.feet.penetration, c.row.feet.penetration_mm}) v.push_back(x);
+    for (size_t k = 0; k < v.size(); ++k) t.columns[k].values.push_back(v[k]);
+  }
+  return t;
 }
 
 }  // namespace
@@ -184,11 +191,16 @@ ReportOutput write_report(const ReportInput& in, const std::string& folder) {
                     {"penetration_mm", r.row.feet.penetration_mm}});
   write_json_file(folder + "/metrics.json", {{"frames", T}, {"fps", fps}, {"joints", joint_names(sk, in.joints)}, {"rows", rows}, {"notes", in.notes}});
 
+  const MetricTable table = metric_table(out.rows, pc);
+  const std::string best_note = fmt::format("Bold: the best method of each column (grad and lap: the nearest to the clean clip's own, {:.5f} and {:.5f}).",
+                                            *table.columns[1].target, *table.columns[2].target);
+  const std::string recommendation = out.rows.size() > 1 ? "Recommended: " + recommend(table, 3, 4).why : "";
+  out.recommended = out.rows.size() > 1 ? out.rows[recommend(table, 3, 4).row].row.method : "";
   std::string md = "# " + in.title + "\n\n";
   for (const auto& n : in.notes) md += n + "\n\n";
   md += fmt::format("{} frames at {:g} fps, {} body joints compared (the clean clip's root and other joints are used for every row).\n\n", T, fps,
                     in.joints.size());
-  md += table_md(out.rows) + "\n";
+  md += table_markdown(table) + "\n" + best_note + "\n\n" + recommendation + "\n\n";
   for (const auto& img : images) md += fmt::format("![{}]({})\n\n", img, img);
   write_file_atomically(folder + "/report.md", md);
 
@@ -196,20 +208,23 @@ ReportOutput write_report(const ReportInput& in, const std::string& folder) {
   for (const auto& n : in.notes) html += "<p>" + html_escape(n) + "</p>";
   html += fmt::format("<p>{} frames at {:g} fps, {} body joints compared; every row uses the clean clip's root and non-body joints.</p>", T, fps,
                       in.joints.size());
-  html += "<h2>Metrics</h2><table><tr><th>clip</th><th>MSE</th><th>grad</th><th>lap</th><th>MPJPE mm</th><th>accel mm/f&sup2;</th>"
-          "<th>MPJPE p95</th><th>MPJPE max</th><th>ms/clip</th>";
-  if (!rig.empty()) html += "<th>foot skate mm/f</th><th>skating %</th><th>penetration %</th><th>depth mm</th>";
-  html += "</tr>";
-  for (const auto& c : out.rows) {
-    html += fmt::format("<tr><td>{}</td><td>{:.5f}</td><td>{:.5f}</td><td>{:.5f}</td><td>{:.1f}</td><td>{:.2f}</td><td>{:.1f}</td><td>{:.1f}</td><td>{}</td>",
-                        html_escape(c.row.method), c.row.mse, c.row.grad, c.row.lap, c.row.mpjpe_mm, c.row.accel, c.row.mpjpe_p95, c.row.mpjpe_max,
-                        c.row.ms_per_clip > 0 ? fmt::format("{:.1f}", c.row.ms_per_clip) : "-");
-    if (!rig.empty())
-      html += fmt::format("<td>{:.2f}</td><td>{:.1f}</td><td>{:.1f}</td><td>{:.1f}</td>", c.row.feet.skate_mm, 100 * c.row.feet.skate_ratio,
-                          100 * c.row.feet.penetration, c.row.feet.penetration_mm);
-    html += "</tr>";
+  html += "<h2>Metrics</h2>" + table_html(table) + "<p>" + html_escape(best_note) + "</p><p><b>" + html_escape(recommendation) + "</b></p>";
+  html += "<h2>3D viewer</h2>";
+  if (viewer_available()) {
+    ViewerScene scene;
+    scene.reference = 0;
+    for (size_t i = 0; i < clips.size(); ++i) {
+      ViewerClip vc{labels[i], Clip(clips[i]), {}};
+      if (i > 0) vc.metrics = {{"MPJPE mm", out.rows[i - 1].metrics.per_frame_mpjpe}, {"accel err mm/f²", out.rows[i - 1].accel_error_mm}};
+      scene.clips.push_back(std::move(vc));
+    }
+    html += "<p>Drag to turn, wheel to zoom, right-drag to pan; space plays, arrows step. Each clip as the GIF shows it: the body "
+            "pose on the clean clip's root.</p>" + viewer_html(scene);
+  } else {
+    const std::string why = "3D viewer left out: its script " + viewer_script_path() + " was not built (run scripts/setup.sh)";
+    out.warnings.push_back(why);
+    html += "<p>" + html_escape(why) + ".</p>";
   }
-  html += "</table>";
   const std::vector<std::pair<std::string, std::string>> imgs = {{"Render (clean | noisy | denoised)", "render.gif"},
                                                                  {"Filmstrip", "filmstrip.png"},
                                                                  {"Rotation curves of the most affected joints", "curves.png"},
@@ -228,7 +243,7 @@ std::string write_html_page(const std::string& folder, const std::string& title,
   std::string html = "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>" + html_escape(title) +
                      "</title><style>body{font-family:sans-serif;max-width:1200px;margin:2em auto;color:#222}"
                      "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:4px 8px;text-align:right}"
-                     "td:first-child,th:first-child{text-align:left}img{max-width:100%;margin:0.5em 0}</style></head><body>";
+                     "td:first-child,th:first-child{text-align:left}td.best{background:#e8f4e8}img{max-width:100%;margin:0.5em 0}</style></head><body>";
   html += "<h1>" + html_escape(title) + "</h1>" + body_html;
   for (const auto& [heading, file] : images) {
     const std::string bytes = read_file(folder + "/" + file, 256ull << 20);

@@ -5,7 +5,11 @@
 // `mdn eval --clean --noisy --denoised` prints), the rotation curves of the three joints the
 // noise affects most, per-joint MPJPE bars, the speed and acceleration magnitude over time, a
 // filmstrip and the render GIF (clean | noisy | denoised...), and where the skeleton has legs the
-// foot metrics and the feet plot (viz/foot_plot.hpp). `notes` lines are shown at the top.
+// foot metrics and the feet plot (viz/foot_plot.hpp). `notes` lines are shown at the top. The
+// table marks each column's best method and the page recommends one (viz/metric_table.hpp: the
+// lowest MPJPE, then accel); the 3D viewer (viz/viewer_page.hpp) shows the clips of the GIF with
+// each frame's MPJPE and accel error, or, where its script was not built, a line saying so (and
+// in `warnings`).
 #pragma once
 
 #include <string>
@@ -31,6 +35,8 @@ struct ReportInput {
 struct ReportOutput {
   std::vector<ClipComparison> rows;  // noisy first, then each denoised clip
   std::string html_path;
+  std::string recommended;            // the label of the method the page recommends
+  std::vector<std::string> warnings;  // what the page left out, and why
 };
 
 ReportOutput write_report(const ReportInput& in, const std::string& folder);
