@@ -21,7 +21,7 @@ void add_view(CLI::App& app, Cli& cli) {
     ReadFlags flags;
   };
   auto opt = std::make_shared<Options>();
-  cmd->add_option("files", opt->files, "Clips to show, side by side or overlaid")->required()->check(CLI::ExistingFile | CLI::ExistingDirectory);
+  cmd->add_option("files", opt->files, "Clips to show, side by side or overlaid")->required();
   cmd->add_option("--out", opt->out, "The page to write (default: FIRST_view.html in the current folder)");
   cmd->add_option("--labels", opt->labels, "Names of the clips (default: file names)")->delimiter(',');
   cmd->add_option("--title", opt->title, "Title of the page (default: the file names)");

@@ -26,7 +26,8 @@ const STYLE = `.mdn-viewer{display:grid;grid-template-columns:minmax(0,1fr) 270p
 .mdn-viewer .controls{grid-column:1 / span 2;display:flex;flex-wrap:wrap;align-items:center;gap:6px}
 .mdn-viewer .controls input[type=range]{flex:1 1 300px}
 .mdn-viewer .swatch{display:inline-block;width:10px;height:10px;margin-right:3px;border-radius:2px}
-.mdn-viewer .legend{font-size:12px;color:#444;margin-top:6px}`;
+.mdn-viewer .legend{font-size:12px;color:#444;margin-top:6px}
+.mdn-viewer .readout td:last-child{font-size:11px}`;
 
 function decodeBase64(s) {
   const bin = atob(s);
