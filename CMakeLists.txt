@@ -61,10 +61,11 @@ set(MDN_ESBUILD ${CMAKE_SOURCE_DIR}/viewer/node_modules/.bin/esbuild)
 if(EXISTS ${MDN_ESBUILD})
   file(GLOB MDN_VIEWER_SOURCES CONFIGURE_DEPENDS viewer/src/*.js)
   add_custom_command(OUTPUT ${MDN_VIEWER_BUNDLE}
-    COMMAND ${MDN_ESBUILD} src/viewer.js --bundle --minify --format=iife --legal-comments=eof --log-level=warning --outfile=${MDN_VIEWER_BUNDLE}
+    COMMAND ${MDN_ESBUILD} src/viewer.js --bundle --minify --format=iife --legal-comments=eof "--banner:js=/*! mdn viewer. Bundles three.js (MIT License, Copyright 2010-2026 Three.js Authors) and fflate (MIT License, Copyright 2026 Arjun Barrett). */" --log-level=warning --outfile=${MDN_VIEWER_BUNDLE}
     DEPENDS ${MDN_VIEWER_SOURCES} ${CMAKE_SOURCE_DIR}/viewer/package-lock.json
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/viewer
-    COMMENT "Bundling the 3D viewer (three.js)")
+    COMMENT "Bundling the 3D viewer (three.js)"
+    VERBATIM)
   add_custom_target(mdn_viewer_bundle ALL DEPENDS ${MDN_VIEWER_BUNDLE})
 else()
   message(STATUS "mdn: the 3D viewer is left out (no viewer/node_modules: run scripts/setup.sh)")
