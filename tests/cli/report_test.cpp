@@ -45,6 +45,7 @@ TEST(Report, NumbersEqualEvalCleanAndEveryPartIsWritten) {
   EXPECT_NE(html.find("<td class=\"best\">"), std::string::npos);
   const std::string lowest = a[1]["mpjpe_mm"].get<double>() <= a[2]["mpjpe_mm"].get<double>() ? "gauss" : "lap";
   EXPECT_NE(html.find("Recommended: " + lowest + ": the lowest MPJPE mm of the 2 methods"), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(read_text(d + "/rep/metrics.json"))["recommended"], lowest);
   // The 3D viewer is on the page where its script was built (viewer/test/browser_test.mjs opens it).
   if (mdn::viewer_available()) {
     EXPECT_NE(html.find("id=\"mdn-viewer-data\""), std::string::npos);

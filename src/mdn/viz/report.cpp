@@ -189,13 +189,14 @@ ReportOutput write_report(const ReportInput& in, const std::string& folder) {
                     {"accel", r.row.accel}, {"ms_per_clip", r.row.ms_per_clip}, {"mpjpe_p95_mm", r.row.mpjpe_p95}, {"mpjpe_max_mm", r.row.mpjpe_max},
                     {"foot_skate_mm", r.row.feet.skate_mm}, {"foot_skating_ratio", r.row.feet.skate_ratio}, {"penetration", r.row.feet.penetration},
                     {"penetration_mm", r.row.feet.penetration_mm}});
-  write_json_file(folder + "/metrics.json", {{"frames", T}, {"fps", fps}, {"joints", joint_names(sk, in.joints)}, {"rows", rows}, {"notes", in.notes}});
 
   const MetricTable table = metric_table(out.rows, pc);
   const std::string best_note = fmt::format("Bold: the best method of each column (grad and lap: the nearest to the clean clip's own, {:.5f} and {:.5f}).",
                                             *table.columns[1].target, *table.columns[2].target);
   const std::string recommendation = out.rows.size() > 1 ? "Recommended: " + recommend(table, 3, 4).why : "";
   out.recommended = out.rows.size() > 1 ? out.rows[recommend(table, 3, 4).row].row.method : "";
+  write_json_file(folder + "/metrics.json", {{"frames", T}, {"fps", fps}, {"joints", joint_names(sk, in.joints)}, {"rows", rows}, {"notes", in.notes},
+                                             {"recommended", out.recommended}});
   std::string md = "# " + in.title + "\n\n";
   for (const auto& n : in.notes) md += n + "\n\n";
   md += fmt::format("{} frames at {:g} fps, {} body joints compared (the clean clip's root and other joints are used for every row).\n\n", T, fps,
