@@ -33,8 +33,7 @@ void add_view(CLI::App& app, Cli& cli) {
       throw InputError("--labels", fmt::format("gives {} names for {} files", opt->labels.size(), opt->files.size()));
     std::string out = opt->out.empty() ? fs::path(opt->files[0]).filename().replace_extension().string() + "_view.html" : opt->out;
     ensure_writable_output(out, opt->files, opt->force);
-    if (!viewer_available())
-      throw std::runtime_error("the 3D viewer's script " + viewer_script_path() + " was not built: run scripts/setup.sh, or set MDN_VIEWER_JS");
+    require_viewer();  // before reading what may be large files
     ViewerScene scene;
     std::string names;
     for (size_t i = 0; i < opt->files.size(); ++i) {

@@ -56,6 +56,15 @@ function decodePositions(clip) {
   return out;
 }
 
+// Calls fn(x, y, z) for each point of clip c seen on its frame t.
+function forEachSeen(c, t, fn) {
+  const P = c.names.length, pos = c.pos;
+  for (let p = 0; p < P; ++p) {
+    const k = (t * P + p) * 3;
+    if (!Number.isNaN(pos[k])) fn(pos[k], pos[k + 1], pos[k + 2]);
+  }
+}
+
 function runsToMask(runs, T) {
   const m = new Uint8Array(T);
   for (const [b, e] of runs) m.fill(1, b, e);
@@ -130,21 +139,16 @@ async function main() {
 
   // Sizes from the clips: the tallest figure sets joint and bone radii, the grid and the spacing.
   let height = 1, width = 1, lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-  for (const c of clips) {
-    const P = c.names.length;
+  for (const c of clips)
     for (let t = 0; t < c.frames; ++t) {
       let fl = Infinity, fh = -Infinity, xl = Infinity, xh = -Infinity;
-      for (let p = 0; p < P; ++p) {
-        const i = (t * P + p) * 3;
-        if (Number.isNaN(c.pos[i])) continue;
-        for (let k = 0; k < 3; ++k) (lo[k] = Math.min(lo[k], c.pos[i + k])), (hi[k] = Math.max(hi[k], c.pos[i + k]));
-        fl = Math.min(fl, c.pos[i + 1]), fh = Math.max(fh, c.pos[i + 1]);
-        xl = Math.min(xl, c.pos[i]), xh = Math.max(xh, c.pos[i]);
-      }
+      forEachSeen(c, t, (...v) => {
+        for (let k = 0; k < 3; ++k) (lo[k] = Math.min(lo[k], v[k])), (hi[k] = Math.max(hi[k], v[k]));
+        (fl = Math.min(fl, v[1])), (fh = Math.max(fh, v[1])), (xl = Math.min(xl, v[0])), (xh = Math.max(xh, v[0]));
+      });
       if (fh > fl) height = Math.max(height, fh - fl);
       if (xh > xl) width = Math.max(width, xh - xl);
     }
-  }
   const spacing = Math.max(width, 0.45 * height) * 1.15;
   const jointR = height * 0.014, boneR = height * 0.007;
 
@@ -204,15 +208,8 @@ async function main() {
   function frameCentre(i) {
     const v = new THREE.Vector3();
     let n = 0;
-    for (const f of figures) {
-      if (!f.visible) continue;
-      const c = f.clip, t = clipFrame(c, i), P = c.names.length;
-      for (let p = 0; p < P; ++p) {
-        const k = (t * P + p) * 3;
-        if (Number.isNaN(c.pos[k])) continue;
-        v.x += c.pos[k] + offsetOf(f), v.y += c.pos[k + 1], v.z += c.pos[k + 2], ++n;
-      }
-    }
+    for (const f of figures)
+      if (f.visible) forEachSeen(f.clip, clipFrame(f.clip, i), (x, y, z) => (v.x += x + offsetOf(f), (v.y += y), (v.z += z), ++n));
     return n ? v.divideScalar(n) : v;
   }
 
@@ -405,13 +402,8 @@ async function main() {
     const rect = stage.getBoundingClientRect();
     for (const f of figures) {
       if (!f.visible) continue;
-      const c = f.clip, t = clipFrame(c, state.frame), P = c.names.length;
       let top = -Infinity, x = 0, z = 0, n = 0;
-      for (let p = 0; p < P; ++p) {
-        const k = (t * P + p) * 3;
-        if (Number.isNaN(c.pos[k])) continue;
-        top = Math.max(top, c.pos[k + 1]), (x += c.pos[k]), (z += c.pos[k + 2]), ++n;
-      }
+      forEachSeen(f.clip, clipFrame(f.clip, state.frame), (px, py, pz) => ((top = Math.max(top, py)), (x += px), (z += pz), ++n));
       if (!n || state.overlay) {
         f.label.style.display = 'none';
         continue;
@@ -459,17 +451,13 @@ async function main() {
     const rect = renderer.domElement.getBoundingClientRect();
     let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
     const v = new THREE.Vector3();
-    for (const f of figures) {
-      if (!f.visible) continue;
-      const c = f.clip, t = clipFrame(c, state.frame), P = c.names.length;
-      for (let p = 0; p < P; ++p) {
-        const k = (t * P + p) * 3;
-        if (Number.isNaN(c.pos[k])) continue;
-        v.set(c.pos[k] + offsetOf(f), c.pos[k + 1], c.pos[k + 2]).project(camera);
-        const px = rect.left + window.scrollX + ((v.x + 1) / 2) * rect.width, py = rect.top + window.scrollY + ((1 - v.y) / 2) * rect.height;
-        x0 = Math.min(x0, px), x1 = Math.max(x1, px), y0 = Math.min(y0, py), y1 = Math.max(y1, py);
-      }
-    }
+    for (const f of figures)
+      if (f.visible)
+        forEachSeen(f.clip, clipFrame(f.clip, state.frame), (x, y, z) => {
+          v.set(x + offsetOf(f), y, z).project(camera);
+          const px = rect.left + window.scrollX + ((v.x + 1) / 2) * rect.width, py = rect.top + window.scrollY + ((1 - v.y) / 2) * rect.height;
+          (x0 = Math.min(x0, px)), (x1 = Math.max(x1, px)), (y0 = Math.min(y0, py)), (y1 = Math.max(y1, py));
+        });
     return { x0, y0, x1, y1 };
   };
   api.canvasBox = () => {

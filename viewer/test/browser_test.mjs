@@ -22,7 +22,7 @@ const arg = (name, fallback) => {
 const mdn = arg('--mdn');
 const work = arg('--work', '/tmp/mdn_viewer_test');
 const data = arg('--data', process.env.MDN_DATA || path.resolve(here, '../../../shared/data'));
-const chromiumPath = process.env.MDN_CHROMIUM || '/usr/bin/chromium';
+const chromiumPath = process.env.MDN_CHROMIUM || '/usr/bin/chromium';  // as chromium.mjs, which needs playwright-core
 
 function skip(why) {
   console.log(`SKIPPED: ${why}`);
@@ -33,9 +33,9 @@ if (!mdn) {
   process.exit(1);
 }
 if (!fs.existsSync(chromiumPath)) skip(`no Chromium at ${chromiumPath} (scripts/setup.sh installs Debian's chromium)`);
-let chromium, PNG;
+let launchChromium, PNG;
 try {
-  ({ chromium } = await import('playwright-core'));
+  ({ launchChromium } = await import('./chromium.mjs'));
   ({ PNG } = await import('pngjs'));
 } catch (e) {
   skip(`viewer/node_modules lacks playwright-core or pngjs (run scripts/setup.sh): ${e.message}`);
@@ -64,10 +64,7 @@ run('denoise', w('noisy_h36m.npy'), w('gauss_h36m.npy'), '--method', 'gaussian:s
 run('report', '--clean', w('clean_h36m.npy'), '--noisy', w('noisy_h36m.npy'), '--denoised', w('gauss_h36m.npy'), '--out', w('kp_report'), ...h36m);
 const viewPage = run('view', clip, w('noisy_h36m.npy'), '--out', w('view.html'), ...h36m).trim();
 
-const browser = await chromium.launch({
-  executablePath: chromiumPath,
-  args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'],
-});
+const browser = await launchChromium();
 
 const decode = (buf) => PNG.sync.read(buf);
 const pixel = (img, x, y) => {

@@ -3,15 +3,12 @@
 // browser (as a person opening the file), and prints the median.
 import fs from 'node:fs';
 import { pathToFileURL } from 'node:url';
-import { chromium } from 'playwright-core';
+import { launchChromium } from './chromium.mjs';
 
 const [page, what = ''] = process.argv.slice(2);
 const times = [];
 for (let i = 0; i < 5; ++i) {
-  const browser = await chromium.launch({
-    executablePath: process.env.MDN_CHROMIUM || '/usr/bin/chromium',
-    args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist'],
-  });
+  const browser = await launchChromium();
   const p = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
   const errors = [];
   p.on('pageerror', (e) => errors.push(String(e)));

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "mdn/filters/gaussian_filter.hpp"
+#include "mdn/util/runs.hpp"
 
 
 namespace mdn {
@@ -123,21 +124,7 @@ FootContacts detect_contacts(const Motion& m, const FootRig& rig, const ContactO
   return detect_contacts(foot_point_positions_mm(m, rig), m.fps(), find_up_axis(m, rig), o);
 }
 
-std::vector<std::pair<int, int>> contact_runs(const FootContacts& c, int k) {
-  std::vector<std::pair<int, int>> runs;
-  const auto& v = c.on[k];
-  for (int f = 0; f < c.frames;) {
-    if (!v[f]) {
-      ++f;
-      continue;
-    }
-    int e = f;
-    while (e < c.frames && v[e]) ++e;
-    runs.emplace_back(f, e);
-    f = e;
-  }
-  return runs;
-}
+std::vector<std::pair<int, int>> contact_runs(const FootContacts& c, int k) { return runs_of(c.on[k]); }
 
 ContactAgreement compare_contacts(const FootContacts& est, const FootContacts& ref) {
   if (est.points() != ref.points() || est.frames != ref.frames) throw std::invalid_argument("compare_contacts: different points or frames");

@@ -115,17 +115,13 @@ std::string write_keypoint_report(const KeypointReportInput& in, const std::stri
   for (const auto& [title, file] : images) md += fmt::format("![{}]({})\n\n", title, file);
   write_file_atomically(folder + "/report.md", md);
   std::string html = "<p>" + html_escape(about) + "</p><h2>Metrics</h2>" + table_html(table) + "<p>Bold: the best method of each column.</p><p><b>" +
-                     html_escape(recommendation) + "</b></p><h2>3D viewer</h2>";
-  if (viewer_available()) {
-    ViewerScene scene;
-    scene.reference = 0;
-    scene.clips.push_back({"clean", Clip(in.clean), {}});
-    for (size_t i = 0; i < rows.size(); ++i)
-      scene.clips.push_back({names[i], Clip(*rows[i]), {{"MPJPE " + u, metrics[i].per_frame_mpjpe}, {"accel err " + u + "/f²", metrics[i].per_frame_accel}}});
-    html += "<p>Drag to turn, wheel to zoom, right-drag to pan; space plays, arrows step.</p>" + viewer_html(scene);
-  } else {
-    html += "<p>" + html_escape("3D viewer left out: its script " + viewer_script_path() + " was not built (run scripts/setup.sh)") + ".</p>";
-  }
+                     html_escape(recommendation) + "</b></p>";
+  ViewerScene scene;
+  scene.reference = 0;
+  scene.clips.push_back({"clean", Clip(in.clean), {}});
+  for (size_t i = 0; i < rows.size(); ++i)
+    scene.clips.push_back({names[i], Clip(*rows[i]), {{"MPJPE " + u, metrics[i].per_frame_mpjpe}, {"accel err " + u + "/f²", metrics[i].per_frame_accel}}});
+  html += viewer_section_html(scene, "");
   return write_html_page(folder, in.title, html, images);
 }
 

@@ -193,8 +193,12 @@ ReportOutput write_report(const ReportInput& in, const std::string& folder) {
   const MetricTable table = metric_table(out.rows, pc);
   const std::string best_note = fmt::format("Bold: the best method of each column (grad and lap: the nearest to the clean clip's own, {:.5f} and {:.5f}).",
                                             *table.columns[1].target, *table.columns[2].target);
-  const std::string recommendation = out.rows.size() > 1 ? "Recommended: " + recommend(table, 3, 4).why : "";
-  out.recommended = out.rows.size() > 1 ? out.rows[recommend(table, 3, 4).row].row.method : "";
+  std::string recommendation;
+  if (out.rows.size() > 1) {
+    const Recommendation rec = recommend(table, 3, 4);
+    recommendation = "Recommended: " + rec.why;
+    out.recommended = out.rows[rec.row].row.method;
+  }
   write_json_file(folder + "/metrics.json", {{"frames", T}, {"fps", fps}, {"joints", joint_names(sk, in.joints)}, {"rows", rows}, {"notes", in.notes},
                                              {"recommended", out.recommended}});
   std::string md = "# " + in.title + "\n\n";
@@ -210,22 +214,14 @@ ReportOutput write_report(const ReportInput& in, const std::string& folder) {
   html += fmt::format("<p>{} frames at {:g} fps, {} body joints compared; every row uses the clean clip's root and non-body joints.</p>", T, fps,
                       in.joints.size());
   html += "<h2>Metrics</h2>" + table_html(table) + "<p>" + html_escape(best_note) + "</p><p><b>" + html_escape(recommendation) + "</b></p>";
-  html += "<h2>3D viewer</h2>";
-  if (viewer_available()) {
-    ViewerScene scene;
-    scene.reference = 0;
-    for (size_t i = 0; i < clips.size(); ++i) {
-      ViewerClip vc{labels[i], Clip(clips[i]), {}};
-      if (i > 0) vc.metrics = {{"MPJPE mm", out.rows[i - 1].metrics.per_frame_mpjpe}, {"accel err mm/f²", out.rows[i - 1].accel_error_mm}};
-      scene.clips.push_back(std::move(vc));
-    }
-    html += "<p>Drag to turn, wheel to zoom, right-drag to pan; space plays, arrows step. Each clip as the GIF shows it: the body "
-            "pose on the clean clip's root.</p>" + viewer_html(scene);
-  } else {
-    const std::string why = "3D viewer left out: its script " + viewer_script_path() + " was not built (run scripts/setup.sh)";
-    out.warnings.push_back(why);
-    html += "<p>" + html_escape(why) + ".</p>";
+  ViewerScene scene;
+  scene.reference = 0;
+  for (size_t i = 0; i < clips.size(); ++i) {
+    ViewerClip vc{labels[i], Clip(clips[i]), {}};
+    if (i > 0) vc.metrics = {{"MPJPE mm", out.rows[i - 1].metrics.per_frame_mpjpe}, {"accel err mm/f²", out.rows[i - 1].accel_error_mm}};
+    scene.clips.push_back(std::move(vc));
   }
+  html += viewer_section_html(scene, "Each clip as the GIF shows it: the body pose on the clean clip's root.", &out.warnings);
   const std::vector<std::pair<std::string, std::string>> imgs = {{"Render (clean | noisy | denoised)", "render.gif"},
                                                                  {"Filmstrip", "filmstrip.png"},
                                                                  {"Rotation curves of the most affected joints", "curves.png"},

@@ -15,6 +15,7 @@
 #include "mdn/eval/keypoint_metrics.hpp"
 #include "mdn/feet/contacts.hpp"
 #include "mdn/io/atomic_file.hpp"
+#include "mdn/util/runs.hpp"
 #include "mdn/viz/figure_geometry.hpp"
 #include "mdn/viz/plot.hpp"
 #include "mdn/viz/report.hpp"
@@ -27,6 +28,13 @@ namespace mdn {
 
 namespace {
 
+struct ShownContacts {
+  int point = 0;  // figure point: a joint, or num_joints + End Site
+  std::string name;
+  std::vector<std::uint8_t> on;  // per frame
+};
+
+// A clip as the viewer shows it, worked out once whatever frame step the budget then picks.
 struct Shown {
   FigureFrames frames;
   std::vector<Eigen::Vector3f> display;  // frame-major, points per frame, display axes and unit
@@ -34,9 +42,10 @@ struct Shown {
   double fps = 30;
   std::vector<std::string> names;
   std::string unit;
+  std::vector<ShownContacts> contacts;
 };
 
-char side_letter(Side s) { return s == Side::Left ? 'L' : s == Side::Right ? 'R' : 'C'; }
+const char* side_name(Side s) { return s == Side::Left ? "L" : s == Side::Right ? "R" : "C"; }
 
 Shown shown_of(const Clip& clip) {
   Shown s;
@@ -50,6 +59,14 @@ Shown shown_of(const Clip& clip) {
     s.unit = m.skeleton().unit_mm() > 0 ? "mm" : "units";
     for (int j = 0; j < m.num_joints(); ++j) s.names.push_back(m.skeleton().joint(j).name);
     for (const auto& e : m.skeleton().end_sites()) s.names.push_back(m.skeleton().joint(e.parent).name + " end");
+    const FootRig rig = find_foot_rig(m.skeleton());
+    if (!rig.empty() && m.num_frames() > 2) {
+      const FootContacts fc = detect_contacts(m, rig);
+      for (int p = 0; p < fc.points(); ++p) {
+        const FootPoint& fp = rig.points[p];
+        s.contacts.push_back({fp.joint >= 0 ? fp.joint : m.num_joints() + fp.end_site, fp.name, fc.on[p]});
+      }
+    }
   } else {
     const Keypoints& k = clip.keypoints();
     s.frames = figure_frames(k, 0, k.num_frames());
@@ -76,39 +93,38 @@ std::string deflate(const std::string& raw) {
   return out;
 }
 
-std::vector<std::pair<int, int>> runs_of(const std::vector<std::uint8_t>& on) {
-  std::vector<std::pair<int, int>> r;
-  for (int t = 0; t < static_cast<int>(on.size());) {
-    if (!on[t]) {
-      ++t;
-      continue;
-    }
-    int e = t;
-    while (e < static_cast<int>(on.size()) && on[e]) ++e;
-    r.push_back({t, e});
-    t = e;
-  }
-  return r;
+template <class T>
+std::vector<T> every(const std::vector<T>& v, int k) {
+  std::vector<T> out;
+  for (size_t i = 0; i < v.size(); i += k) out.push_back(v[i]);
+  return out;
 }
 
-nlohmann::json clip_json(const ViewerClip& vc, const Shown& s, const Eigen::Vector3f& centre, float ground, float resolution, int index, int k) {
-  const int all = static_cast<int>(s.frames.points.size()), T = (all + k - 1) / k, P = s.points;
+nlohmann::json runs_json(const std::vector<std::uint8_t>& flags) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const auto& [b, e] : runs_of(flags)) runs.push_back({b, e});
+  return runs;
+}
+
+// The quantisation step of a clip: its largest coordinate in int16, or `resolution` if coarser.
+float step_of(const Shown& s, const Eigen::Vector3f& centre, float ground, float resolution) {
   float largest = 1;
   for (const auto& p : s.display)
     if (p.allFinite()) largest = std::max(largest, (p - centre + Eigen::Vector3f(0, centre.y() - ground, 0)).cwiseAbs().maxCoeff());
-  const float step = std::max(largest / 32000.0f, resolution);
+  return std::max(largest / 32000.0f, resolution);
+}
+
+nlohmann::json clip_json(const ViewerClip& vc, const Shown& s, const Eigen::Vector3f& centre, float ground, float step, int index, int k) {
+  const int all = static_cast<int>(s.frames.points.size()), T = (all + k - 1) / k, P = s.points;
   // Low bytes of every value, then high bytes: the high bytes of small differences deflate to little.
   const size_t half = static_cast<size_t>(T) * P * 3;
   std::string raw(2 * half, '\0');
   nlohmann::json missing = nlohmann::json::array();
   size_t o = 0;
   for (int p = 0; p < P; ++p) {
-    int gap = -1;
-    for (int t = 0; t <= T; ++t) {
-      const bool seen = t < T && s.display[static_cast<size_t>(t) * k * P + p].allFinite();
-      if (t < T && !seen && gap < 0) gap = t;
-      if ((seen || t == T) && gap >= 0) missing.push_back({p, gap, t}), gap = -1;
-    }
+    std::vector<std::uint8_t> gone(T);
+    for (int t = 0; t < T; ++t) gone[t] = !s.display[static_cast<size_t>(t) * k * P + p].allFinite();
+    for (const auto& [b, e] : runs_of(gone)) missing.push_back({p, b, e});
     for (int c = 0; c < 3; ++c) {
       std::int16_t prev = 0;
       for (int t = 0; t < T; ++t, ++o) {
@@ -125,36 +141,19 @@ nlohmann::json clip_json(const ViewerClip& vc, const Shown& s, const Eigen::Vect
       }
     }
   }
-  nlohmann::json bones = nlohmann::json::array();
-  std::string sides;
+  nlohmann::json bones = nlohmann::json::array(), bone_side = nlohmann::json::array();
   for (size_t b = 0; b < s.frames.bones.size(); ++b) {
     bones.push_back({s.frames.bones[b].first, s.frames.bones[b].second});
-    sides += side_letter(s.frames.bone_side[b]);
+    bone_side.push_back(side_name(s.frames.bone_side[b]));
   }
-  nlohmann::json bone_side = nlohmann::json::array();
-  for (char c : sides) bone_side.push_back(std::string(1, c));
   nlohmann::json metrics = nlohmann::json::object();
   for (const auto& [name, values] : vc.metrics) {
     nlohmann::json v = nlohmann::json::array();
-    for (size_t t = 0; t < values.size(); t += k) v.push_back(std::isfinite(values[t]) ? nlohmann::json(std::round(values[t] * 100) / 100) : nlohmann::json(nullptr));
+    for (double x : every(values, k)) v.push_back(std::isfinite(x) ? nlohmann::json(std::round(x * 100) / 100) : nlohmann::json(nullptr));
     metrics[name] = v;
   }
   nlohmann::json contacts = nlohmann::json::array();
-  if (vc.clip.kind() == ClipKind::Rotations) {
-    const Motion& m = vc.clip.motion();
-    const FootRig rig = find_foot_rig(m.skeleton());
-    if (!rig.empty() && m.num_frames() > 2) {
-      const FootContacts fc = detect_contacts(m, rig);
-      for (int p = 0; p < fc.points(); ++p) {
-        const FootPoint& fp = rig.points[p];
-        nlohmann::json runs = nlohmann::json::array();
-        std::vector<std::uint8_t> shown;
-        for (int t = 0; t < all; t += k) shown.push_back(fc.on[p][t]);
-        for (const auto& [b, e] : runs_of(shown)) runs.push_back({b, e});
-        contacts.push_back({{"point", fp.joint >= 0 ? fp.joint : m.num_joints() + fp.end_site}, {"name", fp.name}, {"runs", runs}});
-      }
-    }
-  }
+  for (const auto& c : s.contacts) contacts.push_back({{"point", c.point}, {"name", c.name}, {"runs", runs_json(every(c.on, k))}});
   const auto& colours = series_colours();
   return {{"label", vc.label},
           {"frames", T},
@@ -214,26 +213,45 @@ std::string viewer_scene_json(const ViewerScene& scene) {
   int longest = 1;
   for (const auto& c : scene.clips) longest = std::max(longest, c.clip.num_frames());
   std::string text;
-  for (int k = 1;; ++k) {  // every k-th frame, the smallest k whose scene fits the budget
+  std::vector<float> steps;
+  for (const Shown& s : shown) steps.push_back(step_of(s, centre, ground, height / 2000));
+  // Every k-th frame, the smallest k whose scene fits the budget; the size falls about as 1/k, so
+  // after the first try k starts from that estimate.
+  for (int k = 1;;) {
     nlohmann::json clips = nlohmann::json::array();
-    for (size_t i = 0; i < scene.clips.size(); ++i)
-      clips.push_back(clip_json(scene.clips[i], shown[i], centre, ground, height / 2000, static_cast<int>(i), k));
+    for (size_t i = 0; i < scene.clips.size(); ++i) clips.push_back(clip_json(scene.clips[i], shown[i], centre, ground, steps[i], static_cast<int>(i), k));
     text = nlohmann::json({{"version", 1}, {"dims", two_d ? 2 : 3}, {"unit", first.unit}, {"ground", 0.0}, {"reference", scene.reference}, {"clips", clips}}).dump();
     if (text.size() <= scene.max_bytes || k >= longest) break;
+    k = std::max(k + 1, std::min(longest, static_cast<int>(k * text.size() / scene.max_bytes)));
   }
   // "</" cannot appear inside the <script> element that holds the JSON.
   for (size_t p = 0; (p = text.find("</", p)) != std::string::npos; p += 2) text.replace(p, 2, "<\\/");
   return text;
 }
 
-std::string viewer_html(const ViewerScene& scene) {
+void require_viewer() {
   if (!viewer_available())
     throw std::runtime_error("the 3D viewer's script " + viewer_script_path() +
                              " is not there: run scripts/setup.sh (it installs the npm packages) and build again, or set MDN_VIEWER_JS");
+}
+
+std::string viewer_html(const ViewerScene& scene) {
+  require_viewer();
   std::string script = read_file(viewer_script_path(), 64ull << 20);
   for (size_t p = 0; (p = script.find("</script", p)) != std::string::npos; p += 2) script.replace(p, 2, "<\\/");
   return "<div id=\"mdn-viewer\"></div><script type=\"application/json\" id=\"mdn-viewer-data\">" + viewer_scene_json(scene) + "</script><script>" +
          script + "</script>";
+}
+
+std::string viewer_section_html(const ViewerScene& scene, const std::string& intro, std::vector<std::string>* warnings) {
+  std::string html = "<h2>3D viewer</h2>";
+  if (!viewer_available()) {
+    const std::string why = "3D viewer left out: its script " + viewer_script_path() + " was not built (run scripts/setup.sh)";
+    if (warnings) warnings->push_back(why);
+    return html + "<p>" + html_escape(why) + ".</p>";
+  }
+  return html + "<p>Drag to turn, wheel to zoom, right-drag to pan; space plays, arrows step." + (intro.empty() ? "" : " " + html_escape(intro)) + "</p>" +
+         viewer_html(scene);
 }
 
 void write_viewer_page(const std::string& path, const std::string& title, const ViewerScene& scene) {

@@ -50,11 +50,17 @@ struct ViewerScene {
 
 std::string viewer_script_path();
 bool viewer_available();
+/// std::runtime_error saying where the script was looked for and how to get it, unless available.
+void require_viewer();
 
 /// The scene's JSON (the data part of the fragment).
 std::string viewer_scene_json(const ViewerScene& scene);
 /// The fragment; std::runtime_error naming the script's path when it was not built.
 std::string viewer_html(const ViewerScene& scene);
+
+/// The reports' viewer part: a heading, how to drive it and `intro`, then the fragment; where the
+/// script was not built, a line saying so instead, also added to `warnings` when given.
+std::string viewer_section_html(const ViewerScene& scene, const std::string& intro, std::vector<std::string>* warnings = nullptr);
 
 /// A page holding only the viewer (and the clips' one-line descriptions), written atomically.
 void write_viewer_page(const std::string& path, const std::string& title, const ViewerScene& scene);
