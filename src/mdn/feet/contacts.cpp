@@ -31,16 +31,8 @@ void clean_runs(std::vector<std::uint8_t>& v, int n) {
     if (f > 0 && e < T && e - f < n) std::fill(v.begin() + f, v.begin() + e, 1);
     f = e;
   }
-  for (int f = 0; f < T;) {
-    if (!v[f]) {
-      ++f;
-      continue;
-    }
-    int e = f;
-    while (e < T && v[e]) ++e;
-    if (e - f < n) std::fill(v.begin() + f, v.begin() + e, 0);
-    f = e;
-  }
+  for (const auto& [b, e] : runs_of(v))
+    if (e - b < n) std::fill(v.begin() + b, v.begin() + e, 0);
 }
 
 // Robust white-noise level of the coordinates (mm): median |third difference| / (0.6745 sqrt 20).
