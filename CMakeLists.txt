@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.22)
-project(mdn VERSION 0.1.0 LANGUAGES CXX)
+project(mdn VERSION 0.1.0 LANGUAGES C CXX)
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -41,14 +42,19 @@ file(GLOB MDN_CORE_SOURCES CONFIGURE_DEPENDS
   src/mdn/core/*.cpp src/mdn/io/*.cpp src/mdn/data/*.cpp src/mdn/noise/*.cpp
   src/mdn/filters/*.cpp src/mdn/denoise/*.cpp src/mdn/util/*.cpp src/mdn/feet/*.cpp)
 add_library(mdn_core STATIC ${MDN_CORE_SOURCES})
-target_include_directories(mdn_core PUBLIC src include)
-target_link_libraries(mdn_core PUBLIC Eigen3::Eigen Threads::Threads
+target_include_directories(mdn_core PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src> $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(mdn_core PUBLIC Eigen3::Eigen Threads::Threads ${CMAKE_DL_LIBS}
   PRIVATE nlohmann_json::nlohmann_json fmt::fmt PkgConfig::LIBZIP ZLIB::ZLIB)
-target_compile_definitions(mdn_core PUBLIC MDN_VERSION="${PROJECT_VERSION}")
+# The libraries the C API and the Python module link into shared objects are position-independent.
+set_target_properties(mdn_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME mdn)
+set_property(SOURCE src/mdn/util/install_paths.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  MDN_VERSION="${PROJECT_VERSION}" MDN_SOURCE_MODELS="${CMAKE_SOURCE_DIR}/models")
 # mdn_eval: metrics, protocols, tables. mdn_viz: plots, renders, the report (cairo, cgif).
 file(GLOB MDN_EVAL_SOURCES CONFIGURE_DEPENDS src/mdn/eval/*.cpp)
 add_library(mdn_eval STATIC ${MDN_EVAL_SOURCES})
 target_link_libraries(mdn_eval PUBLIC mdn_core nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+set_target_properties(mdn_eval PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME eval)
 file(GLOB MDN_VIZ_SOURCES CONFIGURE_DEPENDS src/mdn/viz/*.cpp)
 add_library(mdn_viz STATIC ${MDN_VIZ_SOURCES})
 target_link_libraries(mdn_viz PUBLIC mdn_eval PRIVATE fmt::fmt PkgConfig::CAIRO PkgConfig::CGIF ZLIB::ZLIB)
@@ -84,11 +90,12 @@ if(MDN_WITH_TORCH)
     set(MDN_TORCH_SOURCES ${CMAKE_SOURCE_DIR}/src/mdn/nn/torch_threads.cpp)
   endif()
   add_library(mdn_torch STATIC ${MDN_TORCH_SOURCES})
-  target_link_libraries(mdn_torch PUBLIC mdn_base ${TORCH_LIBRARIES})
+  target_link_libraries(mdn_torch PUBLIC mdn_eval ${TORCH_LIBRARIES} PRIVATE fmt::fmt)
+  set_target_properties(mdn_torch PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME learned)
   target_compile_definitions(mdn_torch PUBLIC MDN_WITH_TORCH=1)
   target_compile_options(mdn_torch PRIVATE -Wno-unused-variable -Wno-sign-compare)
   target_precompile_headers(mdn_torch PRIVATE <torch/torch.h>)
-  set(MDN_LIBS mdn_torch)
+  set(MDN_LIBS mdn_torch mdn_base)
 else()
   set(MDN_LIBS mdn_base)
 endif()
@@ -99,9 +106,74 @@ if(NOT MDN_WITH_TORCH)
   list(FILTER MDN_APP_SOURCES EXCLUDE REGEX "cmd_(train_prior|eval_prior|train_denoiser|ensemble)\\.cpp$")
 endif()
 add_executable(mdn ${MDN_APP_SOURCES})
-target_link_libraries(mdn PRIVATE ${MDN_LIBS} CLI11::CLI11)
+target_link_libraries(mdn PRIVATE ${MDN_LIBS} CLI11::CLI11 ZLIB::ZLIB)
 if(MDN_WITH_TORCH)
   target_precompile_headers(mdn PRIVATE <torch/torch.h>)
+endif()
+
+# ---- the bindings: the C API (libmdn.so) and the Python module --------------------------------
+# Both link the static libraries above into one shared object and export only their own surface.
+# (Not in the fuzz preset, which builds only the fuzz targets' libraries.)
+if(NOT MDN_BUILD_FUZZ)
+add_library(mdn_c SHARED bindings/c/mdn_c.cpp)
+target_link_libraries(mdn_c PRIVATE ${MDN_LIBS})
+target_compile_definitions(mdn_c PRIVATE MDN_BUILDING_C_API)
+set_target_properties(mdn_c PROPERTIES OUTPUT_NAME mdn EXPORT_NAME c VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_options(mdn_c PRIVATE -Wl,--exclude-libs,ALL)
+target_include_directories(mdn_c INTERFACE $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
+# The module is built for Debian's Python (it has numpy; pybind11 comes from python3-pybind11),
+# not for another python3 that may be first on PATH. -DPython3_EXECUTABLE=... picks another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG QUIET)
+if(pybind11_FOUND AND Python3_FOUND AND NOT MDN_SANITIZE AND NOT MDN_BUILD_FUZZ)  # an instrumented module does not load into python
+  pybind11_add_module(mdn_python MODULE bindings/python/mdn_python.cpp)
+  target_link_libraries(mdn_python PRIVATE ${MDN_LIBS})
+  target_link_options(mdn_python PRIVATE -Wl,--exclude-libs,ALL)
+  set_target_properties(mdn_python PROPERTIES OUTPUT_NAME mdn LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+  set(MDN_PYTHON_MODULE ON)
+else()
+  message(STATUS "mdn: the Python module is left out (no pybind11-dev / python3-dev: run scripts/setup.sh)")
+endif()
+
+# ---- cmake --install: the command, the libraries, the public headers, the models, the package ----
+set(MDN_INSTALL_MODELS ${CMAKE_INSTALL_DATADIR}/mdn/models)
+set(MDN_INSTALL_CMAKE ${CMAKE_INSTALL_LIBDIR}/cmake/mdn)
+set(MDN_INSTALL_PYTHON ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
+install(TARGETS mdn RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS mdn_core mdn_eval mdn_c EXPORT mdnTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT mdnTargets NAMESPACE mdn:: DESTINATION ${MDN_INSTALL_CMAKE})
+if(MDN_WITH_TORCH)
+  install(TARGETS mdn_torch EXPORT mdnLearnedTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT mdnLearnedTargets NAMESPACE mdn:: DESTINATION ${MDN_INSTALL_CMAKE})
+  install(FILES src/mdn/learned/register_learned.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mdn/learned)
+endif()
+# The public headers and the headers they include (the folders mdn_core builds from).
+install(FILES include/mdn/mdn.hpp include/mdn/mdn.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mdn)
+foreach(dir core io data noise filters denoise util feet)
+  install(DIRECTORY src/mdn/${dir} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mdn FILES_MATCHING PATTERN "*.hpp")
+endforeach()
+file(GLOB MDN_SHIPPED_MODELS ${CMAKE_SOURCE_DIR}/models/*.pt ${CMAKE_SOURCE_DIR}/models/*.json)
+install(FILES ${MDN_SHIPPED_MODELS} DESTINATION ${MDN_INSTALL_MODELS})
+if(TARGET mdn_viewer_bundle)
+  install(FILES ${MDN_VIEWER_BUNDLE} DESTINATION ${CMAKE_INSTALL_DATADIR}/mdn/viewer)
+endif()
+if(MDN_PYTHON_MODULE)
+  install(TARGETS mdn_python LIBRARY DESTINATION ${MDN_INSTALL_PYTHON})
+endif()
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/mdnConfig.cmake.in ${CMAKE_BINARY_DIR}/mdnConfig.cmake
+  INSTALL_DESTINATION ${MDN_INSTALL_CMAKE} PATH_VARS MDN_INSTALL_MODELS)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/mdnConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/mdnConfig.cmake ${CMAKE_BINARY_DIR}/mdnConfigVersion.cmake DESTINATION ${MDN_INSTALL_CMAKE})
+configure_file(cmake/mdn.pc.in ${CMAKE_BINARY_DIR}/mdn.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/mdn.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endif()
 
 if(MDN_BUILD_TESTS)

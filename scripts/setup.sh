@@ -12,7 +12,7 @@ PKGS=(
   libcairo2-dev libcgif-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev
-  python3-numpy python3-torch
+  python3-numpy python3-torch python3-dev pybind11-dev python3-pybind11
   blender
   chromium
 )

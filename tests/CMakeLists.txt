@@ -14,7 +14,7 @@ if(MDN_WITH_TORCH)
   if(MDN_TORCH_TESTS)
     add_executable(mdn_torch_tests ${MDN_TORCH_TESTS} support/test_support.cpp support/torch_models.cpp)
     target_include_directories(mdn_torch_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(mdn_torch_tests PRIVATE mdn_torch GTest::gtest GTest::gtest_main)
+    target_link_libraries(mdn_torch_tests PRIVATE mdn_torch mdn_base GTest::gtest GTest::gtest_main)
     target_compile_definitions(mdn_torch_tests PRIVATE MDN_BINARY="$<TARGET_FILE:mdn>")
     target_precompile_headers(mdn_torch_tests PRIVATE <torch/torch.h>)
     gtest_discover_tests(mdn_torch_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1800)
@@ -50,3 +50,27 @@ else()
   add_test(NAME Viewer.InHeadlessChromium COMMAND bash -c "echo 'SKIPPED: no node on PATH (scripts/setup.sh installs it)'; exit 77")
 endif()
 set_tests_properties(Viewer.InHeadlessChromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# The C API from C: every function with good and bad arguments (also under the sanitizer presets).
+add_executable(c_api_test capi/c_api_test.c)
+target_link_libraries(c_api_test PRIVATE mdn_c m)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/capi_work)
+add_test(NAME CApi.EveryFunctionAndErrorPath COMMAND c_api_test ${CMAKE_CURRENT_BINARY_DIR}/capi_work)
+
+# The Python module from the build tree, against the command (tests/python/test_mdn.py), and the
+# installed package: cmake --install to a fresh prefix, then the consumer project, the C test and
+# the Python test against it (tests/install/install_test.sh). The README's examples are the
+# consumer's and the Python test's programs; check_readme_examples.py holds the README to them.
+set(MDN_TEST_DATA ${CMAKE_SOURCE_DIR}/../shared/data)
+if(MDN_PYTHON_MODULE)
+  add_test(NAME Python.ModuleFromTheBuildTree
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_mdn.py $<TARGET_FILE:mdn> ${CMAKE_CURRENT_BINARY_DIR}/python_work ${MDN_TEST_DATA})
+  set_tests_properties(Python.ModuleFromTheBuildTree PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python" TIMEOUT 900)
+  if(NOT MDN_SANITIZE)
+    add_test(NAME Install.PackageConsumerCAndPythonAgainstAPrefix
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_work ${MDN_TEST_DATA})
+    set_tests_properties(Install.PackageConsumerCAndPythonAgainstAPrefix PROPERTIES TIMEOUT 1200)
+  endif()
+endif()
+add_test(NAME Architecture.ReadmeExamplesAreTheTestedPrograms
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_readme_examples.py ${CMAKE_SOURCE_DIR})

@@ -30,11 +30,7 @@ void add_convert(CLI::App& app, Cli& cli) {
       if (format == KeypointFormat::OpenPose) throw InputError(opt->out, "keypoints from a motion go to .npy, .npz or .csv");
       ensure_writable_output(opt->out, {opt->in}, opt->force);
       const Motion m = read_input(cli, opt->in, opt->flags, false);
-      KeypointFile like;
-      like.clip = keypoints_from_motion(m, opt->layout, opt->in);
-      like.format = format;
-      like.raw_d = 3;
-      like.raw.assign(like.clip.data(), like.clip.data() + static_cast<size_t>(like.clip.num_frames()) * like.clip.num_points() * 3);
+      const KeypointFile like = keypoint_file_of(keypoints_from_motion(m, opt->layout, opt->in), format);
       write_keypoints(like.clip, like, opt->out);
       return;
     }

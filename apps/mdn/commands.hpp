@@ -17,6 +17,8 @@ struct Cli {
   MethodRegistry registry;
 };
 
+/// `mdn --version`: the version and each shipped model the methods use (kind, format, size, CRC-32).
+std::string version_text(const MethodRegistry& registry);
 /// The exact command line, quoted where a shell would need it.
 std::string quoted_command_line(int argc, char** argv);
 

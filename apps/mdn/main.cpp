@@ -23,8 +23,9 @@ int main(int argc, char** argv) {
 #endif
   CLI::App app{"mdn: remove noise and jitter from human motion (BVH, AMASS/SMPL npz)", "mdn"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string(MDN_VERSION));
-  app.add_flag("-q,--quiet", cli.quiet, "No progress display");
+  app.set_version_flag("--version", [&cli] { return mdn::cli::version_text(cli.registry); }, "The version and the shipped models'");
+  app.add_flag("-q,--quiet", cli.quiet, "No progress display (also after the subcommand)");
+  app.fallthrough();  // subcommands inherit it: a global flag after the subcommand reaches the app
   mdn::cli::add_info(app, cli);
   mdn::cli::add_convert(app, cli);
   mdn::cli::add_noise(app, cli);

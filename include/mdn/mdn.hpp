@@ -5,7 +5,8 @@
 //               core/skeleton.hpp, core/keypoint_layout.hpp, core/keypoint_layouts.hpp (named
 //               layouts), core/clip_description.hpp,
 //               core/rotation.hpp
-//   I/O         io/motion_file.hpp (read_motion / write_motion by extension), io/limits.hpp,
+//   I/O         io/clip_file.hpp (read_clip / write_clip: either kind, file or memory),
+//               io/motion_file.hpp (read_motion / write_motion by extension), io/limits.hpp,
 //               io/keypoint_files.hpp (pose-estimator keypoints: .npy, .npz, .csv, OpenPose)
 //   errors      io/input_error.hpp (InputError: "file:line: what", the CLI's exit 2)
 //   methods     denoise/registry.hpp (MethodRegistry, the method strings of `mdn methods`),
@@ -14,7 +15,10 @@
 //   driving     denoise/clip_denoise.hpp (a method over a whole clip), denoise/default_method.hpp
 //   feet        feet/foot_rig.hpp (legs of any skeleton), feet/contacts.hpp (contact detection),
 //               feet/foot_metrics.hpp (skating, penetration), feet/keep_contacts.hpp (leg IK pins)
-// Learned methods: learned/register_learned.hpp (`standard_registry`), in `mdn_torch`.
+//   install     util/install_paths.hpp (version, the shipped models' folder)
+// Learned methods: learned/register_learned.hpp (`standard_registry`), in `mdn_torch`. Installed,
+// these are the CMake targets mdn::mdn (mdn_core) and mdn::learned (mdn_torch, with LibTorch);
+// the C API is include/mdn/mdn.h (mdn::c, libmdn.so).
 // None of these headers includes LibTorch, cairo, cgif, libzip, zlib, fmt or nlohmann-json
 // (tests/public_api checks it).
 #pragma once
@@ -39,7 +43,9 @@
 #include "mdn/feet/foot_rig.hpp"
 #include "mdn/feet/keep_contacts.hpp"
 #include "mdn/filters/track.hpp"
+#include "mdn/io/clip_file.hpp"
 #include "mdn/io/input_error.hpp"
 #include "mdn/io/keypoint_files.hpp"
 #include "mdn/io/limits.hpp"
 #include "mdn/io/motion_file.hpp"
+#include "mdn/util/install_paths.hpp"

@@ -102,17 +102,23 @@ Motion denoise_at_rate(const Method& d, const Motion& clip, const std::vector<in
 // Missing points (NaN) are filled per coordinate by linear interpolation between the nearest
 // frames where the point is seen (held at the ends) before the method runs, and are missing again
 // in the result: they shape nothing but their own gap. A point never seen stays NaN (its track
-// reaches the method as zeros).
-Keypoints fill_missing_points(const Keypoints& clip) {
-  Keypoints filled = clip;
-  const int F = clip.num_frames(), D = clip.dims();
-  for (int k = 0; k < clip.num_points(); ++k) {
+// reaches the method as zeros). Returns whether any point was missing.
+bool fill_missing_points(const double* in, double* filled, int F, int P, int D) {
+  const auto missing = [&](int f, int k) {
+    const double* p = in + (static_cast<size_t>(f) * P + k) * D;
+    return std::any_of(p, p + D, [](double v) { return std::isnan(v); });
+  };
+  bool any = false;
+  for (int k = 0; k < P; ++k) {
     std::vector<int> seen;
     for (int f = 0; f < F; ++f)
-      if (!clip.missing(f, k)) seen.push_back(f);
+      if (!missing(f, k)) seen.push_back(f);
+    if (static_cast<int>(seen.size()) == F) continue;
+    if (!any) std::copy(in, in + static_cast<size_t>(F) * P * D, filled);
+    any = true;
     for (int f = 0; f < F; ++f) {
-      if (!clip.missing(f, k)) continue;
-      double* p = filled.point(f, k);
+      if (!missing(f, k)) continue;
+      double* p = filled + (static_cast<size_t>(f) * P + k) * D;
       if (seen.empty()) {
         std::fill(p, p + D, 0.0);
         continue;
@@ -120,33 +126,66 @@ Keypoints fill_missing_points(const Keypoints& clip) {
       const auto it = std::lower_bound(seen.begin(), seen.end(), f);
       const int b = it == seen.end() ? seen.back() : *it, a = it == seen.begin() ? seen.front() : *(it - 1);
       const double t = b == a ? 0.0 : static_cast<double>(f - a) / (b - a);
-      for (int c = 0; c < D; ++c) p[c] = (1 - t) * clip.point(a, k)[c] + t * clip.point(b, k)[c];
+      const double *pa = in + (static_cast<size_t>(a) * P + k) * D, *pb = in + (static_cast<size_t>(b) * P + k) * D;
+      for (int c = 0; c < D; ++c) p[c] = (1 - t) * pa[c] + t * pb[c];
     }
   }
-  return filled;
-}
-
-Keypoints denoise_keypoints(const Method& method, const Keypoints& noisy, bool fill_missing, const std::string& name) {
-  const Keypoints clip = fill_missing_points(noisy);
-  Keypoints out = clip;
-  const Eigen::Index channels = static_cast<Eigen::Index>(clip.num_points()) * clip.dims();
-  TrackInfo info;
-  info.kind = TrackKind::Coordinates;
-  info.fps = clip.fps();
-  const double rate = method.requirements().fps;
-  if (rate > 0 && !same_fps(rate, clip.fps()))
-    throw InputError(name, method.name() + " runs at " + std::to_string(rate) + " fps; keypoint clips are not resampled for it");
-  info.layout = clip.shared_layout();
-  info.name = name;
-  if (clip.num_frames() > 0) method.denoise(row_major_view(clip.data(), clip.num_frames(), channels), row_major_span(out.data(), clip.num_frames(), channels), info);
-  if (fill_missing) return out;
-  for (int f = 0; f < noisy.num_frames(); ++f)
-    for (int k = 0; k < noisy.num_points(); ++k)
-      if (noisy.missing(f, k)) std::fill(out.point(f, k), out.point(f, k) + noisy.dims(), std::numeric_limits<double>::quiet_NaN());
-  return out;
+  return any;
 }
 
 }  // namespace
+
+void denoise_keypoint_array(const Method& method, const double* in, double* out, int frames,
+                            const std::shared_ptr<const KeypointLayout>& layout, double fps, bool fill_missing,
+                            const std::string& name) {
+  if (!layout) throw InputError(name, "keypoints need a layout");
+  if (frames < 0) throw InputError(name, "a negative frame count (" + std::to_string(frames) + ")");
+  ClipDescription d;
+  d.kind = ClipKind::Keypoints;
+  d.fps = check_fps(fps);
+  d.layout = layout;
+  method.requirements().require(d, name);
+  const double rate = method.requirements().fps;
+  if (rate > 0 && !same_fps(rate, fps))
+    throw InputError(name, method.name() + " runs at " + std::to_string(rate) + " fps; keypoint clips are not resampled for it");
+  if (frames == 0) return;
+  const int P = layout->num_points(), D = layout->dims();
+  const Eigen::Index channels = static_cast<Eigen::Index>(P) * D;
+  std::vector<double> filled;
+  filled.resize(static_cast<size_t>(frames) * channels);
+  const bool any_missing = fill_missing_points(in, filled.data(), frames, P, D);
+  TrackInfo info;
+  info.kind = TrackKind::Coordinates;
+  info.fps = fps;
+  info.layout = layout;
+  info.name = name;
+  method.denoise(row_major_view(any_missing ? filled.data() : in, frames, channels), row_major_span(out, frames, channels), info);
+  if (fill_missing || !any_missing) return;
+  for (size_t p = 0; p < static_cast<size_t>(frames) * P; ++p)
+    if (std::any_of(in + p * D, in + (p + 1) * D, [](double v) { return std::isnan(v); }))
+      std::fill(out + p * D, out + (p + 1) * D, std::numeric_limits<double>::quiet_NaN());
+}
+
+std::vector<Quat> denoise_rotation_array(const Method& method, const std::shared_ptr<const Skeleton>& skeleton, const Quat* in,
+                                         int frames, double fps, const std::vector<std::string>& joint_names,
+                                         const std::string& name) {
+  if (!skeleton) throw InputError(name, "rotations need a skeleton");
+  if (frames < 0) throw InputError(name, "a negative frame count (" + std::to_string(frames) + ")");
+  Motion m(skeleton, check_fps(fps), frames);
+  const int J = skeleton->num_joints();
+  for (int f = 0; f < frames; ++f)
+    for (int j = 0; j < J; ++j) {
+      const Quat& q = in[static_cast<size_t>(f) * J + j];
+      if (!q.coeffs().allFinite() || q.norm() < 1e-9)
+        throw InputError(name, "frame " + std::to_string(f) + ", joint '" + skeleton->joint(j).name + "': not a rotation (a zero or non-finite quaternion)");
+      m.rotation(f, j) = q.normalized();
+    }
+  const Clip out = denoise_clip(method, Clip(std::move(m)), joint_names, {}, name);
+  std::vector<Quat> result(static_cast<size_t>(frames) * J);
+  for (int f = 0; f < frames; ++f)
+    for (int j = 0; j < J; ++j) result[static_cast<size_t>(f) * J + j] = out.motion().rotation(f, j);
+  return result;
+}
 
 std::vector<int> select_joints(const Method& method, const Motion& clip, const std::vector<std::string>& names, const std::string& clip_name) {
   const std::vector<std::string>& want = names.empty() ? method.requirements().joints : names;
@@ -209,7 +248,12 @@ Motion denoise_clip(const Method& method, const Motion& clip, const std::vector<
 Clip denoise_clip(const Method& method, const Clip& clip, const std::vector<std::string>& joint_names, const ClipDenoiseOptions& options,
                   const std::string& clip_name) {
   method.requirements().require(clip.description(), clip_name);
-  if (clip.kind() == ClipKind::Keypoints) return Clip(denoise_keypoints(method, clip.keypoints(), options.fill_missing, clip_name));
+  if (clip.kind() == ClipKind::Keypoints) {
+    const Keypoints& k = clip.keypoints();
+    Keypoints out = k;
+    denoise_keypoint_array(method, k.data(), out.data(), k.num_frames(), k.shared_layout(), k.fps(), options.fill_missing, clip_name);
+    return Clip(std::move(out));
+  }
   const Motion& m = clip.motion();
   return Clip(denoise_clip(method, m, select_joints(method, m, joint_names, clip_name), options, clip_name));
 }

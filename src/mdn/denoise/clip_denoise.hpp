@@ -24,10 +24,12 @@
 // `fill_nonfinite` interpolates NaN/inf frames of a motion (readers refuse them otherwise).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "mdn/core/clip.hpp"
+#include "mdn/core/rotation.hpp"
 #include "mdn/denoise/method.hpp"
 
 namespace mdn {
@@ -60,6 +62,21 @@ Motion denoise_clip(const Method& method, const Motion& clip, const std::vector<
 Clip denoise_clip(const Method& method, const Clip& clip, const std::vector<std::string>& joint_names = {},
                   const ClipDenoiseOptions& options = {}, const std::string& clip_name = "clip");
 
+/// The keypoint path of `denoise_clip` on a caller's row-major arrays, frames x points x dims of
+/// `layout` (NaN: a missing point), written to `out` (same shape, distinct memory). Without
+/// missing points the method reads `in` in place. InputError naming `name` for a method that
+/// cannot serve the layout or the rate.
+void denoise_keypoint_array(const Method& method, const double* in, double* out, int frames,
+                            const std::shared_ptr<const KeypointLayout>& layout, double fps, bool fill_missing = false,
+                            const std::string& name = "keypoints");
+/// Local rotations of every joint of `skeleton` (frames x joints, the skeleton's joint order),
+/// denoised as `denoise_clip` denoises a clip of them (the body joints of `joint_names`, else the
+/// method's or the moving ones, and the root's orientation); the translations are the rest
+/// offsets and are not returned. InputError naming `name` and the frame for a zero or non-finite
+/// quaternion (others are normalised).
+std::vector<Quat> denoise_rotation_array(const Method& method, const std::shared_ptr<const Skeleton>& skeleton, const Quat* in,
+                                         int frames, double fps, const std::vector<std::string>& joint_names = {},
+                                         const std::string& name = "rotations");
 /// Rotations and translations that are not finite are replaced by interpolation (slerp / linear)
 /// between the nearest finite frames of the same joint, or held at the edges. InputError
 /// (naming `name` and the joint) when a joint has no finite frame at all.

@@ -24,6 +24,8 @@ const char* const kNpzKeys[] = {"keypoints3d", "keypoints2d", "keypoints", "join
 
 bool ends_with(const std::string& s, const std::string& e) { return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0; }
 
+}  // namespace
+
 std::shared_ptr<const KeypointLayout> resolve_layout(const std::string& name, int points, int dims, const std::string& file) {
   if (!name.empty()) {
     auto l = named_layout(name, dims);
@@ -47,6 +49,8 @@ std::shared_ptr<const KeypointLayout> resolve_layout(const std::string& name, in
   for (int k = 0; k < points; ++k) names.push_back("p" + std::to_string(k));
   return std::make_shared<const KeypointLayout>("custom", names, dims);
 }
+
+namespace {
 
 // Fills the clip from raw values (frames x points x d, d = dims + has_conf).
 void fill_clip(KeypointFile& kf, int frames, int points, int dims, bool conf, double fps, const KeypointReadOptions& o) {
@@ -379,6 +383,35 @@ KeypointFile read_keypoints(const std::string& path, const KeypointReadOptions& 
     }
   } catch (const std::invalid_argument& e) {
     throw InputError(path, e.what());
+  }
+  return kf;
+}
+
+KeypointFile parse_keypoint_npy(std::string_view bytes, const std::string& name, const KeypointReadOptions& o) {
+  KeypointFile kf;
+  kf.path = name;
+  kf.format = KeypointFormat::Npy;
+  try {
+    from_array(kf, parse_npy(bytes, name, o.limits), "array", 0, o);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(name, e.what());
+  }
+  return kf;
+}
+
+KeypointFile keypoint_file_of(const Keypoints& clip, KeypointFormat format) {
+  if (format == KeypointFormat::OpenPose) throw std::invalid_argument("keypoint_file_of: OpenPose folders are written only from OpenPose input");
+  KeypointFile kf;
+  kf.clip = clip;
+  kf.format = format;
+  kf.confidence_column = clip.has_confidence();
+  const int D = clip.dims();
+  kf.raw_d = D + (kf.confidence_column ? 1 : 0);
+  const size_t points = static_cast<size_t>(clip.num_frames()) * clip.num_points();
+  kf.raw.resize(points * kf.raw_d);
+  for (size_t p = 0; p < points; ++p) {
+    std::copy(clip.data() + p * D, clip.data() + (p + 1) * D, kf.raw.data() + p * kf.raw_d);
+    if (kf.confidence_column) kf.raw[p * kf.raw_d + D] = clip.confidence_data()[p];
   }
   return kf;
 }

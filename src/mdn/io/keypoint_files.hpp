@@ -28,7 +28,9 @@
 // naming the file (and the frame file or CSV line).
 #pragma once
 
+#include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mdn/core/keypoints.hpp"
@@ -62,10 +64,20 @@ struct KeypointFile {
   std::vector<std::string> warnings;
 };
 
+/// The layout of a clip of `points` points: the one named (InputError naming `file` for an unknown
+/// name or another point count), else the named layout with that many points when exactly one has
+/// it, else (none has it) "custom" with points p0, p1, ...
+std::shared_ptr<const KeypointLayout> resolve_layout(const std::string& name, int points, int dims, const std::string& file);
 /// Whether the path names a keypoint file (by the rules above; .npz: holds no AMASS "poses").
 bool is_keypoint_path(const std::string& path);
 KeypointFormat keypoint_format_of(const std::string& path);
 KeypointFile read_keypoints(const std::string& path, const KeypointReadOptions& options = {});
+/// A .npy array held in memory, read as `read_keypoints` reads a .npy file; `name` stands for the
+/// file in messages.
+KeypointFile parse_keypoint_npy(std::string_view bytes, const std::string& name, const KeypointReadOptions& options = {});
+/// What `write_keypoints` needs to write a clip that was not read from a file (.npy, .npz, .csv):
+/// its points as they are, with a confidence column where the clip has confidences.
+KeypointFile keypoint_file_of(const Keypoints& clip, KeypointFormat format);
 /// Writes `clip` (the points and frames of `like.clip`) to `path` atomically, in the format of
 /// the path; in `like`'s own format, everything but the followed points' coordinates is written
 /// as `like` read it. A point missing in `clip` but not in `like` is written missing: NaN (0 in

@@ -1,5 +1,7 @@
 #include "mdn/learned/register_learned.hpp"
 
+#include "mdn/nn/torch_threads.hpp"
+
 namespace mdn {
 
 void register_learned_methods(MethodRegistry& r) {
@@ -8,6 +10,7 @@ void register_learned_methods(MethodRegistry& r) {
 }
 
 MethodRegistry standard_registry(const std::string& models_dir) {
+  set_torch_threads(1);
   MethodRegistry r(models_dir);
   register_classical_methods(r);
   register_learned_methods(r);

@@ -16,6 +16,7 @@
 #include "mdn/feet/contacts.hpp"
 #include "mdn/io/atomic_file.hpp"
 #include "mdn/util/runs.hpp"
+#include "mdn/util/install_paths.hpp"
 #include "mdn/viz/figure_geometry.hpp"
 #include "mdn/viz/plot.hpp"
 #include "mdn/viz/report.hpp"
@@ -174,7 +175,9 @@ nlohmann::json clip_json(const ViewerClip& vc, const Shown& s, const Eigen::Vect
 
 std::string viewer_script_path() {
   const char* env = std::getenv("MDN_VIEWER_JS");
-  return env && *env ? env : MDN_VIEWER_BUNDLE;
+  if (env && *env) return env;
+  const std::string installed = installed_data_dir("viewer");
+  return installed.empty() ? MDN_VIEWER_BUNDLE : installed + "/viewer.js";
 }
 
 bool viewer_available() {

@@ -24,8 +24,8 @@
 // every k-th frame (the smallest k that fits; `frame_step` says which, `fps` is the kept rate),
 // so that a long clip at a high rate still makes a page that loads.
 //
-// The bundled script is read at run time from $MDN_VIEWER_JS, else from the path the build wrote
-// it to. `viewer_script_path` says where it looked; `viewer_available` whether it is there.
+// The bundled script is read at run time from $MDN_VIEWER_JS, else from the installation's
+// share/mdn/viewer/viewer.js (util/install_paths.hpp), else from the path the build wrote it to. `viewer_script_path` says where it looked; `viewer_available` whether it is there.
 #pragma once
 
 #include <map>

@@ -1,0 +1,62 @@
+// mdn --version: the program's version, then each shipped model the methods use, with what
+// identifies it: its sidecar's kind and format version, its size and its CRC-32.
+#include <fmt/format.h>
+#include <zlib.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "commands.hpp"
+#include "mdn/util/install_paths.hpp"
+
+namespace mdn::cli {
+
+namespace {
+
+unsigned long crc32_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<char> buf(1 << 20);
+  uLong crc = crc32(0L, Z_NULL, 0);
+  while (in) {
+    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    crc = crc32(crc, reinterpret_cast<const Bytef*>(buf.data()), static_cast<uInt>(in.gcount()));
+  }
+  return crc;
+}
+
+}  // namespace
+
+std::string version_text(const MethodRegistry& registry) {
+  namespace fs = std::filesystem;
+  std::string s = fmt::format("mdn {}\nmodels in {}:\n", version(), registry.models_dir());
+  std::map<std::string, std::vector<std::string>> users;  // model file -> methods
+  for (const auto& m : registry.all())
+    if (!m.shipped_model.empty()) users[m.shipped_model].push_back(m.name);
+  for (const auto& [file, methods] : users) {
+    const fs::path path = fs::path(registry.models_dir()) / file;
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) {
+      s += fmt::format("  {:<18} absent ({})\n", file, fmt::join(methods, ", "));
+      continue;
+    }
+    std::string kind = "?", format = "?";
+    fs::path sidecar = path;
+    sidecar.replace_extension(".json");
+    if (std::ifstream j(sidecar); j) {
+      const auto doc = nlohmann::json::parse(j, nullptr, false);
+      if (doc.is_object()) {
+        kind = doc.value("kind", std::string("?"));
+        if (doc.contains("format_version")) format = doc["format_version"].dump();
+      }
+    }
+    s += fmt::format("  {:<18} {} format {}, {:.1f} MB, crc32 {:08x} ({})\n", file, kind, format, fs::file_size(path) / 1e6,
+                     crc32_of(path.string()), fmt::join(methods, ", "));
+  }
+  s.pop_back();
+  return s;
+}
+
+}  // namespace mdn::cli

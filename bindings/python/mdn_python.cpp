@@ -1,0 +1,237 @@
+// The Python module `mdn` (pybind11) over the public C++ surface (include/mdn/mdn.hpp).
+//
+// Contract. `read`, `write`, `denoise`, `methods`, `default_method`, `stream`; `Clip` wraps a clip
+// as read (either kind, with what its writer needs). Arrays are numpy, row-major: keypoints
+// (frames, points, 2 or 3), NaN for a missing point; rotations (frames, joints, 4) quaternions
+// w, x, y, z. mdn computes in float64: a C-contiguous float64 array is read in place, any other
+// is converted once; results are new float64 arrays. Bad input raises mdn.InputError (a
+// ValueError) with the mdn command's one-line message. The GIL is released while a method runs.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "../shared_registry.hpp"
+#include "mdn/mdn.hpp"
+
+namespace py = pybind11;
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+struct Library {
+  mdn::MethodRegistry registry;
+};
+
+Library& library() {
+  static Library lib{mdn::bindings::make_registry("")};
+  return lib;
+}
+
+std::unique_ptr<const mdn::Method> make_method(const std::string& spec) { return library().registry.make(spec); }
+
+std::string clip_name(const mdn::ClipFile& c) { return c.path.empty() ? "clip" : c.path; }
+
+py::array_t<double> rotations_of(const mdn::Motion& m) {
+  py::array_t<double> out({m.num_frames(), m.num_joints(), 4});
+  double* p = out.mutable_data();
+  for (int f = 0; f < m.num_frames(); ++f)
+    for (int j = 0; j < m.num_joints(); ++j, p += 4) {
+      const mdn::Quat& q = m.rotation(f, j);
+      p[0] = q.w(), p[1] = q.x(), p[2] = q.y(), p[3] = q.z();
+    }
+  return out;
+}
+
+py::array_t<double> translations_of(const mdn::Motion& m) {
+  py::array_t<double> out({m.num_frames(), m.num_joints(), 3});
+  double* p = out.mutable_data();
+  for (int f = 0; f < m.num_frames(); ++f)
+    for (int j = 0; j < m.num_joints(); ++j, p += 3)
+      for (int c = 0; c < 3; ++c) p[c] = m.translation(f, j)[c];
+  return out;
+}
+
+py::array_t<double> values_of(const mdn::Clip& c) {
+  if (c.kind() == mdn::ClipKind::Rotations) return rotations_of(c.motion());
+  const mdn::Keypoints& k = c.keypoints();
+  py::array_t<double> out({k.num_frames(), k.num_points(), k.dims()});
+  std::copy(k.data(), k.data() + static_cast<size_t>(k.num_frames()) * k.num_points() * k.dims(), out.mutable_data());
+  return out;
+}
+
+std::vector<std::string> names_of(const mdn::Clip& c) {
+  if (c.kind() == mdn::ClipKind::Keypoints) return c.keypoints().layout().point_names();
+  std::vector<std::string> out;
+  for (int j = 0; j < c.motion().num_joints(); ++j) out.push_back(c.motion().skeleton().joint(j).name);
+  return out;
+}
+
+void require_shape(const Array& a, int last_min, int last_max, const char* what) {
+  if (a.ndim() != 3 || a.shape(2) < last_min || a.shape(2) > last_max)
+    throw mdn::InputError("array", std::string("expected ") + what + ", found shape (" +
+                                       [&] {
+                                         std::string s;
+                                         for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
+                                         return s;
+                                       }() + ")");
+}
+
+mdn::ClipFile denoise_clip(const mdn::ClipFile& in, const std::optional<std::string>& method, bool keep_root, bool keep_contacts,
+                           bool fill_missing, const std::vector<std::string>& joints) {
+  const std::string spec = method ? *method : mdn::choose_default_method(library().registry, in.clip).method;
+  const auto m = make_method(spec);
+  mdn::ClipDenoiseOptions o;
+  o.keep_root = keep_root;
+  o.keep_contacts = keep_contacts;
+  o.fill_missing = fill_missing;
+  py::gil_scoped_release release;
+  return mdn::ClipFile{mdn::denoise_clip(*m, in.clip, joints, o, clip_name(in)), in.source, {}, in.path};
+}
+
+py::array_t<double> denoise_keypoints(const Array& a, const std::optional<std::string>& method, double fps,
+                                      const std::optional<std::string>& layout, bool fill_missing) {
+  require_shape(a, 2, 3, "keypoints (frames, points, 2 or 3) or, with skeleton=, rotations (frames, joints, 4)");
+  const int F = static_cast<int>(a.shape(0)), P = static_cast<int>(a.shape(1)), D = static_cast<int>(a.shape(2));
+  const auto l = mdn::resolve_layout(layout.value_or(""), P, D, "array");
+  const std::string spec = method ? *method : mdn::choose_default_method(library().registry, mdn::Clip(mdn::Keypoints(l, fps, 0))).method;
+  const auto m = make_method(spec);
+  py::array_t<double> out({F, P, D});
+  const double* in = a.data();
+  double* o = out.mutable_data();
+  py::gil_scoped_release release;
+  mdn::denoise_keypoint_array(*m, in, o, F, l, fps, fill_missing, "array");
+  return out;
+}
+
+py::array_t<double> denoise_rotations(const Array& a, const mdn::ClipFile& skeleton, const std::optional<std::string>& method, double fps,
+                                      const std::vector<std::string>& joints) {
+  if (skeleton.clip.kind() != mdn::ClipKind::Rotations) throw mdn::InputError("skeleton", "is a keypoint clip, not rotations on a skeleton");
+  const mdn::Motion& sk = skeleton.clip.motion();
+  require_shape(a, 4, 4, "rotations (frames, joints, 4): quaternions w, x, y, z");
+  if (a.shape(1) != sk.num_joints())
+    throw mdn::InputError("array", "has " + std::to_string(a.shape(1)) + " joints, the skeleton " + std::to_string(sk.num_joints()));
+  const int F = static_cast<int>(a.shape(0)), J = sk.num_joints();
+  const std::string spec = method ? *method : mdn::choose_default_method(library().registry, skeleton.clip).method;
+  const auto m = make_method(spec);
+  std::vector<mdn::Quat> q(static_cast<size_t>(F) * J);
+  const double* in = a.data();
+  for (size_t i = 0; i < q.size(); ++i) q[i] = mdn::Quat(in[4 * i], in[4 * i + 1], in[4 * i + 2], in[4 * i + 3]);
+  std::vector<mdn::Quat> r;
+  {
+    py::gil_scoped_release release;
+    r = mdn::denoise_rotation_array(*m, sk.shared_skeleton(), q.data(), F, fps, joints, "array");
+  }
+  py::array_t<double> out({F, J, 4});
+  double* o = out.mutable_data();
+  for (size_t i = 0; i < r.size(); ++i) o[4 * i] = r[i].w(), o[4 * i + 1] = r[i].x(), o[4 * i + 2] = r[i].y(), o[4 * i + 3] = r[i].z();
+  return out;
+}
+
+// A stream over one method; keeps the method alive as long as the stream.
+struct PyStream {
+  std::shared_ptr<const mdn::Method> method;
+  std::unique_ptr<mdn::Stream> stream;
+  std::optional<py::array_t<double>> push(const Array& frame) {
+    const int C = stream->channels();
+    if (frame.size() != C) throw mdn::InputError("stream", "a frame of " + std::to_string(frame.size()) + " values, the stream has " + std::to_string(C));
+    py::array_t<double> out(C);
+    if (!stream->push(frame.data(), out.mutable_data())) return std::nullopt;
+    return out;
+  }
+  std::optional<py::array_t<double>> flush() {
+    py::array_t<double> out(stream->channels());
+    if (!stream->flush(out.mutable_data())) return std::nullopt;
+    return out;
+  }
+};
+
+}  // namespace
+
+PYBIND11_MODULE(mdn, m) {
+  m.doc() = "mdn: remove noise and jitter from human motion (BVH, AMASS/SMPL npz, pose-estimator keypoints)";
+  m.attr("__version__") = mdn::version();
+  py::register_exception<mdn::InputError>(m, "InputError", PyExc_ValueError);
+
+  py::class_<mdn::ClipFile>(m, "Clip", "A clip as read: rotations on a skeleton, or keypoints in a layout")
+      .def_property_readonly("kind", [](const mdn::ClipFile& c) { return mdn::clip_kind_name(c.clip.kind()); })
+      .def_property_readonly("frames", [](const mdn::ClipFile& c) { return c.clip.num_frames(); })
+      .def_property_readonly("fps", [](const mdn::ClipFile& c) { return c.clip.fps(); })
+      .def_property_readonly("names", [](const mdn::ClipFile& c) { return names_of(c.clip); }, "Joint or point names")
+      .def_property_readonly("layout", [](const mdn::ClipFile& c) -> std::optional<std::string> {
+        if (c.clip.kind() != mdn::ClipKind::Keypoints) return std::nullopt;
+        return c.clip.keypoints().layout().name();
+      })
+      .def_property_readonly("values", [](const mdn::ClipFile& c) { return values_of(c.clip); },
+                             "A copy: keypoints (frames, points, dims) or rotations (frames, joints, 4) w, x, y, z")
+      .def_property_readonly("translations", [](const mdn::ClipFile& c) -> std::optional<py::array_t<double>> {
+        if (c.clip.kind() != mdn::ClipKind::Rotations) return std::nullopt;
+        return translations_of(c.clip.motion());
+      }, "Rotations: each joint's local translation per frame (frames, joints, 3), file units")
+      .def_property_readonly("warnings", [](const mdn::ClipFile& c) { return c.warnings; })
+      .def("__repr__", [](const mdn::ClipFile& c) {
+        return "<mdn.Clip " + std::to_string(c.clip.num_frames()) + " frames of " + c.clip.description().summary() + ">";
+      });
+
+  py::class_<PyStream>(m, "Stream", "A method run one frame at a time")
+      .def("push", &PyStream::push, py::arg("frame"),
+           "Push one frame (channels values, NaN: missing); returns the estimate of the frame pushed `lookahead` calls ago, or None")
+      .def("flush", &PyStream::flush, "After the last push: the next frame still held back, or None")
+      .def("reset", [](PyStream& s) { s.stream->reset(); })
+      .def_property_readonly("lookahead", [](const PyStream& s) { return s.stream->lookahead(); })
+      .def_property_readonly("channels", [](const PyStream& s) { return s.stream->channels(); });
+
+  m.def("read", [](const std::string& path, const std::optional<std::string>& layout, std::optional<double> fps) {
+    mdn::ClipReadOptions o;
+    if (layout) o.keypoints.layout = *layout;
+    if (fps) o.keypoints.fps = *fps;
+    return mdn::read_clip(path, o);
+  }, py::arg("path"), py::arg("layout") = py::none(), py::arg("fps") = py::none(),
+        "Read a .bvh, AMASS .npz or keypoint file (.npy, .npz, .csv, an OpenPose folder)");
+  m.def("read_bvh_text", [](const std::string& text, const std::string& name) { return mdn::read_clip_memory(text, "bvh", name); },
+        py::arg("text"), py::arg("name") = "memory", "Read a BVH held in a string");
+  m.def("write", [](const std::string& path, const mdn::ClipFile& c) { mdn::write_clip(c.clip, path, c.source.get()); },
+        py::arg("path"), py::arg("clip"), "Write a clip by the path's extension (atomically)");
+  m.def("methods", [] {
+    py::list out;
+    for (const auto& i : library().registry.all()) {
+      py::dict d;
+      d["name"] = i.name;
+      d["family"] = i.family;
+      d["description"] = i.description;
+      d["parameters"] = i.parameters;
+      d["available"] = library().registry.available(i.name);
+      out.append(d);
+    }
+    return out;
+  }, "Every method: name, family, description, parameters (key, default), available (its model is shipped)");
+  m.def("default_method", [](const mdn::ClipFile& c) { return mdn::choose_default_method(library().registry, c.clip).method; },
+        py::arg("clip"), "The method `mdn denoise` uses on this clip when none is named");
+  m.def("denoise", [](const mdn::ClipFile& c, const std::optional<std::string>& method, bool keep_root, bool keep_contacts,
+                      bool fill_missing, const std::vector<std::string>& joints) {
+    return denoise_clip(c, method, keep_root, keep_contacts, fill_missing, joints);
+  }, py::arg("clip"), py::arg("method") = py::none(), py::arg("keep_root") = false, py::arg("keep_contacts") = false,
+        py::arg("fill_missing") = false, py::arg("joints") = std::vector<std::string>{},
+        "Denoise a clip as `mdn denoise` does; method None: the default for the clip");
+  m.def("denoise", [](const Array& a, const std::optional<std::string>& method, double fps, const std::optional<std::string>& layout,
+                      const mdn::ClipFile* skeleton, bool fill_missing, const std::vector<std::string>& joints) {
+    if (skeleton) return denoise_rotations(a, *skeleton, method, fps, joints);
+    return denoise_keypoints(a, method, fps, layout, fill_missing);
+  }, py::arg("array"), py::arg("method") = py::none(), py::arg("fps") = 30.0, py::arg("layout") = py::none(),
+        py::arg("skeleton") = nullptr, py::arg("fill_missing") = false, py::arg("joints") = std::vector<std::string>{},
+        "Denoise keypoints (frames, points, 2|3) in `layout`, or with skeleton= a clip, rotations (frames, joints, 4) of its joints");
+  m.def("stream", [](const std::string& method, int channels, double fps) {
+    std::shared_ptr<const mdn::Method> meth = make_method(method);
+    mdn::TrackInfo info;
+    info.kind = mdn::TrackKind::Coordinates;
+    info.fps = mdn::check_fps(fps);
+    info.name = "stream";
+    auto s = meth->open_stream(info, channels);
+    return PyStream{meth, std::move(s)};
+  }, py::arg("method"), py::arg("channels"), py::arg("fps") = 30.0, "A stream of `channels` values per frame");
+}

@@ -1,0 +1,208 @@
+#!/usr/bin/python3
+"""The Python module against the mdn command, run as a second process on the same files: the
+same numbers (to 1e-6; the command writes float64 .npy and BVH text), the same files byte for
+byte, the same one-line messages. Usage: test_mdn.py MDN_BINARY WORK_DIR [DATA_DIR]; `import mdn`
+must resolve (PYTHONPATH: the build's python/ folder or an install prefix's). Exit 0 on success."""
+import math
+import os
+import subprocess
+import sys
+import unittest
+
+import numpy as np
+
+import mdn
+
+MDN, WORK = sys.argv[1], sys.argv[2]
+DATA = os.environ.get("MDN_DATA") or (sys.argv[3] if len(sys.argv) > 3 else "")
+
+
+def run_cli(*args):
+    """The command's exit code and its stderr's last line."""
+    p = subprocess.run([MDN, "-q", *args], capture_output=True, text=True)
+    return p.returncode, (p.stderr.strip().splitlines() or [""])[-1]
+
+
+def data(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+def work(name):
+    return os.path.join(WORK, name)
+
+
+def jittery_points(frames, points, dims, seed=1):
+    rng = np.random.default_rng(seed)
+    t = np.arange(frames)[:, None, None] / 30.0
+    k = np.arange(points)[None, :, None]
+    c = np.arange(dims)[None, None, :]
+    clean = 100.0 * k + 300.0 * np.sin(2 * t + 0.3 * k + c)
+    return (clean + rng.normal(0, 8, (frames, points, dims))).astype(np.float32)
+
+
+def two_joint_bvh(path, frames=90):
+    with open(path, "w") as f:
+        f.write("HIERARCHY\nROOT hip\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+                " JOINT knee\n {\n  OFFSET 0 -40 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 -40 0\n"
+                "  }\n }\n}\nMOTION\n")
+        f.write(f"Frames: {frames}\nFrame Time: 0.0333333\n")
+        for t in range(frames):
+            jitter = 2.0 if t % 2 else -2.0
+            f.write(f"{0.5 * t:g} 90 0 {5 * math.sin(0.1 * t) + jitter:g} 0 0 {30 * math.sin(0.2 * t) + jitter:g} 0 0\n")
+
+
+def message(e):
+    return str(e)
+
+
+class Module(unittest.TestCase):
+    def test_version_and_methods(self):
+        self.assertRegex(mdn.__version__, r"^\d+\.\d+\.\d+$")
+        names = {m["name"]: m for m in mdn.methods()}
+        for n in ("gaussian", "laplacian", "one-euro", "savgol"):
+            self.assertIn(n, names)
+        self.assertEqual(names["gaussian"]["family"], "classical")
+        self.assertIn(("sigma", "1.75"), [tuple(p) for p in names["gaussian"]["parameters"]])
+        out = subprocess.run([MDN, "methods"], capture_output=True, text=True).stdout
+        for n in names:
+            self.assertIn(n, out, "every method of the module is one of the command's")
+
+
+class Keypoints(unittest.TestCase):
+    def check_same_as_cli(self, a, method=None, tag="k"):
+        src, dst = work(f"{tag}_in.npy"), work(f"{tag}_cli.npy")
+        np.save(src, a)
+        args = ["denoise", src, dst, "--force", "--layout", "coco-17"] + (["--method", method] if method else [])
+        code, err = run_cli(*args)
+        self.assertEqual(code, 0, err)
+        cli = np.load(dst)
+        py = mdn.denoise(a, method=method, fps=30, layout="coco-17")
+        self.assertEqual(py.shape, a.shape)
+        self.assertEqual(py.dtype, np.float64)
+        self.assertLessEqual(float(np.nanmax(np.abs(py - cli))), 1e-6)
+        return py
+
+    def test_float32_array_default_method_equals_the_command(self):
+        a = jittery_points(1800, 17, 3)
+        py = self.check_same_as_cli(a, tag="f32")
+        rough = lambda x: np.abs(np.diff(x.astype(np.float64), 2, axis=0)).mean()
+        self.assertLess(rough(py), 0.2 * rough(a), "the jitter is smoothed")
+
+    def test_float64_and_2d_and_named_methods_equal_the_command(self):
+        self.check_same_as_cli(jittery_points(300, 17, 3).astype(np.float64), "laplacian:lambda=0.5", tag="f64")
+        self.check_same_as_cli(jittery_points(300, 17, 2), "savgol", tag="two_d")
+        # a non-contiguous view is converted, not misread
+        a = jittery_points(300, 17, 3).astype(np.float64)
+        view = a[::2]
+        np.testing.assert_array_equal(mdn.denoise(view, method="gaussian", layout="coco-17"),
+                                      mdn.denoise(np.ascontiguousarray(view), method="gaussian", layout="coco-17"))
+
+    def test_missing_points_stay_missing(self):
+        a = jittery_points(200, 17, 3)
+        a[50:60, 3] = np.nan
+        py = self.check_same_as_cli(a, "gaussian:sigma=2", tag="nan")
+        self.assertTrue(np.isnan(py[50:60, 3]).all())
+        self.assertFalse(np.isnan(py[:50]).any())
+        filled = mdn.denoise(a, method="gaussian:sigma=2", layout="coco-17", fill_missing=True)
+        self.assertFalse(np.isnan(filled).any())
+
+    def test_read_denoise_write_is_the_command(self):
+        a = jittery_points(240, 17, 3)
+        src, cli, py = work("rw_in.npy"), work("rw_cli.npy"), work("rw_py.npy")
+        np.save(src, a)
+        self.assertEqual(run_cli("denoise", src, cli, "--force", "--layout", "coco-17")[0], 0)
+        clip = mdn.read(src, layout="coco-17")
+        self.assertEqual((clip.kind, clip.frames, clip.layout), ("keypoints", 240, "coco-17"))
+        self.assertEqual(clip.names[0], "nose")
+        np.testing.assert_array_equal(clip.values, a.astype(np.float64))
+        mdn.write(py, mdn.denoise(clip))
+        self.assertEqual(data(py), data(cli))
+
+    def test_stream(self):
+        s = mdn.stream("one-euro", 3, fps=30)
+        self.assertEqual((s.lookahead, s.channels), (0, 3))
+        outs = [s.push(np.array([1.0, 2.0, 3.0])) for _ in range(10)]
+        self.assertTrue(all(o is not None for o in outs))
+        np.testing.assert_allclose(outs[-1], [1, 2, 3])
+        self.assertIsNone(s.flush())
+        s.reset()
+        with self.assertRaises(mdn.InputError):
+            s.push(np.zeros(4))
+
+
+class Rotations(unittest.TestCase):
+    def check_clip(self, path, tag):
+        cli, py = work(f"{tag}_cli.bvh"), work(f"{tag}_py.bvh")
+        code, err = run_cli("denoise", path, cli, "--force")
+        self.assertEqual(code, 0, err)
+        clip = mdn.read(path)
+        self.assertEqual(clip.kind, "rotations")
+        out = mdn.denoise(clip)
+        mdn.write(py, out)
+        self.assertEqual(data(py), data(cli), "the module writes the command's file byte for byte")
+        q = out.values
+        self.assertEqual(q.shape, (clip.frames, len(clip.names), 4))
+        np.testing.assert_allclose(np.linalg.norm(q, axis=2), 1, atol=1e-9)
+        return clip, out
+
+    def test_synthetic_clip_equals_the_command(self):
+        path = work("two_joint.bvh")
+        two_joint_bvh(path)
+        clip, out = self.check_clip(path, "two")
+        self.assertEqual(mdn.default_method(clip), "laplacian:lambda=0.5")
+        # the raw rotations on the clip's skeleton: the clip's numbers (the root's position aside)
+        byclip = mdn.denoise(mdn.read_bvh_text(data(path).decode(), "two_joint.bvh"), method="gaussian:sigma=2")
+        raw = mdn.denoise(clip.values, skeleton=clip, fps=clip.fps, method="gaussian:sigma=2")
+        self.assertLessEqual(float(np.abs(raw - byclip.values).max()), 1e-9)
+        raw32 = mdn.denoise(clip.values.astype(np.float32), skeleton=clip, fps=clip.fps, method="gaussian:sigma=2")
+        self.assertLessEqual(float(np.abs(raw32 - raw).max()), 1e-6)
+
+    @unittest.skipUnless(DATA and os.path.isdir(os.path.join(DATA, "cmu")), "no shared data: the CMU clip is skipped")
+    def test_cmu_clip_with_the_learned_default_equals_the_command(self):
+        clip, _ = self.check_clip(os.path.join(DATA, "cmu", "02", "02_01.bvh"), "cmu")
+        if any(m["name"] == "mdn-denoiser" and m["available"] for m in mdn.methods()):
+            self.assertEqual(mdn.default_method(clip), "mdn-denoiser")
+
+
+class Errors(unittest.TestCase):
+    def same_message(self, call, *cli_args):
+        code, err = run_cli(*cli_args)
+        self.assertEqual(code, 2)
+        with self.assertRaises(mdn.InputError) as e:
+            call()
+        self.assertEqual("mdn: " + message(e.exception), err, "the module's message is the command's")
+        self.assertIsInstance(e.exception, ValueError)
+
+    def test_messages_are_the_commands(self):
+        missing = work("no_such_take.bvh")
+        self.same_message(lambda: mdn.read(missing), "denoise", missing, work("x.bvh"))
+        corrupt = work("corrupt.bvh")
+        with open(corrupt, "w") as f:
+            f.write("HIERARCHY\nROOT hip\n{\n OFFSET 0 0 zero\n")
+        self.same_message(lambda: mdn.read(corrupt), "denoise", corrupt, work("x.bvh"))
+        src = work("err_in.npy")
+        np.save(src, jittery_points(30, 17, 3))
+        self.same_message(lambda: mdn.denoise(np.load(src), method="gaussian:sigma=x", layout="coco-17"), "denoise", src, work("x.npy"),
+                          "--method", "gaussian:sigma=x", "--layout", "coco-17")
+        # 17 points fit two layouts: refused as the command refuses the file
+        self.same_message(lambda: mdn.read(src), "denoise", src, work("x.npy"))
+
+    def test_bad_arrays(self):
+        with self.assertRaisesRegex(mdn.InputError, r"shape \(10, 17\)"):
+            mdn.denoise(np.zeros((10, 17)))
+        with self.assertRaisesRegex(mdn.InputError, "unknown layout"):
+            mdn.denoise(np.zeros((10, 17, 3)), layout="coco-25")
+        with self.assertRaises(ValueError):
+            mdn.denoise(np.zeros((10, 17, 3)), fps=float("nan"), layout="coco-17")
+        path = work("two_joint_err.bvh")
+        two_joint_bvh(path, 20)
+        with self.assertRaisesRegex(mdn.InputError, "3 joints, the skeleton 2"):
+            mdn.denoise(np.zeros((20, 3, 4)), skeleton=mdn.read(path))
+        with self.assertRaisesRegex(mdn.InputError, "not a rotation"):
+            mdn.denoise(np.zeros((20, 2, 4)), skeleton=mdn.read(path), method="gaussian")
+
+
+if __name__ == "__main__":
+    os.makedirs(WORK, exist_ok=True)
+    unittest.main(argv=[sys.argv[0], "-v"])
