@@ -1,7 +1,7 @@
 // The C++ calls the Python module wraps, on the caller's arrays, for bench/python_overhead.py:
 // `denoise_keypoint_array` on a keypoint array (frames x 17 x 3) and `denoise_clip` on a clip
 // with its default method. $MDN_BENCH_NPY names the array (.npy, read as `mdn denoise` reads it;
-// default: 1,800 synthetic frames), $MDN_BENCH_CLIP a motion file (default: none, the clip
+// coco-17; default: 1,800 synthetic frames), $MDN_BENCH_CLIP a motion file (default: none, the clip
 // benchmark is skipped). The methods are the standard registry's, with the shipped models.
 #include <benchmark/benchmark.h>
 
@@ -39,7 +39,11 @@ const MethodRegistry& registry() {
 }
 
 Keypoints points() {
-  if (const char* p = std::getenv("MDN_BENCH_NPY")) return read_keypoints(p).clip;
+  if (const char* p = std::getenv("MDN_BENCH_NPY")) {
+    KeypointReadOptions o;
+    o.layout = "coco-17";
+    return read_keypoints(p, o).clip;
+  }
   Keypoints k(named_layout("coco-17", 3), 30, 1800);
   std::mt19937 rng(1);
   std::normal_distribution<double> n(0, 8);

@@ -13,6 +13,7 @@ PKGS=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev
   python3-numpy python3-torch python3-dev pybind11-dev python3-pybind11
+  python3-venv python3-pip python3-setuptools python3-wheel
   blender
   chromium
 )

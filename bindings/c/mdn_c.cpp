@@ -93,6 +93,23 @@ void check_positive(const char* what, int n) {
 
 bool overlap(const double* a, const double* b, size_t n) { return a < b + n && b < a + n; }
 
+template <typename T>
+void denoise_keypoints(const mdn_denoiser* denoiser, const T* in, double* out, int frames, int points, int dims, double fps,
+                       const char* layout) {
+  need(denoiser, "denoiser");
+  need(in, "in");
+  need(out, "out");
+  check_positive("frames", frames);
+  check_positive("points", points);
+  if (dims != 2 && dims != 3) throw ArgumentError("dims must be 2 or 3, not " + std::to_string(dims));
+  const size_t n = static_cast<size_t>(frames) * points * dims;
+  const char* in_bytes = reinterpret_cast<const char*>(in);
+  const char* out_bytes = reinterpret_cast<const char*>(out);
+  if (in_bytes < out_bytes + n * sizeof(double) && out_bytes < in_bytes + n * sizeof(T)) throw ArgumentError("in and out overlap");
+  const auto l = mdn::resolve_layout(layout ? layout : "", points, dims, "keypoints");
+  mdn::denoise_keypoint_array(*denoiser->method, in, out, frames, l, fps, false, "keypoints");
+}
+
 }  // namespace
 
 extern "C" {
@@ -242,18 +259,12 @@ mdn_status mdn_denoise_clip(const mdn_denoiser* denoiser, const mdn_clip* in, md
 
 mdn_status mdn_denoise_keypoints(const mdn_denoiser* denoiser, const double* in, double* out, int frames, int points, int dims,
                                  double fps, const char* layout) {
-  return guarded("mdn_denoise_keypoints", [&] {
-    need(denoiser, "denoiser");
-    need(in, "in");
-    need(out, "out");
-    check_positive("frames", frames);
-    check_positive("points", points);
-    if (dims != 2 && dims != 3) throw ArgumentError("dims must be 2 or 3, not " + std::to_string(dims));
-    const size_t n = static_cast<size_t>(frames) * points * dims;
-    if (overlap(in, out, n)) throw ArgumentError("in and out overlap");
-    const auto l = mdn::resolve_layout(layout ? layout : "", points, dims, "keypoints");
-    mdn::denoise_keypoint_array(*denoiser->method, in, out, frames, l, fps, false, "keypoints");
-  });
+  return guarded("mdn_denoise_keypoints", [&] { denoise_keypoints(denoiser, in, out, frames, points, dims, fps, layout); });
+}
+
+mdn_status mdn_denoise_keypoints_float(const mdn_denoiser* denoiser, const float* in, double* out, int frames, int points, int dims,
+                                       double fps, const char* layout) {
+  return guarded("mdn_denoise_keypoints_float", [&] { denoise_keypoints(denoiser, in, out, frames, points, dims, fps, layout); });
 }
 
 mdn_status mdn_denoise_rotations(const mdn_denoiser* denoiser, const mdn_clip* skeleton, const double* in, double* out, int frames,

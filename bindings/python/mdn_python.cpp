@@ -4,13 +4,16 @@
 // as read (either kind, with what its writer needs). Arrays are numpy, row-major: keypoints
 // (frames, points, 2 or 3), NaN for a missing point; rotations (frames, joints, 4) quaternions
 // w, x, y, z. mdn computes in float64: a C-contiguous float64 array is read in place, any other
-// is converted once; results are new float64 arrays. Bad input raises mdn.InputError (a
+// is converted once; results are new float64 arrays, or keypoints go into `out=`. Methods are made
+// once per method string and kept. Bad input raises mdn.InputError (a
 // ValueError) with the mdn command's one-line message. The GIL is released while a method runs.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,16 +27,28 @@ namespace {
 
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
+// The registry, and the methods made from it by their strings: a configured method is const and
+// serves any thread, so a script that calls denoise in a loop does not rebuild it every time.
 struct Library {
   mdn::MethodRegistry registry;
+  std::mutex mutex;
+  std::map<std::string, std::shared_ptr<const mdn::Method>> methods;
 };
 
 Library& library() {
-  static Library lib{mdn::bindings::make_registry("")};
+  static Library lib{mdn::bindings::make_registry(""), {}, {}};
   return lib;
 }
 
-std::unique_ptr<const mdn::Method> make_method(const std::string& spec) { return library().registry.make(spec); }
+std::shared_ptr<const mdn::Method> make_method(const std::string& spec) {
+  Library& lib = library();
+  std::lock_guard<std::mutex> lock(lib.mutex);
+  if (auto it = lib.methods.find(spec); it != lib.methods.end()) return it->second;
+  if (lib.methods.size() >= 64) lib.methods.clear();  // a parameter sweep: keep the cache small
+  std::shared_ptr<const mdn::Method> m = lib.registry.make(spec);
+  lib.methods.emplace(spec, m);
+  return m;
+}
 
 std::string clip_name(const mdn::ClipFile& c) { return c.path.empty() ? "clip" : c.path; }
 
@@ -72,7 +87,7 @@ std::vector<std::string> names_of(const mdn::Clip& c) {
   return out;
 }
 
-void require_shape(const Array& a, int last_min, int last_max, const char* what) {
+void require_shape(const py::array& a, int last_min, int last_max, const char* what) {
   if (a.ndim() != 3 || a.shape(2) < last_min || a.shape(2) > last_max)
     throw mdn::InputError("array", std::string("expected ") + what + ", found shape (" +
                                        [&] {
@@ -94,15 +109,24 @@ mdn::ClipFile denoise_clip(const mdn::ClipFile& in, const std::optional<std::str
   return mdn::ClipFile{mdn::denoise_clip(*m, in.clip, joints, o, clip_name(in)), in.source, {}, in.path};
 }
 
-py::array_t<double> denoise_keypoints(const Array& a, const std::optional<std::string>& method, double fps,
-                                      const std::optional<std::string>& layout, bool fill_missing) {
-  require_shape(a, 2, 3, "keypoints (frames, points, 2 or 3) or, with skeleton=, rotations (frames, joints, 4)");
+// `a` is a C-contiguous float32 array (converted by the C++ call) or float64 (read in place).
+template <typename T>
+py::array_t<double> denoise_keypoints(const py::array_t<T, py::array::c_style | py::array::forcecast>& a, const std::optional<std::string>& method,
+                                      double fps, const std::optional<std::string>& layout, bool fill_missing,
+                                      std::optional<py::array_t<double>> into) {
   const int F = static_cast<int>(a.shape(0)), P = static_cast<int>(a.shape(1)), D = static_cast<int>(a.shape(2));
   const auto l = mdn::resolve_layout(layout.value_or(""), P, D, "array");
   const std::string spec = method ? *method : mdn::choose_default_method(library().registry, mdn::Clip(mdn::Keypoints(l, fps, 0))).method;
   const auto m = make_method(spec);
-  py::array_t<double> out({F, P, D});
-  const double* in = a.data();
+  py::array_t<double> out = into ? *into : py::array_t<double>({F, P, D});
+  if (into) {
+    const bool fits = out.ndim() == 3 && out.shape(0) == F && out.shape(1) == P && out.shape(2) == D &&
+                      (out.flags() & py::array::c_style) && out.writeable();
+    if (!fits) throw mdn::InputError("out", "expected a writeable C-contiguous float64 array of the input's shape");
+  }
+  if (static_cast<const void*>(out.data()) == static_cast<const void*>(a.data()))
+    throw mdn::InputError("out", "is the input array: the result goes to other memory");
+  const T* in = a.data();
   double* o = out.mutable_data();
   py::gil_scoped_release release;
   mdn::denoise_keypoint_array(*m, in, o, F, l, fps, fill_missing, "array");
@@ -210,6 +234,8 @@ PYBIND11_MODULE(mdn, m) {
     }
     return out;
   }, "Every method: name, family, description, parameters (key, default), available (its model is shipped)");
+  m.def("models_dir", [] { return library().registry.models_dir(); },
+        "The folder of the shipped models the methods load ($MDN_MODELS, else the installation's)");
   m.def("default_method", [](const mdn::ClipFile& c) { return mdn::choose_default_method(library().registry, c.clip).method; },
         py::arg("clip"), "The method `mdn denoise` uses on this clip when none is named");
   m.def("denoise", [](const mdn::ClipFile& c, const std::optional<std::string>& method, bool keep_root, bool keep_contacts,
@@ -218,13 +244,22 @@ PYBIND11_MODULE(mdn, m) {
   }, py::arg("clip"), py::arg("method") = py::none(), py::arg("keep_root") = false, py::arg("keep_contacts") = false,
         py::arg("fill_missing") = false, py::arg("joints") = std::vector<std::string>{},
         "Denoise a clip as `mdn denoise` does; method None: the default for the clip");
-  m.def("denoise", [](const Array& a, const std::optional<std::string>& method, double fps, const std::optional<std::string>& layout,
-                      const mdn::ClipFile* skeleton, bool fill_missing, const std::vector<std::string>& joints) {
-    if (skeleton) return denoise_rotations(a, *skeleton, method, fps, joints);
-    return denoise_keypoints(a, method, fps, layout, fill_missing);
+  m.def("denoise", [](const py::array& raw, const std::optional<std::string>& method, double fps, const std::optional<std::string>& layout,
+                      const mdn::ClipFile* skeleton, bool fill_missing, const std::vector<std::string>& joints,
+                      std::optional<py::array_t<double>> out) {
+    if (skeleton) return denoise_rotations(Array::ensure(raw), *skeleton, method, fps, joints);
+    require_shape(raw, 2, 3, "keypoints (frames, points, 2 or 3) or, with skeleton=, rotations (frames, joints, 4)");
+    using Floats = py::array_t<float, py::array::c_style | py::array::forcecast>;
+    if (raw.dtype().is(py::dtype::of<float>()) && (raw.flags() & py::array::c_style))
+      return denoise_keypoints<float>(Floats::ensure(raw), method, fps, layout, fill_missing, std::move(out));
+    const Array a = Array::ensure(raw);
+    if (!a) throw mdn::InputError("array", "expected an array of numbers");
+    return denoise_keypoints<double>(a, method, fps, layout, fill_missing, std::move(out));
   }, py::arg("array"), py::arg("method") = py::none(), py::arg("fps") = 30.0, py::arg("layout") = py::none(),
         py::arg("skeleton") = nullptr, py::arg("fill_missing") = false, py::arg("joints") = std::vector<std::string>{},
-        "Denoise keypoints (frames, points, 2|3) in `layout`, or with skeleton= a clip, rotations (frames, joints, 4) of its joints");
+        py::arg("out") = py::none(),
+        "Denoise keypoints (frames, points, 2|3) in `layout` (into `out`, a float64 array of that shape, when given), or with "
+        "skeleton= a clip, rotations (frames, joints, 4) of its joints");
   m.def("stream", [](const std::string& method, int channels, double fps) {
     std::shared_ptr<const mdn::Method> meth = make_method(method);
     mdn::TrackInfo info;

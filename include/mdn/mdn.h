@@ -95,6 +95,10 @@ MDN_API mdn_status mdn_denoise_clip(const mdn_denoiser* denoiser, const mdn_clip
  * frames * points * dims doubles and do not overlap. */
 MDN_API mdn_status mdn_denoise_keypoints(const mdn_denoiser* denoiser, const double* in, double* out, int frames, int points,
                                          int dims, double fps, const char* layout);
+/* The same on float32 input (as engines and pose estimators hold it), converted once; the result
+ * is in doubles, as mdn computes. */
+MDN_API mdn_status mdn_denoise_keypoints_float(const mdn_denoiser* denoiser, const float* in, double* out, int frames, int points,
+                                               int dims, double fps, const char* layout);
 /* Local rotations, frames x joints x 4, of every joint of `skeleton`'s skeleton (a clip of
  * rotations; its joint order), at `fps`. */
 MDN_API mdn_status mdn_denoise_rotations(const mdn_denoiser* denoiser, const mdn_clip* skeleton, const double* in, double* out,

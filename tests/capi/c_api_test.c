@@ -193,6 +193,16 @@ int main(int argc, char** argv) {
   refused(mdn_denoise_keypoints(gaussian, points, out, F, 17, 3, 30, NULL), MDN_ERROR_INPUT, "coco-17", "17 points fit two layouts");
   check(mdn_denoise_keypoints(gaussian, points, out, F, P, 3, 30, NULL) == MDN_OK, "denoise_keypoints (a custom layout)");
   check(roughness(out, F, P * 3, 5) < 0.2 * roughness(points, F, P * 3, 5), "the keypoints' jitter is smoothed");
+  float* points32 = malloc(sizeof(float) * F * P * 3);
+  double* out32 = malloc(sizeof(double) * F * P * 3);
+  for (int i = 0; i < F * P * 3; ++i) points32[i] = (float)points[i];
+  check(mdn_denoise_keypoints_float(gaussian, points32, out32, F, P, 3, 30, NULL) == MDN_OK, "denoise_keypoints_float");
+  worst = 0;
+  for (int i = 0; i < F * P * 3; ++i) worst = fmax(worst, fabs(out32[i] - out[i]));
+  check(worst < 1e-3 && worst > 0, "float32 input gives the double input's result to float precision");
+  refused(mdn_denoise_keypoints_float(gaussian, points32, (double*)points32, F, P, 3, 30, NULL), MDN_ERROR_ARGUMENT, "overlap", "float in place");
+  refused(mdn_denoise_keypoints_float(gaussian, NULL, out32, F, P, 3, 30, NULL), MDN_ERROR_ARGUMENT, "in", "float input NULL");
+  refused(mdn_denoise_keypoints_float(NULL, points32, out32, F, P, 3, 30, NULL), MDN_ERROR_ARGUMENT, "denoiser", "float without a denoiser");
   unsigned char* npy = malloc(256 + sizeof(double) * F * P * 3);
   const size_t npy_size = make_npy(npy, points, F, P);
   mdn_clip* kp = NULL;
@@ -251,7 +261,7 @@ int main(int argc, char** argv) {
   mdn_denoiser_free(NULL);
   mdn_clip_free(NULL);
   mdn_library_free(NULL);
-  free(npy), free(points), free(out), free(via_clip), free(rotations), free(denoised_rotations), free(smooth_rotations);
+  free(npy), free(points32), free(out32), free(points), free(out), free(via_clip), free(rotations), free(denoised_rotations), free(smooth_rotations);
   if (failures) fprintf(stderr, "c_api_test: %d check(s) failed\n", failures);
   else printf("c_api_test: every check held (mdn %s)\n", mdn_version());
   return failures ? 1 : 0;

@@ -60,4 +60,18 @@ export PYTHONPATH=$prefix/lib/python3/dist-packages
 cmp "$work/cli.bvh" "$work/py.bvh" || { echo "install: the Python example's file differs from mdn denoise's"; exit 1; }
 /usr/bin/python3 "$src/tests/python/test_mdn.py" "$prefix/bin/mdn" "$work/python" "$data" 2> "$work/python.log" || { cat "$work/python.log"; exit 1; }
 tail -1 "$work/python.log"
+
+# pip install . (offline, Debian's setuptools and wheel; the build reused): into a fresh venv, the
+# module and the models from the wheel, found from where the module is installed.
+if /usr/bin/python3 -c "import ensurepip, setuptools, wheel" 2> /dev/null; then
+  /usr/bin/python3 -m venv --system-site-packages "$work/venv"
+  (cd "$src" && MDN_CMAKE_BUILD_DIR="$build" "$work/venv/bin/pip" install -q --no-build-isolation --no-index . > "$work/pip.log" 2>&1) ||
+    { cat "$work/pip.log"; exit 1; }
+  env -u PYTHONPATH "$work/venv/bin/python" -c "import mdn; assert mdn.__file__.startswith('$work/venv'), mdn.__file__; \
+assert mdn.models_dir() == '$work/venv/share/mdn/models', mdn.models_dir(); \
+assert any(m['name'] == 'mdn-denoiser' and m['available'] for m in mdn.methods())"
+  echo "install: pip install --no-build-isolation . works offline into a venv"
+else
+  echo "install: pip install . not checked (python3-venv, python3-setuptools or python3-wheel missing)"
+fi
 echo "install: the package, the consumer, the C test and the Python test pass against $prefix"

@@ -92,6 +92,16 @@ class Keypoints(unittest.TestCase):
     def test_float64_and_2d_and_named_methods_equal_the_command(self):
         self.check_same_as_cli(jittery_points(300, 17, 3).astype(np.float64), "laplacian:lambda=0.5", tag="f64")
         self.check_same_as_cli(jittery_points(300, 17, 2), "savgol", tag="two_d")
+        # into the caller's array
+        a = jittery_points(300, 17, 3).astype(np.float64)
+        out = np.empty_like(a)
+        got = mdn.denoise(a, method="gaussian", layout="coco-17", out=out)
+        self.assertTrue(got is out or np.shares_memory(got, out))
+        np.testing.assert_array_equal(out, mdn.denoise(a, method="gaussian", layout="coco-17"))
+        with self.assertRaisesRegex(mdn.InputError, "out"):
+            mdn.denoise(a, method="gaussian", layout="coco-17", out=np.empty((300, 17, 2)))
+        with self.assertRaisesRegex(mdn.InputError, "out: is the input"):
+            mdn.denoise(a, method="gaussian", layout="coco-17", out=a)
         # a non-contiguous view is converted, not misread
         a = jittery_points(300, 17, 3).astype(np.float64)
         view = a[::2]

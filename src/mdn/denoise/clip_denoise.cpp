@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "mdn/core/motion_analysis.hpp"
 #include "mdn/data/pose_vector.hpp"
@@ -102,23 +103,22 @@ Motion denoise_at_rate(const Method& d, const Motion& clip, const std::vector<in
 // Missing points (NaN) are filled per coordinate by linear interpolation between the nearest
 // frames where the point is seen (held at the ends) before the method runs, and are missing again
 // in the result: they shape nothing but their own gap. A point never seen stays NaN (its track
-// reaches the method as zeros). Returns whether any point was missing.
-bool fill_missing_points(const double* in, double* filled, int F, int P, int D) {
+// reaches the method as zeros). `work` holds the values as doubles with the gaps filled.
+template <typename T>
+void fill_missing_points(const T* in, std::vector<double>& work, int F, int P, int D) {
   const auto missing = [&](int f, int k) {
-    const double* p = in + (static_cast<size_t>(f) * P + k) * D;
-    return std::any_of(p, p + D, [](double v) { return std::isnan(v); });
+    const T* p = in + (static_cast<size_t>(f) * P + k) * D;
+    return std::any_of(p, p + D, [](T v) { return std::isnan(v); });
   };
-  bool any = false;
+  work.assign(in, in + static_cast<size_t>(F) * P * D);
   for (int k = 0; k < P; ++k) {
     std::vector<int> seen;
     for (int f = 0; f < F; ++f)
       if (!missing(f, k)) seen.push_back(f);
     if (static_cast<int>(seen.size()) == F) continue;
-    if (!any) std::copy(in, in + static_cast<size_t>(F) * P * D, filled);
-    any = true;
     for (int f = 0; f < F; ++f) {
       if (!missing(f, k)) continue;
-      double* p = filled + (static_cast<size_t>(f) * P + k) * D;
+      double* p = work.data() + (static_cast<size_t>(f) * P + k) * D;
       if (seen.empty()) {
         std::fill(p, p + D, 0.0);
         continue;
@@ -126,18 +126,15 @@ bool fill_missing_points(const double* in, double* filled, int F, int P, int D) 
       const auto it = std::lower_bound(seen.begin(), seen.end(), f);
       const int b = it == seen.end() ? seen.back() : *it, a = it == seen.begin() ? seen.front() : *(it - 1);
       const double t = b == a ? 0.0 : static_cast<double>(f - a) / (b - a);
-      const double *pa = in + (static_cast<size_t>(a) * P + k) * D, *pb = in + (static_cast<size_t>(b) * P + k) * D;
+      const T *pa = in + (static_cast<size_t>(a) * P + k) * D, *pb = in + (static_cast<size_t>(b) * P + k) * D;
       for (int c = 0; c < D; ++c) p[c] = (1 - t) * pa[c] + t * pb[c];
     }
   }
-  return any;
 }
 
-}  // namespace
-
-void denoise_keypoint_array(const Method& method, const double* in, double* out, int frames,
-                            const std::shared_ptr<const KeypointLayout>& layout, double fps, bool fill_missing,
-                            const std::string& name) {
+template <typename T>
+void denoise_keypoints(const Method& method, const T* in, double* out, int frames, const std::shared_ptr<const KeypointLayout>& layout,
+                       double fps, bool fill_missing, const std::string& name) {
   if (!layout) throw InputError(name, "keypoints need a layout");
   if (frames < 0) throw InputError(name, "a negative frame count (" + std::to_string(frames) + ")");
   ClipDescription d;
@@ -151,19 +148,39 @@ void denoise_keypoint_array(const Method& method, const double* in, double* out,
   if (frames == 0) return;
   const int P = layout->num_points(), D = layout->dims();
   const Eigen::Index channels = static_cast<Eigen::Index>(P) * D;
-  std::vector<double> filled;
-  filled.resize(static_cast<size_t>(frames) * channels);
-  const bool any_missing = fill_missing_points(in, filled.data(), frames, P, D);
+  const size_t n = static_cast<size_t>(frames) * channels;
+  bool any_missing = false;
+  for (size_t i = 0; i < n; ++i) any_missing |= std::isnan(in[i]);
+  std::vector<double> work;
+  const double* values = nullptr;
+  if constexpr (std::is_same_v<T, double>) values = in;  // read in place
+  if (any_missing) fill_missing_points(in, work, frames, P, D);
+  else if (!values) work.assign(in, in + n);
+  if (!work.empty()) values = work.data();
   TrackInfo info;
   info.kind = TrackKind::Coordinates;
   info.fps = fps;
   info.layout = layout;
   info.name = name;
-  method.denoise(row_major_view(any_missing ? filled.data() : in, frames, channels), row_major_span(out, frames, channels), info);
+  method.denoise(row_major_view(values, frames, channels), row_major_span(out, frames, channels), info);
   if (fill_missing || !any_missing) return;
-  for (size_t p = 0; p < static_cast<size_t>(frames) * P; ++p)
-    if (std::any_of(in + p * D, in + (p + 1) * D, [](double v) { return std::isnan(v); }))
+  for (size_t p = 0; p < n / D; ++p)
+    if (std::any_of(in + p * D, in + (p + 1) * D, [](T v) { return std::isnan(v); }))
       std::fill(out + p * D, out + (p + 1) * D, std::numeric_limits<double>::quiet_NaN());
+}
+
+}  // namespace
+
+void denoise_keypoint_array(const Method& method, const double* in, double* out, int frames,
+                            const std::shared_ptr<const KeypointLayout>& layout, double fps, bool fill_missing,
+                            const std::string& name) {
+  denoise_keypoints(method, in, out, frames, layout, fps, fill_missing, name);
+}
+
+void denoise_keypoint_array(const Method& method, const float* in, double* out, int frames,
+                            const std::shared_ptr<const KeypointLayout>& layout, double fps, bool fill_missing,
+                            const std::string& name) {
+  denoise_keypoints(method, in, out, frames, layout, fps, fill_missing, name);
 }
 
 std::vector<Quat> denoise_rotation_array(const Method& method, const std::shared_ptr<const Skeleton>& skeleton, const Quat* in,

@@ -65,8 +65,12 @@ Clip denoise_clip(const Method& method, const Clip& clip, const std::vector<std:
 /// The keypoint path of `denoise_clip` on a caller's row-major arrays, frames x points x dims of
 /// `layout` (NaN: a missing point), written to `out` (same shape, distinct memory). Without
 /// missing points the method reads `in` in place. InputError naming `name` for a method that
-/// cannot serve the layout or the rate.
+/// cannot serve the layout or the rate. The float overload converts the input once (engines and
+/// pose estimators hold float32); the result is in doubles either way, as mdn computes.
 void denoise_keypoint_array(const Method& method, const double* in, double* out, int frames,
+                            const std::shared_ptr<const KeypointLayout>& layout, double fps, bool fill_missing = false,
+                            const std::string& name = "keypoints");
+void denoise_keypoint_array(const Method& method, const float* in, double* out, int frames,
                             const std::shared_ptr<const KeypointLayout>& layout, double fps, bool fill_missing = false,
                             const std::string& name = "keypoints");
 /// Local rotations of every joint of `skeleton` (frames x joints, the skeleton's joint order),
