@@ -9,18 +9,12 @@
 using namespace mdn::test;
 
 namespace {
-
-const std::string kClip =
-    "HIERARCHY\nROOT hip\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
-    "  JOINT chest\n  {\n    OFFSET 0 10 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
-    "    End Site\n    {\n      OFFSET 0 5 0\n    }\n  }\n}\n"
-    "MOTION\nFrames: 3\nFrame Time: 0.0333333\n0 90 0 0 0 0 1 2 3\n0.1 90 0 1 0 0 1.5 2 3\n0.2 90 0 2 0 0 2 2 3\n";
-
+const std::string kBvh = kThreeFrameBvh;
 }  // namespace
 
 TEST(GlobalFlags, QuietIsAcceptedAfterTheSubcommand) {
   const std::string d = temp_dir("global_flags");
-  write_text(d + "/a.bvh", kClip);
+  write_text(d + "/a.bvh", kBvh);
   const RunResult loud = run_mdn({"noise", d + "/a.bvh", d + "/loud.bvh", "--seed", "3"});
   ASSERT_EQ(loud.exit_code, 0) << loud.err;
   const RunResult before = run_mdn({"-q", "noise", d + "/a.bvh", d + "/before.bvh", "--seed", "3"});

@@ -9,20 +9,14 @@
 using namespace mdn::test;
 
 namespace {
-
-const std::string kClip =
-    "HIERARCHY\nROOT hip\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
-    "  JOINT chest\n  {\n    OFFSET 0 10 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
-    "    End Site\n    {\n      OFFSET 0 5 0\n    }\n  }\n}\n"
-    "MOTION\nFrames: 3\nFrame Time: 0.0333333\n0 90 0 0 0 0 1 2 3\n0.1 90 0 1 0 0 1.5 2 3\n0.2 90 0 2 0 0 2 2 3\n";
-
+const std::string kBvh = kThreeFrameBvh;
 }  // namespace
 
 TEST(View, WritesAPageForAnyClipsAndPrintsItsPath) {
   if (!mdn::viewer_available()) GTEST_SKIP() << "the viewer's script was not built (" << mdn::viewer_script_path() << ")";
   const std::string d = temp_dir("view");
-  write_text(d + "/a.bvh", kClip);
-  write_text(d + "/b.bvh", kClip);
+  write_text(d + "/a.bvh", kBvh);
+  write_text(d + "/b.bvh", kBvh);
   const RunResult r = run_mdn({"view", d + "/a.bvh", d + "/b.bvh", "--labels", "first,second", "--out", d + "/page.html"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find(d + "/page.html"), std::string::npos) << r.out;
@@ -34,8 +28,8 @@ TEST(View, WritesAPageForAnyClipsAndPrintsItsPath) {
 
 TEST(View, RefusesBrokenOrMissingClipsAndLeavesNoPage) {
   const std::string d = temp_dir("view_bad");
-  write_text(d + "/good.bvh", kClip);
-  write_text(d + "/cut.bvh", kClip.substr(0, kClip.size() / 2));
+  write_text(d + "/good.bvh", kBvh);
+  write_text(d + "/cut.bvh", kBvh.substr(0, kBvh.size() / 2));
   for (const std::vector<std::string>& args : {std::vector<std::string>{"view", d + "/good.bvh", d + "/cut.bvh", "--out", d + "/p.html"},
                                                std::vector<std::string>{"view", d + "/good.bvh", d + "/nope.bvh", "--out", d + "/p.html"},
                                                std::vector<std::string>{"view", d + "/good.bvh", "--labels", "a,b", "--out", d + "/p.html"}}) {

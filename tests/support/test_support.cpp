@@ -150,4 +150,10 @@ std::vector<std::vector<std::string>> bvh_motion_tokens(const std::string& text)
   return rows;
 }
 
+const char* const kThreeFrameBvh =
+    "HIERARCHY\nROOT hip\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
+    "  JOINT chest\n  {\n    OFFSET 0 10 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
+    "    End Site\n    {\n      OFFSET 0 5 0\n    }\n  }\n}\n"
+    "MOTION\nFrames: 3\nFrame Time: 0.0333333\n0 90 0 0 0 0 1 2 3\n0.1 90 0 1 0 0 1.5 2 3\n0.2 90 0 2 0 0 2 2 3\n";
+
 }  // namespace mdn::test

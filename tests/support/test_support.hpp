@@ -46,6 +46,8 @@ bool python_has(const std::string& module);
 
 void write_text(const std::string& path, const std::string& text);
 std::string read_text(const std::string& path);
+/// A three-frame BVH of two joints (a hip with position channels, a chest), for command tests.
+extern const char* const kThreeFrameBvh;
 bool file_exists(const std::string& path);
 
 /// The values of a BVH text's MOTION lines, as written, one row per frame.
