@@ -3,7 +3,8 @@
 # prefix alone (no build tree, no source models: $MDN_MODELS unset) check that
 #  - the installed `mdn` finds the installed models (mdn --version lists them under the prefix);
 #  - examples/consumer configures with find_package(mdn), builds, and its C++ and C programs (the
-#    README's examples) write the file the installed `mdn denoise` writes, byte for byte;
+#    README's examples) write the file the installed `mdn denoise` writes, byte for byte; and
+#    with LibTorch hidden it configures with mdn::mdn alone and links no LibTorch;
 #  - the C test (tests/capi/c_api_test.c) compiles with `pkg-config mdn` alone and passes;
 #  - the Python test (tests/python/test_mdn.py) and the README's Python example pass with the
 #    module imported from the prefix.
@@ -47,6 +48,16 @@ cmake --build "$work/consumer" >> "$work/consumer.log"
 cmp "$work/cli.bvh" "$work/cpp.bvh" || { echo "install: the C++ example's file differs from mdn denoise's"; exit 1; }
 "$work/consumer/denoise_c" "$clip" "$work/c.bvh"
 cmp "$work/cli.bvh" "$work/c.bvh" || { echo "install: the C example's file differs from mdn denoise's"; exit 1; }
+
+# Without LibTorch: the same project, Torch hidden from find_package, gets mdn::mdn alone (the
+# classical methods) and a program that does not link LibTorch.
+cmake -S "$src/examples/consumer" -B "$work/consumer_base" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" \
+      -DCMAKE_DISABLE_FIND_PACKAGE_Torch=ON > "$work/consumer_base.log"
+cmake --build "$work/consumer_base" --target denoise_cpp >> "$work/consumer_base.log"
+if ldd "$work/consumer_base/denoise_cpp" | grep -q torch; then echo "install: mdn::mdn alone links LibTorch"; exit 1; fi
+"$work/consumer_base/denoise_cpp" "$clip" "$work/cpp_base.bvh" laplacian:lambda=0.5
+"$prefix/bin/mdn" -q denoise "$clip" "$work/cli_laplacian.bvh" --method laplacian:lambda=0.5
+cmp "$work/cli_laplacian.bvh" "$work/cpp_base.bvh" || { echo "install: mdn::mdn alone writes another file than mdn denoise"; exit 1; }
 
 export PKG_CONFIG_PATH=$prefix/lib/pkgconfig
 # shellcheck disable=SC2046

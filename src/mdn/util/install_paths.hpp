@@ -1,5 +1,6 @@
 // Where mdn finds what it ships (the trained models, the 3D viewer's script), whether it runs from
 // its build tree or from an installed prefix (`cmake --install`), and its version.
+// Public header (include/mdn/mdn.hpp).
 //
 // Contract. An installation keeps its data in PREFIX/share/mdn/ (models/, viewer/). The code
 // finds it from the file it was loaded from (the `mdn` binary, libmdn.so, the Python module):
