@@ -246,15 +246,24 @@ mdn_status mdn_denoiser_lookahead(const mdn_denoiser* denoiser, int* lookahead) 
   });
 }
 
-mdn_status mdn_denoise_clip(const mdn_denoiser* denoiser, const mdn_clip* in, mdn_clip** out) {
-  return guarded("mdn_denoise_clip", [&] {
+mdn_status mdn_denoise_clip_with(const mdn_denoiser* denoiser, const mdn_clip* in, int options, mdn_clip** out) {
+  return guarded("mdn_denoise_clip_with", [&] {
     need(denoiser, "denoiser");
     need(in, "in");
     need(out, "out");
+    if (options & ~(MDN_KEEP_ROOT | MDN_KEEP_CONTACTS | MDN_FILL_MISSING)) throw ArgumentError("unknown option bits " + std::to_string(options));
+    mdn::ClipDenoiseOptions o;
+    o.keep_root = options & MDN_KEEP_ROOT;
+    o.keep_contacts = options & MDN_KEEP_CONTACTS;
+    o.fill_missing = options & MDN_FILL_MISSING;
     const std::string name = in->file.path.empty() ? "clip" : in->file.path;
-    mdn::ClipFile result{mdn::denoise_clip(*denoiser->method, in->file.clip, {}, {}, name), in->file.source, {}, in->file.path};
+    mdn::ClipFile result{mdn::denoise_clip(*denoiser->method, in->file.clip, {}, o, name), in->file.source, {}, in->file.path};
     *out = new mdn_clip{std::move(result)};
   });
+}
+
+mdn_status mdn_denoise_clip(const mdn_denoiser* denoiser, const mdn_clip* in, mdn_clip** out) {
+  return mdn_denoise_clip_with(denoiser, in, 0, out);
 }
 
 mdn_status mdn_denoise_keypoints(const mdn_denoiser* denoiser, const double* in, double* out, int frames, int points, int dims,

@@ -90,6 +90,10 @@ MDN_API mdn_status mdn_denoiser_lookahead(const mdn_denoiser* denoiser, int* loo
 
 /* The clip denoised as `mdn denoise` does it (default options). */
 MDN_API mdn_status mdn_denoise_clip(const mdn_denoiser* denoiser, const mdn_clip* in, mdn_clip** out);
+/* The same with the command's options, or-ed: --keep-root, --keep-contacts (pin the feet while they
+ * touch the ground), --fill (keypoints: estimate missing points too). */
+enum { MDN_KEEP_ROOT = 1, MDN_KEEP_CONTACTS = 2, MDN_FILL_MISSING = 4 };
+MDN_API mdn_status mdn_denoise_clip_with(const mdn_denoiser* denoiser, const mdn_clip* in, int options, mdn_clip** out);
 /* Keypoints frames x points x dims (dims 2 or 3) of a layout: its name ("coco-17", ...), or NULL
  * for the named layout with that many points, else one of its own. `in` and `out` hold
  * frames * points * dims doubles and do not overlap. */

@@ -27,7 +27,7 @@ static void refused(mdn_status got, mdn_status want, const char* needle, const c
   check(strstr(mdn_last_error(), needle) != NULL, line);
 }
 
-/* A two-joint BVH, 60 frames at 30 fps, the knee swinging with alternating jitter. */
+/* A two-joint BVH, 60 frames at 30 fps, the knee swinging, knee and root with alternating jitter. */
 static char* make_bvh(void) {
   static char text[16384];
   int n = snprintf(text, sizeof text,
@@ -35,7 +35,7 @@ static char* make_bvh(void) {
                    " JOINT knee\n {\n  OFFSET 0 -40 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 -40 0\n"
                    "  }\n }\n}\nMOTION\nFrames: 60\nFrame Time: 0.0333333\n");
   for (int t = 0; t < 60; ++t)
-    n += snprintf(text + n, sizeof text - n, "%g 90 0 0 0 0 %g 0 0\n", 0.5 * t, 30 * sin(0.2 * t) + ((t % 2) ? 2.0 : -2.0));
+    n += snprintf(text + n, sizeof text - n, "%g 90 0 %g 0 0 %g 0 0\n", 0.5 * t, (t % 2) ? 1.0 : -1.0, 30 * sin(0.2 * t) + ((t % 2) ? 2.0 : -2.0));
   return text;
 }
 
@@ -157,6 +157,18 @@ int main(int argc, char** argv) {
   double* smooth_rotations = malloc(sizeof(double) * F * 2 * 4);
   check(mdn_clip_get_values(smooth, smooth_rotations, F * 2 * 4) == MDN_OK, "the denoised clip's values");
   check(roughness(smooth_rotations, F, 8, 4 + 3) < 0.3 * roughness(rotations, F, 8, 4 + 3), "the knee's jitter is smoothed");
+  mdn_clip* kept = NULL;
+  refused(mdn_denoise_clip_with(gaussian, clip, 8, &kept), MDN_ERROR_ARGUMENT, "option", "an unknown option bit");
+  refused(mdn_denoise_clip_with(gaussian, clip, MDN_KEEP_CONTACTS, &kept), MDN_ERROR_INPUT, "legs", "keep-contacts on a figure without legs");
+  check(kept == NULL, "no clip from a refused call");
+  check(mdn_denoise_clip_with(gaussian, clip, MDN_KEEP_ROOT, &kept) == MDN_OK && kept, "denoise_clip_with --keep-root");
+  double* kept_rotations = malloc(sizeof(double) * F * 2 * 4);
+  check(mdn_clip_get_values(kept, kept_rotations, F * 2 * 4) == MDN_OK, "its values");
+  check(kept_rotations[8] == rotations[8] && kept_rotations[11] == rotations[11], "the root's rotation is kept as read");
+  check(smooth_rotations[11] != rotations[11], "without --keep-root the root's rotation is denoised");
+  check(kept_rotations[7] == smooth_rotations[7], "the knee is denoised as without --keep-root");
+  free(kept_rotations);
+  mdn_clip_free(kept);
   snprintf(path, sizeof path, "%s/c_api_smooth.bvh", work);
   check(mdn_clip_write(smooth, path) == MDN_OK, "write the denoised clip");
   mdn_clip* back = NULL;
