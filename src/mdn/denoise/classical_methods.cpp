@@ -1,14 +1,16 @@
 // The classical methods: identity ("noisy"), keyframe interpolation, Gaussian,
-// Savitzky-Golay, Butterworth, One-Euro and the Laplacian-L1 objective (paper's Adam procedure
+// Savitzky-Golay, Butterworth, One-Euro, the Kalman filter (and its fixed-lag smoother) and the Laplacian-L1 objective (paper's Adam procedure
 // and the exact solver). Default parameters are the ones chosen on the validation split under the
 // paper protocol (30 fps; docs/results.md); laplacian-adam keeps the paper's own values. Body tracks are continuous axis-angle, so any filtered value is a valid
 // rotation; root tracks go through the same filter (denoise/clip_denoise.hpp). One-Euro is a
-// stream (causal, no lookahead); its offline run is that stream over the track.
+// stream (causal, no lookahead), the Kalman filter one with `lookahead` frames; the offline run of
+// each is its stream over the track.
 #include <fmt/format.h>
 
 #include "mdn/denoise/registry.hpp"
 #include "mdn/filters/butterworth.hpp"
 #include "mdn/filters/gaussian_filter.hpp"
+#include "mdn/filters/kalman.hpp"
 #include "mdn/filters/keyframe_interpolation.hpp"
 #include "mdn/filters/laplacian_l1.hpp"
 #include "mdn/filters/one_euro.hpp"
@@ -67,6 +69,40 @@ class OneEuroMethod : public Method {
  private:
   std::string name_;
   double mc_, b_, dc_;
+  MethodRequirements req_;
+};
+
+// The Kalman filter (cv or ca) and its fixed-lag smoother as a stream.
+class KalmanStream : public Stream {
+ public:
+  KalmanStream(int channels, double fps, KalmanModel model, double q, int lookahead) : state_(channels, fps, model, q, lookahead) {}
+  int channels() const override { return state_.channels(); }
+  int lookahead() const override { return state_.lookahead(); }
+  bool push(const double* in, double* out) override { return state_.push(in, out); }
+  bool flush(double* out) override { return state_.flush(out); }
+  void reset() override { state_.reset(); }
+
+ private:
+  KalmanLagState state_;
+};
+
+class KalmanMethod : public Method {
+ public:
+  KalmanMethod(std::string name, KalmanModel model, double q, int lookahead) : name_(std::move(name)), model_(model), q_(q) {
+    req_.lookahead = lookahead;
+  }
+  std::string name() const override { return name_; }
+  const MethodRequirements& requirements() const override { return req_; }
+
+ protected:
+  std::unique_ptr<Stream> make_stream(const TrackInfo& info, int channels) const override {
+    return std::make_unique<KalmanStream>(channels, info.fps, model_, q_, req_.lookahead);
+  }
+
+ private:
+  std::string name_;
+  KalmanModel model_;
+  double q_;
   MethodRequirements req_;
 };
 
@@ -149,6 +185,25 @@ void register_classical_methods(MethodRegistry& r) {
              const double mc = positive(s, "min_cutoff", 3), b = s.number("beta", 1), dc = positive(s, "d_cutoff", 1);
              if (b < 0) throw std::invalid_argument("method 'one-euro': beta must be non-negative");
              return std::make_unique<OneEuroMethod>("one-euro" + param_text(s, p), mc, b, dc);
+           }});
+  }
+  {
+    const std::vector<std::pair<std::string, std::string>> p = {{"model", "cv"}, {"q", "3000"}, {"lookahead", "0"}};
+    std::vector<std::string> grid;
+    for (double q : {100.0, 300.0, 1000.0, 3000.0, 10000.0, 30000.0, 1e5}) grid.push_back(fmt::format("model=cv:q={:g}", q));
+    for (double q : {1e4, 1e5, 1e6, 1e7, 1e8}) grid.push_back(fmt::format("model=ca:q={:g}", q));
+    r.add({"kalman", "classical",
+           "Kalman filter, constant velocity (cv) or acceleration (ca), q the process noise per unit measurement noise; "
+           "lookahead > 0: its fixed-lag smoother (frame t from the frames up to t + lookahead)",
+           p, grid, [p](const MethodSpec& s, const MethodContext&, const ModelStore&) {
+             const std::string model = s.string("model", "cv");
+             if (model != "cv" && model != "ca") throw std::invalid_argument("method 'kalman': model must be cv or ca");
+             const double q = positive(s, "q", 3000);
+             const int lookahead = s.integer("lookahead", 0);
+             if (lookahead < 0 || lookahead > 120) throw std::invalid_argument("method 'kalman': lookahead must be in 0..120 frames");
+             return std::make_unique<KalmanMethod>("kalman" + param_text(s, p),
+                                                   model == "cv" ? KalmanModel::ConstantVelocity : KalmanModel::ConstantAcceleration, q,
+                                                   lookahead);
            }});
   }
   {
