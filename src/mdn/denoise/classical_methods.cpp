@@ -9,6 +9,7 @@
 
 #include "mdn/denoise/registry.hpp"
 #include "mdn/filters/butterworth.hpp"
+#include "mdn/filters/causal_savgol.hpp"
 #include "mdn/filters/gaussian_filter.hpp"
 #include "mdn/filters/kalman.hpp"
 #include "mdn/filters/keyframe_interpolation.hpp"
@@ -72,10 +73,11 @@ class OneEuroMethod : public Method {
   MethodRequirements req_;
 };
 
-// The Kalman filter (cv or ca) and its fixed-lag smoother as a stream.
-class KalmanStream : public Stream {
+// A filter state with a lookahead (push, flush, reset: filters/kalman.hpp, causal_savgol.hpp) as a stream.
+template <typename State>
+class StateStream : public Stream {
  public:
-  KalmanStream(int channels, double fps, KalmanModel model, double q, int lookahead) : state_(channels, fps, model, q, lookahead) {}
+  explicit StateStream(State state) : state_(std::move(state)) {}
   int channels() const override { return state_.channels(); }
   int lookahead() const override { return state_.lookahead(); }
   bool push(const double* in, double* out) override { return state_.push(in, out); }
@@ -83,28 +85,31 @@ class KalmanStream : public Stream {
   void reset() override { state_.reset(); }
 
  private:
-  KalmanLagState state_;
+  State state_;
 };
 
-class KalmanMethod : public Method {
+// A streaming method whose streams `make` builds from the frame rate and the channel count.
+class StreamingMethod : public Method {
  public:
-  KalmanMethod(std::string name, KalmanModel model, double q, int lookahead) : name_(std::move(name)), model_(model), q_(q) {
-    req_.lookahead = lookahead;
-  }
+  using Make = std::function<std::unique_ptr<Stream>(double fps, int channels)>;
+  StreamingMethod(std::string name, int lookahead, Make make) : name_(std::move(name)), make_(std::move(make)) { req_.lookahead = lookahead; }
   std::string name() const override { return name_; }
   const MethodRequirements& requirements() const override { return req_; }
 
  protected:
-  std::unique_ptr<Stream> make_stream(const TrackInfo& info, int channels) const override {
-    return std::make_unique<KalmanStream>(channels, info.fps, model_, q_, req_.lookahead);
-  }
+  std::unique_ptr<Stream> make_stream(const TrackInfo& info, int channels) const override { return make_(info.fps, channels); }
 
  private:
   std::string name_;
-  KalmanModel model_;
-  double q_;
+  Make make_;
   MethodRequirements req_;
 };
+
+int lookahead_of(const MethodSpec& s, int most) {
+  const int l = s.integer("lookahead", 0);
+  if (l < 0 || l > most) throw std::invalid_argument("method '" + s.name + "': lookahead must be in 0.." + std::to_string(most) + " frames");
+  return l;
+}
 
 std::string param_text(const MethodSpec& s, const std::vector<std::pair<std::string, std::string>>& defaults) {
   std::string t;
@@ -199,11 +204,28 @@ void register_classical_methods(MethodRegistry& r) {
              const std::string model = s.string("model", "cv");
              if (model != "cv" && model != "ca") throw std::invalid_argument("method 'kalman': model must be cv or ca");
              const double q = positive(s, "q", 3000);
-             const int lookahead = s.integer("lookahead", 0);
-             if (lookahead < 0 || lookahead > 120) throw std::invalid_argument("method 'kalman': lookahead must be in 0..120 frames");
-             return std::make_unique<KalmanMethod>("kalman" + param_text(s, p),
-                                                   model == "cv" ? KalmanModel::ConstantVelocity : KalmanModel::ConstantAcceleration, q,
-                                                   lookahead);
+             const int lookahead = lookahead_of(s, 120);
+             const KalmanModel m = model == "cv" ? KalmanModel::ConstantVelocity : KalmanModel::ConstantAcceleration;
+             return std::make_unique<StreamingMethod>("kalman" + param_text(s, p), lookahead, [m, q, lookahead](double fps, int channels) {
+               return std::make_unique<StateStream<KalmanLagState>>(KalmanLagState(channels, fps, m, q, lookahead));
+             });
+           }});
+  }
+  {
+    const std::vector<std::pair<std::string, std::string>> p = {{"window", "13"}, {"order", "2"}, {"lookahead", "0"}};
+    std::vector<std::string> grid;
+    for (int o : {1, 2, 3})
+      for (int w : {5, 7, 9, 13, 17, 21, 25})
+        if (w > o + 1) grid.push_back(fmt::format("window={}:order={}", w, o));
+    r.add({"savgol-online", "classical",
+           "Savitzky-Golay over the `window` frames that end `lookahead` frames after the one estimated (0: causal)", p, grid,
+           [p](const MethodSpec& s, const MethodContext&, const ModelStore&) {
+             const int w = s.integer("window", 13), o = s.integer("order", 2);
+             if (w < 1 || o < 0 || o >= w) throw std::invalid_argument("method 'savgol-online': window must be above order");
+             const int lookahead = lookahead_of(s, w - 1);
+             return std::make_unique<StreamingMethod>("savgol-online" + param_text(s, p), lookahead, [w, o, lookahead](double, int channels) {
+               return std::make_unique<StateStream<CausalSavgolState>>(CausalSavgolState(channels, w, o, lookahead));
+             });
            }});
   }
   {
