@@ -93,6 +93,10 @@ class StreamingMethod : public Method {
  public:
   using Make = std::function<std::unique_ptr<Stream>(double fps, int channels)>;
   StreamingMethod(std::string name, int lookahead, Make make) : name_(std::move(name)), make_(std::move(make)) { req_.lookahead = lookahead; }
+  void set_min_fps(double fps, std::string reason) {
+    req_.min_fps = fps;
+    req_.min_fps_reason = std::move(reason);
+  }
   std::string name() const override { return name_; }
   const MethodRequirements& requirements() const override { return req_; }
 
@@ -209,6 +213,23 @@ void register_classical_methods(MethodRegistry& r) {
              return std::make_unique<StreamingMethod>("kalman" + param_text(s, p), lookahead, [m, q, lookahead](double fps, int channels) {
                return std::make_unique<StateStream<KalmanLagState>>(KalmanLagState(channels, fps, m, q, lookahead));
              });
+           }});
+  }
+  {
+    const std::vector<std::pair<std::string, std::string>> p = {{"cutoff", "3"}, {"order", "2"}};
+    std::vector<std::string> grid;
+    for (int o : {1, 2, 3})
+      for (double c : {1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0}) grid.push_back(fmt::format("cutoff={:g}:order={}", c, o));
+    r.add({"butterworth-online", "classical", "Butterworth low-pass run forward only (causal), cutoff in Hz", p, grid,
+           [p](const MethodSpec& s, const MethodContext&, const ModelStore&) {
+             const double c = positive(s, "cutoff", 3);
+             const int o = s.integer("order", 2);
+             if (o < 1 || o > 12) throw std::invalid_argument("method 'butterworth-online': order must be in 1..12");
+             auto m = std::make_unique<StreamingMethod>("butterworth-online" + param_text(s, p), 0, [c, o](double fps, int channels) {
+               return std::make_unique<StateStream<IirStreamState>>(IirStreamState(channels, butterworth_lowpass(o, c, fps)));
+             });
+             m->set_min_fps(2 * c, fmt::format("butterworth-online: cutoff {:g} Hz is not below the Nyquist rate (half the frame rate)", c));
+             return m;
            }});
   }
   {

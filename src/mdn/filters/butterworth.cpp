@@ -1,5 +1,7 @@
 #include "mdn/filters/butterworth.hpp"
 
+#include <limits>
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <complex>
@@ -38,8 +40,10 @@ std::vector<double> lfilter(const IirCoefficients& c, const std::vector<double>&
   return y;
 }
 
+}  // namespace
+
 // scipy.signal.lfilter_zi: the state of a filter that has seen a unit step forever.
-std::vector<double> lfilter_zi(const IirCoefficients& c) {
+std::vector<double> iir_steady_state(const IirCoefficients& c) {
   const int n = static_cast<int>(c.a.size()) - 1;
   if (n <= 0) return {};
   Eigen::MatrixXd M = Eigen::MatrixXd::Identity(n, n);
@@ -52,7 +56,33 @@ std::vector<double> lfilter_zi(const IirCoefficients& c) {
   return std::vector<double>(zi.data(), zi.data() + n);
 }
 
-}  // namespace
+IirStreamState::IirStreamState(int channels, IirCoefficients c) : c_(std::move(c)), zi_(iir_steady_state(c_)) {
+  if (channels < 1) throw std::invalid_argument("butterworth: at least one channel");
+  z_.assign(channels, std::vector<double>(zi_.size()));
+  last_.assign(channels, std::numeric_limits<double>::quiet_NaN());
+}
+
+bool IirStreamState::push(const double* x, double* y) {
+  const size_t n = c_.a.size();
+  for (int ch = 0; ch < channels(); ++ch) {
+    double v = x[ch];
+    if (std::isnan(v)) v = last_[ch];  // missing: the last value seen again
+    if (std::isnan(v)) {
+      y[ch] = v;
+      continue;
+    }
+    std::vector<double>& z = z_[ch];
+    if (std::isnan(last_[ch]))  // the first value: the state of a filter that has seen it forever
+      for (size_t i = 0; i < z.size(); ++i) z[i] = zi_[i] * v;
+    last_[ch] = v;
+    const double yt = c_.b[0] * v + (n > 1 ? z[0] : 0.0);
+    for (size_t i = 1; i < n; ++i) z[i - 1] = (i < n - 1 ? z[i] : 0.0) + c_.b[i] * v - c_.a[i] * yt;
+    y[ch] = yt;
+  }
+  return true;
+}
+
+void IirStreamState::reset() { last_.assign(channels(), std::numeric_limits<double>::quiet_NaN()); }
 
 IirCoefficients butterworth_lowpass(int order, double cutoff_hz, double fps) {
   if (order < 1 || order > 12) throw std::invalid_argument("Butterworth order must be in 1..12");
@@ -91,7 +121,7 @@ Track butterworth_filtfilt(const Track& x, double cutoff_hz, double fps, int ord
   const int n = static_cast<int>(x.rows());
   if (n == 0) return x;
   const int pad = std::min(n - 1, 3 * static_cast<int>(c.a.size()));
-  const std::vector<double> zi = lfilter_zi(c);
+  const std::vector<double> zi = iir_steady_state(c);
   Track out(n, x.cols());
   std::vector<double> ext(n + 2 * pad), z(zi.size());
   for (Eigen::Index ch = 0; ch < x.cols(); ++ch) {
