@@ -50,6 +50,7 @@ void add_eval(CLI::App& app, Cli& cli) {
   cmd->add_option("--tune", opt->o.tune_metric, "Metric the validation grid minimises: mse | mpjpe")->capture_default_str();
   cmd->add_option("--split", opt->o.split, "Split the methods are measured on: test | validation (to choose among models without test; the tuned filters are then measured on their tuning windows)")->capture_default_str();
   cmd->add_option("--noise-space", opt->o.noise_space, "auto | axis-angle | rotation: where the noise is added (auto: axis-angle on skeletons with aligned frames such as CMU's, R exp(e) on rotations otherwise, e.g. Bandai)")->capture_default_str();
+  cmd->add_option("--streaming", opt->o.lookahead, "The streaming evaluation at this lookahead (frames): each method fed one frame at a time, frame t estimated from the frames up to t + LOOKAHEAD only (streaming methods: one-euro, kalman, savgol-online, butterworth-online)");
   cmd->add_flag("--keep-contacts", opt->o.keep_contacts, "Measure each method a second time with its output's feet pinned on the contacts detected on the noisy window (row METHOD +keep-contacts)");
   cmd->add_option("--json", opt->json_out, "Write the tables as JSON");
   cmd->add_option("--csv", opt->csv_out, "Write the tables as CSV");
@@ -141,6 +142,7 @@ void add_eval(CLI::App& app, Cli& cli) {
     }
     if (opt->o.methods.empty()) throw InputError("--methods", "no method given");
     if (opt->o.tune_windows < 0) throw InputError("--tune-windows", "expected 0 or more windows");
+    if (opt->o.lookahead < -1) throw InputError("--streaming", "expected a lookahead of 0 or more frames");
     if (opt->o.windows < 1 || opt->o.length < 3) throw InputError("--windows/--length", "need at least 1 window of 3 frames");
     opt->o.context = method_context(opt->models);
     opt->o.registry = &cli.registry;

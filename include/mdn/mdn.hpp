@@ -11,7 +11,8 @@
 //   errors      io/input_error.hpp (InputError: "file:line: what", the CLI's exit 2)
 //   methods     denoise/registry.hpp (MethodRegistry, the method strings of `mdn methods`),
 //               denoise/method.hpp (Method, Stream, TrackInfo), denoise/requirements.hpp,
-//               denoise/method_spec.hpp, denoise/model_cache.hpp, filters/track.hpp (views)
+//               denoise/method_spec.hpp, denoise/model_cache.hpp, filters/track.hpp (views),
+//               denoise/stream_run.hpp (a method fed one frame at a time, its lookahead checked)
 //   driving     denoise/clip_denoise.hpp (a method over a whole clip), denoise/default_method.hpp
 //   feet        feet/foot_rig.hpp (legs of any skeleton), feet/contacts.hpp (contact detection),
 //               feet/foot_metrics.hpp (skating, penetration), feet/keep_contacts.hpp (leg IK pins)
@@ -38,6 +39,7 @@
 #include "mdn/denoise/model_cache.hpp"
 #include "mdn/denoise/registry.hpp"
 #include "mdn/denoise/requirements.hpp"
+#include "mdn/denoise/stream_run.hpp"
 #include "mdn/feet/contacts.hpp"
 #include "mdn/feet/foot_metrics.hpp"
 #include "mdn/feet/foot_rig.hpp"

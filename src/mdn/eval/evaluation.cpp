@@ -1,5 +1,7 @@
 #include "mdn/eval/evaluation.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "mdn/io/input_error.hpp"
@@ -88,6 +90,7 @@ std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
   for (size_t t = 0; t < specs.size(); ++t) {
     specs[t].noise.space = space;
     if (space == NoiseSpace::Rotation) titles[t] += " on rotations, R exp(e) (MSE: squared geodesic angle / 3)";
+    if (o.lookahead >= 0) titles[t] += ", streaming at lookahead " + std::to_string(o.lookahead);
   }
   const auto& val = clips.validation;
   const auto& test = clips.test;
@@ -128,15 +131,32 @@ std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
       }
       const MethodInfo* info = reg.find(ms.name);
       if (!info) reg.make(ms, o.context);  // the InputError naming the unknown method
+      const bool grid_search = ms.params.empty() && !info->grid.empty();
+      // Streaming: a method with a lookahead parameter runs at the table's lookahead.
+      const auto at_lookahead = [&](MethodSpec spec) {
+        const auto has = [](const auto& list) { return std::any_of(list.begin(), list.end(), [](const auto& kv) { return kv.first == "lookahead"; }); };
+        if (o.lookahead >= 0 && !has(spec.params) && has(info->parameters)) spec.params.emplace_back("lookahead", std::to_string(o.lookahead));
+        return spec;
+      };
+      const auto make = [&](const MethodSpec& spec) {
+        auto d = reg.make(at_lookahead(spec), o.context);
+        if (o.lookahead >= 0 && !d->requirements().streams())
+          throw InputError("--streaming", d->name() + " does not stream: it needs the whole window at once");
+        if (o.lookahead >= 0 && d->requirements().lookahead > o.lookahead)
+          throw InputError("--lookahead", d->name() + " reads " + std::to_string(d->requirements().lookahead) + " frames ahead, more than " +
+                                              std::to_string(o.lookahead));
+        return d;
+      };
+      const MethodRunOptions run{false, o.lookahead >= 0};
       std::string chosen;
       std::vector<std::pair<std::string, double>> scores;
       MethodSpec use = ms;
-      if (ms.params.empty() && !info->grid.empty()) {
+      if (grid_search) {
         double best = 1e300;
         for (const auto& g : info->grid) {
           MethodSpec cand = MethodSpec::parse(ms.name + ":" + g);
-          auto d = reg.make(cand, o.context);
-          const MethodRow r = evaluate_method(*d, vset);
+          auto d = make(cand);
+          const MethodRow r = evaluate_method(*d, vset, run);
           const double score = o.tune_metric == "mpjpe" ? r.mpjpe_mm : r.mse;
           scores.emplace_back(g, score);
           if (score < best) {
@@ -145,12 +165,12 @@ std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
           }
           bar.update(++step, ms.name + " " + g);
         }
-        chosen = use.text();
+        chosen = at_lookahead(use).text();
       }
-      const auto d = reg.make(use, o.context);
+      const auto d = make(use);
       for (bool keep : {false, true}) {
         if (keep && !o.keep_contacts) break;
-        MethodRow row = evaluate_method(*d, tset, MethodRunOptions{keep});
+        MethodRow row = evaluate_method(*d, tset, MethodRunOptions{keep, run.streaming});
         row.chosen_on_validation = chosen;
         row.validation_scores = scores;
         table.rows.push_back(row);

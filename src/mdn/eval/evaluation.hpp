@@ -55,6 +55,11 @@ struct EvalOptions {
   /// contacts detected on the noisy window: a second row "METHOD +keep-contacts", with the
   /// parameters chosen for the first.
   bool keep_contacts = false;
+  /// >= 0: the streaming evaluation at this lookahead: every method is fed one frame at a time
+  /// (denoise/stream_run.hpp), so that frame t's estimate uses the frames up to t + lookahead
+  /// only; methods with a `lookahead` parameter get this one (on the grid too), methods that do
+  /// not stream or need a longer lookahead are refused.
+  int lookahead = -1;
 };
 
 /// The clips of a data folder by the PROTOCOL.md subject split, prepared as the dataset prepares

@@ -1,5 +1,8 @@
 #include "mdn/eval/protocol.hpp"
 
+#include "mdn/denoise/stream_run.hpp"
+#include "mdn/io/input_error.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <random>
@@ -79,6 +82,8 @@ void add_edge_accel(const Eigen::MatrixX3d& pe, const Eigen::MatrixX3d& pc, int 
 MethodRow evaluate_method(const Method& method, const WindowSet& set, const MethodRunOptions& options) {
   MethodRow row;
   row.method = method.name() + (options.keep_contacts ? " +keep-contacts" : "");
+  if (options.streaming && !method.requirements().streams())
+    throw InputError("--streaming", method.name() + " does not stream: it needs the whole window at once");
   const std::vector<int> legs = leg_joints(set.feet);
   double edge_near = 0, edge_away = 0;
   long n_near = 0, n_away = 0;
@@ -92,7 +97,7 @@ MethodRow evaluate_method(const Method& method, const WindowSet& set, const Meth
   for (const auto& w : set.windows) {
     info.skeleton = w.clean_motion.shared_skeleton();
     const auto t0 = std::chrono::steady_clock::now();
-    PoseMatrix est = method.denoise(w.noisy, info);
+    PoseMatrix est = options.streaming ? run_as_stream(method, view_of(w.noisy), info) : method.denoise(w.noisy, info);
     const auto t1 = std::chrono::steady_clock::now();
     if (options.keep_contacts && !set.feet.empty()) {
       Motion m = w.clean_motion;

@@ -72,6 +72,7 @@ inline constexpr int kEdgeRadius = 5;
 
 struct MethodRunOptions {
   bool keep_contacts = false;  // pin the feet (feet/keep_contacts.hpp) on the contacts detected on the noisy window
+  bool streaming = false;      // each window fed one frame at a time (denoise/stream_run.hpp)
 };
 
 MethodRow evaluate_method(const Method& method, const WindowSet& set, const MethodRunOptions& options = {});
