@@ -14,6 +14,16 @@ CausalSavgolState::CausalSavgolState(int channels, int window, int order, int lo
   if (window < 1 || order < 0 || order >= window) throw std::invalid_argument("savgol: window must be above order");
   if (lookahead < 0 || lookahead >= window) throw std::invalid_argument("savgol: lookahead must be in 0..window - 1");
   ring_.assign(static_cast<size_t>(window) * channels, 0.0);
+  // A full window without gaps, the common case: the fit's value at t is a fixed weighted sum.
+  Eigen::MatrixXd basis(window, order + 1);
+  for (int i = 0; i < window; ++i) {
+    const double u = static_cast<double>(i - (window - 1 - lookahead));
+    double p = 1;
+    for (int k = 0; k <= order; ++k, p *= u) basis(i, k) = p;
+  }
+  const Eigen::MatrixXd pinv = basis.completeOrthogonalDecomposition().pseudoInverse();
+  weights_.resize(window);
+  for (int i = 0; i < window; ++i) weights_[i] = pinv(0, i);
 }
 
 // The fit over the frames [max(0, last - window + 1), last] held in the ring, evaluated at t.
@@ -29,6 +39,19 @@ void CausalSavgolState::estimate(long t, long last, double* y) const {
   Eigen::VectorXd z(m);
   std::vector<int> seen;
   for (int c = 0; c < channels_; ++c) {
+    if (m == window_ && t - begin == window_ - 1 - lookahead_) {
+      double sum = 0;
+      bool gap = false;
+      for (int i = 0; i < m; ++i) {
+        const double v = ring_[static_cast<size_t>((begin + i) % window_) * channels_ + c];
+        gap |= std::isnan(v);
+        sum += weights_[i] * v;
+      }
+      if (!gap) {
+        y[c] = sum;
+        continue;
+      }
+    }
     seen.clear();
     for (int i = 0; i < m; ++i) {
       z[i] = ring_[static_cast<size_t>((begin + i) % window_) * channels_ + c];

@@ -25,7 +25,8 @@ class CausalSavgolState {
  private:
   void estimate(long t, long last, double* y) const;
   int channels_, window_, order_, lookahead_;
-  std::vector<double> ring_;  // window_ frames x channels_
+  std::vector<double> ring_;     // window_ frames x channels_
+  std::vector<double> weights_;  // the fit's value at t as a weighted sum of a full window
   long pushed_ = 0, handed_ = 0;
 };
 
