@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # Regenerates docs/results.md: every table is written by `mdn eval --markdown` (nothing typed).
 # Usage: scripts/make_results.sh [--with-latent] [--only PART,...]
-#   parts: cmu bandai cross unseen seams feet keypoints latent bandai_latent (default: all but the last two;
+#   parts: cmu bandai cross unseen seams feet keypoints streaming latent bandai_latent (default: all but the last two;
 #   --with-latent adds them, about 20 minutes). docs/results.md is always assembled from every
 #   table file there is, so one part can be measured again without the others.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 data="${MDN_DATA:-../shared/data}/cmu"
 bandai="${MDN_DATA:-../shared/data}/bandai"
-parts="cmu bandai cross unseen seams feet keypoints"
+parts="cmu bandai cross unseen seams feet keypoints streaming"
 while [ $# -gt 0 ]; do
   case "$1" in
     --with-latent) parts="$parts latent bandai_latent" ;;
@@ -83,6 +83,12 @@ if want bandai_latent; then
       --methods "noisy,latent-interp-linear,latent-interp-cubic,latent-descent,sinusoid-dict,gaussian,laplacian$paper_net$agnostic" \
       --markdown "$out/bandai_latent.md" > /dev/null
   fi
+fi
+if want streaming; then
+  for L in 0 1 2 4 8; do
+    "$mdn" -q eval --data "$data" --protocol paper --streaming "$L" --methods one-euro,kalman,savgol-online,butterworth-online \
+      --markdown "$out/streaming_L$L.md" > /dev/null
+  done
 fi
 show() { if [ -f "$out/$1.md" ]; then cat "$out/$1.md"; else echo "(not measured yet: scripts/make_results.sh writes $out/$1.md)"; fi; }
 {
@@ -175,6 +181,20 @@ show() { if [ -f "$out/$1.md" ]; then cat "$out/$1.md"; else echo "(not measured
   echo "model ships yet. \"affected MPJPE\": the point-frames the noise swapped left for right or missed, alone."
   echo
   show keypoints
+  echo
+  echo "## Streaming: each frame as it arrives (CMU, paper protocol, sigma 0.1)"
+  echo
+  echo "\`mdn eval --streaming LOOKAHEAD\`: every window is fed to the method one frame at a time (denoise/stream_run.hpp), so"
+  echo "the estimate of frame t uses the frames up to t + lookahead only; each method is tuned on validation at each lookahead."
+  echo "The offline default, for comparison: the mdn-denoiser row of the paper protocol table above. No learned streaming model"
+  echo "ships yet (docs/streaming.md)."
+  echo
+  if ls "$out"/streaming_L*.md > /dev/null 2>&1; then
+    /usr/bin/python3 scripts/streaming_summary.py $(ls "$out"/streaming_L*.md | sort -V)
+    for f in $(ls "$out"/streaming_L*.md | sort -V); do echo; cat "$f"; done
+  else
+    echo "(not measured yet: scripts/make_results.sh --only streaming)"
+  fi
   if [ -f "$out/latent.md" ]; then
     echo
     echo "## Latent-space methods (paper section 4), shipped prior"

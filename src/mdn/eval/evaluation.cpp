@@ -153,9 +153,19 @@ std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
       MethodSpec use = ms;
       if (grid_search) {
         double best = 1e300;
+        std::string refused;
         for (const auto& g : info->grid) {
           MethodSpec cand = MethodSpec::parse(ms.name + ":" + g);
-          auto d = make(cand);
+          std::unique_ptr<const Method> d;
+          try {
+            d = make(cand);
+          } catch (const InputError& e) {
+            // Streaming: a candidate that cannot run at this lookahead (a window shorter than it) is left out.
+            if (o.lookahead < 0) throw;
+            if (refused.empty()) refused = e.what();
+            bar.update(++step, ms.name + " " + g);
+            continue;
+          }
           const MethodRow r = evaluate_method(*d, vset, run);
           const double score = o.tune_metric == "mpjpe" ? r.mpjpe_mm : r.mse;
           scores.emplace_back(g, score);
@@ -165,6 +175,7 @@ std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
           }
           bar.update(++step, ms.name + " " + g);
         }
+        if (scores.empty()) throw InputError("--streaming", "no " + ms.name + " candidate runs at lookahead " + std::to_string(o.lookahead) + ": " + refused);
         chosen = at_lookahead(use).text();
       }
       const auto d = make(use);
