@@ -20,14 +20,7 @@ using namespace mdn::test;
 
 namespace {
 
-Track noisy_sine(int frames, int channels, int seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> n(0, 0.1);
-  Track x(frames, channels);
-  for (int t = 0; t < frames; ++t)
-    for (int c = 0; c < channels; ++c) x(t, c) = std::sin(0.13 * t + c) + n(rng);
-  return x;
-}
+Track noisy_sine(int frames, int channels, int seed) { return noisy_sines(frames, channels, seed, 0.13); }
 
 Track run_stream(const std::string& spec, const Track& x) {
   MethodRegistry reg;

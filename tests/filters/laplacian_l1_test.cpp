@@ -4,17 +4,12 @@
 
 #include <random>
 
+#include "support/test_support.hpp"
+
 using namespace mdn;
 
 namespace {
-Track noisy_track(int n, int c, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> g(0, 0.1);
-  Track y(n, c);
-  for (int i = 0; i < n; ++i)
-    for (int k = 0; k < c; ++k) y(i, k) = std::sin(0.1 * i + k) + g(rng);
-  return y;
-}
+Track noisy_track(int n, int c, unsigned seed) { return mdn::test::noisy_sines(n, c, seed); }
 }  // namespace
 
 TEST(LaplacianL1, ExactSolverSatisfiesTheOptimalityConditions) {

@@ -156,4 +156,13 @@ const char* const kThreeFrameBvh =
     "    End Site\n    {\n      OFFSET 0 5 0\n    }\n  }\n}\n"
     "MOTION\nFrames: 3\nFrame Time: 0.0333333\n0 90 0 0 0 0 1 2 3\n0.1 90 0 1 0 0 1.5 2 3\n0.2 90 0 2 0 0 2 2 3\n";
 
+mdn::Track noisy_sines(int frames, int channels, unsigned seed, double frequency) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0, 0.1);
+  mdn::Track y(frames, channels);
+  for (int i = 0; i < frames; ++i)
+    for (int k = 0; k < channels; ++k) y(i, k) = std::sin(frequency * i + k) + g(rng);
+  return y;
+}
+
 }  // namespace mdn::test

@@ -46,6 +46,8 @@ bool python_has(const std::string& module);
 
 void write_text(const std::string& path, const std::string& text);
 std::string read_text(const std::string& path);
+/// `channels` sines sin(frequency * t + c) with Gaussian noise of sigma 0.1 (seeded).
+mdn::Track noisy_sines(int frames, int channels, unsigned seed, double frequency = 0.1);
 /// A three-frame BVH of two joints (a hip with position channels, a chest), for command tests.
 extern const char* const kThreeFrameBvh;
 bool file_exists(const std::string& path);
