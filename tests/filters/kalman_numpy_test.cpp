@@ -150,7 +150,9 @@ TEST(Kalman, ConstantsAndRampsPassThroughTheConstantVelocityModel) {
   for (int t = 0; t < 200; ++t) {
     const double x = 5 + 0.25 * t;
     if (k.push(&x, &y)) {
-      if (out > 20) EXPECT_NEAR(y, 5 + 0.25 * out, 1e-6) << "frame " << out;
+      if (out > 20) {
+        EXPECT_NEAR(y, 5 + 0.25 * out, 1e-6) << "frame " << out;
+      }
       ++out;
     }
   }
