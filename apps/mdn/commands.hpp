@@ -17,7 +17,7 @@ struct Cli {
   MethodRegistry registry;
 };
 
-/// `mdn --version`: the version and each shipped model the methods use (kind, format, size, CRC-32).
+/// `mdn --version`: the version and each model of the models folder or needed by a method (kind, format, size, CRC-32, users).
 std::string version_text(const MethodRegistry& registry);
 /// The exact command line, quoted where a shell would need it.
 std::string quoted_command_line(int argc, char** argv);

@@ -1,5 +1,6 @@
-// mdn --version: the program's version, then each shipped model the methods use, with what
-// identifies it: its sidecar's kind and format version, its size and its CRC-32.
+// mdn --version: the program's version, then each model in the models folder and each one the
+// methods need, with what identifies it: its sidecar's kind and format version, its size, its
+// CRC-32, and the methods of this build that use it.
 #include <fmt/format.h>
 #include <zlib.h>
 
@@ -35,9 +36,11 @@ std::string version_text(const MethodRegistry& registry) {
   std::map<std::string, std::vector<std::string>> users;  // model file -> methods
   for (const auto& m : registry.all())
     if (!m.shipped_model.empty()) users[m.shipped_model].push_back(m.name);
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(registry.models_dir(), ec))
+    if (e.path().extension() == ".pt") users[e.path().filename().string()];
   for (const auto& [file, methods] : users) {
     const fs::path path = fs::path(registry.models_dir()) / file;
-    std::error_code ec;
     if (!fs::is_regular_file(path, ec)) {
       s += fmt::format("  {:<18} absent ({})\n", file, fmt::join(methods, ", "));
       continue;
@@ -53,7 +56,7 @@ std::string version_text(const MethodRegistry& registry) {
       }
     }
     s += fmt::format("  {:<18} {} format {}, {:.1f} MB, crc32 {:08x} ({})\n", file, kind, format, fs::file_size(path) / 1e6,
-                     crc32_of(path.string()), fmt::join(methods, ", "));
+                     crc32_of(path.string()), methods.empty() ? std::string("no method's default: give it with --prior or --model") : fmt::format("{}", fmt::join(methods, ", ")));
   }
   s.pop_back();
   return s;
