@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "mdn/denoise/stream_run.hpp"
 #include "mdn/io/input_error.hpp"
 
 namespace mdn {
@@ -57,19 +58,7 @@ std::unique_ptr<Stream> Method::open_stream(const TrackInfo& info, int channels)
 void Method::run(const TrackView& in, TrackSpan out, const TrackInfo& info) const {
   const auto stream = make_stream(info, static_cast<int>(in.cols()));
   if (!stream) throw std::logic_error(name() + " has neither an offline run nor a stream");
-  const Eigen::Index F = in.rows(), C = in.cols();
-  std::vector<double> frame(C), estimate(C);
-  Eigen::Index next = 0;
-  auto emit = [&] {
-    for (Eigen::Index c = 0; c < C; ++c) out(next, c) = estimate[c];
-    ++next;
-  };
-  for (Eigen::Index t = 0; t < F; ++t) {
-    for (Eigen::Index c = 0; c < C; ++c) frame[c] = in(t, c);
-    if (stream->push(frame.data(), estimate.data())) emit();
-  }
-  while (next < F && stream->flush(estimate.data())) emit();
-  if (next != F) throw std::logic_error(name() + ": its stream handed out " + std::to_string(next) + " of " + std::to_string(F) + " frames");
+  push_frames(*stream, name(), in, out, info.name);
 }
 
 std::unique_ptr<Stream> Method::make_stream(const TrackInfo&, int) const { return nullptr; }

@@ -10,9 +10,15 @@
 // method, the frame and its declared lookahead. An offline `run` of the method is never used.
 #pragma once
 
+#include <string>
+
 #include "mdn/denoise/method.hpp"
 
 namespace mdn {
+
+/// The loop both use (and Method's default offline run): every frame of `in` pushed, then the
+/// flushes, each estimate written to `out`, the stream held to its own lookahead as above.
+void push_frames(Stream& stream, const std::string& method, const TrackView& in, TrackSpan out, const std::string& name);
 
 Track run_as_stream(const Method& method, const TrackView& in, const TrackInfo& info);
 
