@@ -91,7 +91,12 @@ void check_positive(const char* what, int n) {
   if (n <= 0) throw ArgumentError(std::string(what) + " must be positive, not " + std::to_string(n));
 }
 
-bool overlap(const double* a, const double* b, size_t n) { return a < b + n && b < a + n; }
+// Whether na values at a and nb values at b share any byte.
+template <typename A, typename B>
+bool overlap(const A* a, size_t na, const B* b, size_t nb) {
+  const char *pa = reinterpret_cast<const char*>(a), *pb = reinterpret_cast<const char*>(b);
+  return pa < pb + nb * sizeof(B) && pb < pa + na * sizeof(A);
+}
 
 template <typename T>
 void denoise_keypoints(const mdn_denoiser* denoiser, const T* in, double* out, int frames, int points, int dims, double fps,
@@ -103,9 +108,7 @@ void denoise_keypoints(const mdn_denoiser* denoiser, const T* in, double* out, i
   check_positive("points", points);
   if (dims != 2 && dims != 3) throw ArgumentError("dims must be 2 or 3, not " + std::to_string(dims));
   const size_t n = static_cast<size_t>(frames) * points * dims;
-  const char* in_bytes = reinterpret_cast<const char*>(in);
-  const char* out_bytes = reinterpret_cast<const char*>(out);
-  if (in_bytes < out_bytes + n * sizeof(double) && out_bytes < in_bytes + n * sizeof(T)) throw ArgumentError("in and out overlap");
+  if (overlap(in, n, out, n)) throw ArgumentError("in and out overlap");
   const auto l = mdn::resolve_layout(layout ? layout : "", points, dims, "keypoints");
   mdn::denoise_keypoint_array(*denoiser->method, in, out, frames, l, fps, false, "keypoints");
 }
@@ -288,7 +291,7 @@ mdn_status mdn_denoise_rotations(const mdn_denoiser* denoiser, const mdn_clip* s
     check_positive("frames", frames);
     if (joints != sk->num_joints()) throw ArgumentError("joints is " + std::to_string(joints) + ", the skeleton has " + std::to_string(sk->num_joints()));
     const size_t n = static_cast<size_t>(frames) * joints * 4;
-    if (overlap(in, out, n)) throw ArgumentError("in and out overlap");
+    if (overlap(in, n, out, n)) throw ArgumentError("in and out overlap");
     std::vector<mdn::Quat> q(static_cast<size_t>(frames) * joints);
     for (size_t i = 0; i < q.size(); ++i) q[i] = mdn::Quat(in[4 * i], in[4 * i + 1], in[4 * i + 2], in[4 * i + 3]);
     const std::vector<mdn::Quat> r = mdn::denoise_rotation_array(*denoiser->method, sk, q.data(), frames, fps, {}, "rotations");
