@@ -85,8 +85,10 @@ if want bandai_latent; then
   fi
 fi
 if want streaming; then
+  learned_stream=""  # the learned streaming models' rows, where they ship
+  ls models/mdn-stream-L*.pt > /dev/null 2>&1 && learned_stream=",mdn-stream"
   for L in 0 1 2 4 8; do
-    "$mdn" -q eval --data "$data" --protocol paper --streaming "$L" --methods one-euro,kalman,savgol-online,butterworth-online \
+    "$mdn" -q eval --data "$data" --protocol paper --streaming "$L" --methods "one-euro,kalman,savgol-online,butterworth-online$learned_stream" \
       --markdown "$out/streaming_L$L.md" > /dev/null
   done
 fi

@@ -72,5 +72,9 @@ if(MDN_PYTHON_MODULE)
     set_tests_properties(Install.PackageConsumerCAndPythonAgainstAPrefix PROPERTIES TIMEOUT 1200)
   endif()
 endif()
+# `mdn stream` driven over pipes by a second process (tests/cli/stream_pipe_test.py).
+add_test(NAME Stream.PipedFramesInTimeAndEqualToTheOfflineRun
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/stream_pipe_test.py $<TARGET_FILE:mdn> ${CMAKE_CURRENT_BINARY_DIR}/stream_work ${MDN_TEST_DATA})
+set_tests_properties(Stream.PipedFramesInTimeAndEqualToTheOfflineRun PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 add_test(NAME Architecture.ReadmeExamplesAreTheTestedPrograms
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_readme_examples.py ${CMAKE_SOURCE_DIR})

@@ -37,5 +37,6 @@ void add_plot(CLI::App& app, Cli& cli);
 void add_report(CLI::App& app, Cli& cli);
 void add_demo(CLI::App& app, Cli& cli);
 void add_view(CLI::App& app, Cli& cli);
+void add_stream(CLI::App& app, Cli& cli);
 
 }  // namespace mdn::cli

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   mdn::cli::add_report(app, cli);
   mdn::cli::add_demo(app, cli);
   mdn::cli::add_view(app, cli);
+  mdn::cli::add_stream(app, cli);
 #ifdef MDN_WITH_TORCH
   mdn::cli::add_train_prior(app, cli);
   mdn::cli::add_eval_prior(app, cli);

@@ -39,6 +39,7 @@
 #include "mdn/denoise/model_cache.hpp"
 #include "mdn/denoise/registry.hpp"
 #include "mdn/denoise/requirements.hpp"
+#include "mdn/denoise/motion_stream.hpp"
 #include "mdn/denoise/stream_run.hpp"
 #include "mdn/feet/contacts.hpp"
 #include "mdn/feet/foot_metrics.hpp"

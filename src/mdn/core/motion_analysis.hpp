@@ -18,5 +18,7 @@ int motion_root(const Motion& m);
 /// Joints whose local rotation moves by more than `tolerance_rad` (geodesic, from the first
 /// frame) in frames [begin, end), or whose translation moves by more than 1e-6 of the rest height.
 std::vector<int> animated_joints(const Motion& m, int begin = 0, int end = -1, double tolerance_rad = 1e-3);
+/// The test `animated_joints` makes: joint j at frame fa of `a` against frame fr of `ref`.
+bool joint_moved(const Motion& a, int fa, const Motion& ref, int fr, int j, double tolerance_rad = 1e-3);
 
 }  // namespace mdn

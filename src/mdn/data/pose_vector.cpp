@@ -1,5 +1,7 @@
 #include "mdn/data/pose_vector.hpp"
 
+#include <algorithm>
+
 #include "mdn/core/motion_analysis.hpp"
 #include "mdn/io/input_error.hpp"
 #include "mdn/io/reference_pose.hpp"
@@ -7,15 +9,26 @@
 
 namespace mdn {
 
-std::vector<int> default_body_joints(const Motion& m) {
+std::vector<int> candidate_body_joints(const Skeleton& s, int root) {
   std::vector<int> out;
-  if (is_smpl_skeleton(m.skeleton())) {
-    for (int j = 1; j <= 21; ++j) out.push_back(m.skeleton().find(smpl_joint_names()[j]));
+  if (is_smpl_skeleton(s)) {
+    for (int j = 1; j <= 21; ++j) out.push_back(s.find(smpl_joint_names()[j]));
     return out;
   }
-  const int root = motion_root(m);
-  for (int j : animated_joints(m, has_reference_tpose(m) ? 1 : 0))
-    if (j > root && m.skeleton().has_full_rotation(j)) out.push_back(j);
+  for (int j = root + 1; j < s.num_joints(); ++j)
+    if (s.has_full_rotation(j)) out.push_back(j);
+  return out;
+}
+
+bool candidates_need_motion(const Skeleton& s) { return !is_smpl_skeleton(s); }
+
+std::vector<int> default_body_joints(const Motion& m) {
+  const std::vector<int> all = candidate_body_joints(m.skeleton(), motion_root(m));
+  if (!candidates_need_motion(m.skeleton())) return all;
+  const std::vector<int> moving = animated_joints(m, has_reference_tpose(m) ? 1 : 0);
+  std::vector<int> out;
+  for (int j : all)
+    if (std::find(moving.begin(), moving.end(), j) != moving.end()) out.push_back(j);
   return out;
 }
 

@@ -21,6 +21,11 @@ using PoseMatrix = Eigen::MatrixXd;
 /// skeleton, else the joints below the motion root (core/motion_analysis.hpp) with three rotation
 /// channels that move in the clip (ignoring a cgspeed reference T-pose frame).
 std::vector<int> default_body_joints(const Motion& m);
+/// The joints `default_body_joints` chooses among, below the motion root `root`: SMPL's 21 body
+/// joints, else every joint after the root with three rotation channels. Where
+/// `candidates_need_motion`, only those that move are chosen.
+std::vector<int> candidate_body_joints(const Skeleton& s, int root);
+bool candidates_need_motion(const Skeleton& s);
 
 PoseMatrix body_pose(const Motion& m, const std::vector<int>& joints);
 PoseMatrix body_pose(const Motion& m, const std::vector<int>& joints, int begin, int end);

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <istream>
 #include <sstream>
 
 #include "mdn/io/atomic_file.hpp"
@@ -198,6 +199,42 @@ Hierarchy parse_hierarchy(Lexer& lx, const ReadLimits& limits) {
   return h;
 }
 
+// The values of one motion line, data[p, eol), into `row`; with `keep`, each token's place
+// (offset `text_base` into the text `keep` will hold). Returns the number of values.
+int parse_motion_line(std::string_view data, size_t p, size_t eol, const Skeleton& skeleton, bool allow_nonfinite, const std::string& name,
+                      long line, int64_t frame, double* row, BvhSource* keep, size_t text_base) {
+  const int C = skeleton.num_channels();
+  int count = 0;
+  size_t q = p;
+  while (q < eol) {
+    while (q < eol && is_space(data[q])) ++q;
+    if (q >= eol) break;
+    size_t start = q;
+    while (q < eol && !is_space(data[q])) ++q;
+    std::string_view tok = data.substr(start, q - start);
+    if (count >= C)
+      throw InputError(name, line, "motion line has more than the " + std::to_string(C) + " values the CHANNELS declare");
+    double v;
+    if (!parse_double(tok, v)) throw InputError(name, line, "expected a number, found '" + printable(tok) + "'");
+    if (!std::isfinite(v) && !allow_nonfinite) {
+      int j = 0;
+      while (j + 1 < skeleton.num_joints() && skeleton.channel_offset(j + 1) <= count) ++j;
+      throw InputError(name, line, "non-finite value '" + printable(tok) + "' in frame " + std::to_string(frame) +
+                                       ", channel " + skeleton.joint(j).name + "." +
+                                       channel_name(skeleton.joint(j).channels[count - skeleton.channel_offset(j)]) +
+                                       " (use --fill to treat it as missing)");
+    }
+    if (keep) {
+      if (tok.size() > 65535) throw InputError(name, line, "a value of more than 65535 characters");
+      keep->token_start.push_back(static_cast<uint32_t>(text_base + start));
+      keep->token_length.push_back(static_cast<uint16_t>(tok.size()));
+    }
+    row[count] = v;
+    ++count;
+  }
+  return count;
+}
+
 }  // namespace
 
 void joint_pose_from_channels(const Skeleton& skeleton, int j, const double* v, Quat& rotation, Vec3& translation) {
@@ -308,34 +345,8 @@ Motion parse_bvh(std::string_view text, const std::string& name, const BvhReadOp
                                        " frames that 'Frames:' declares");
     size_t eol = data.find('\n', p);
     if (eol == std::string_view::npos) eol = data.size();
-    int count = 0;
-    size_t q = p;
-    while (q < eol) {
-      while (q < eol && is_space(data[q])) ++q;
-      if (q >= eol) break;
-      size_t start = q;
-      while (q < eol && !is_space(data[q])) ++q;
-      std::string_view tok = data.substr(start, q - start);
-      if (count >= C)
-        throw InputError(name, line, "motion line has more than the " + std::to_string(C) + " values the CHANNELS declare");
-      double v;
-      if (!parse_double(tok, v)) throw InputError(name, line, "expected a number, found '" + printable(tok) + "'");
-      if (!std::isfinite(v) && !options.allow_nonfinite) {
-        int j = 0;
-        while (j + 1 < skeleton.num_joints() && skeleton.channel_offset(j + 1) <= count) ++j;
-        throw InputError(name, line, "non-finite value '" + printable(tok) + "' in frame " + std::to_string(frame) +
-                                         ", channel " + skeleton.joint(j).name + "." +
-                                         channel_name(skeleton.joint(j).channels[count - skeleton.channel_offset(j)]) +
-                                         " (use --fill to treat it as missing)");
-      }
-      if (options.keep_text) {
-        if (tok.size() > 65535) throw InputError(name, line, "a value of more than 65535 characters");
-        source->token_start.push_back(static_cast<uint32_t>(data_start + start));
-        source->token_length.push_back(static_cast<uint16_t>(tok.size()));
-      }
-      source->values(frame, count) = v;
-      ++count;
-    }
+    const int count = parse_motion_line(data, p, eol, skeleton, options.allow_nonfinite, name, line, frame,
+                                        source->values.data() + static_cast<size_t>(frame) * C, options.keep_text ? source.get() : nullptr, data_start);
     if (count == 0 && C > 0) {  // blank line
       p = eol + 1;
       ++line;
@@ -439,77 +450,161 @@ void write_joint(std::ostream& o, const Skeleton& sk, int j, const std::vector<s
 
 }  // namespace
 
-std::string format_bvh(const Motion& m) {
+std::string format_bvh_header(const Motion& m, long frames) {
   const Skeleton& sk = m.skeleton();
-  const int J = sk.num_joints(), C = sk.num_channels();
+  const int J = sk.num_joints();
   std::ostringstream o;
   std::vector<std::vector<int>> children(J), ends(J);
   for (int j = 1; j < J; ++j) children[sk.parent(j)].push_back(j);
   for (size_t e = 0; e < sk.end_sites().size(); ++e) ends[sk.end_sites()[e].parent].push_back(static_cast<int>(e));
   o << "HIERARCHY\n";
   write_joint(o, sk, 0, children, ends, 0);
-  // The motion lines list channels in the order the hierarchy was written (depth-first), which
-  // differs from the skeleton's order when that is not depth-first (SMPL's is not).
-  std::vector<int> order;
-  std::vector<int> stack = {0};
-  while (!stack.empty()) {
-    const int j = stack.back();
-    stack.pop_back();
-    order.push_back(j);
-    for (auto it = children[j].rbegin(); it != children[j].rend(); ++it) stack.push_back(*it);
-  }
-  o << "MOTION\nFrames:\t" << m.num_frames() << "\n";
+  o << "MOTION\nFrames:\t" << frames << "\n";
   const auto* src = dynamic_cast<const BvhSource*>(m.source().get());
-  if (src && src->values.cols() != C) src = nullptr;
+  if (src && src->values.cols() != sk.num_channels()) src = nullptr;
   if (src && !src->frame_time_text.empty() && std::abs(1.0 / m.fps() - std::strtod(src->frame_time_text.c_str(), nullptr)) < 1e-15)
     o << "Frame Time:\t" << src->frame_time_text << "\n";
   else
     o << "Frame Time:\t" << format_number(1.0 / m.fps()) << "\n";
+  return o.str();
+}
 
-  std::vector<double> src_row(C), out_row(C), prev_row(C, 0.0);
+BvhLineWriter::BvhLineWriter(const Skeleton& sk) : prev_row_(sk.num_channels(), 0.0) {
+  const int J = sk.num_joints();
+  std::vector<std::vector<int>> children(J);
+  for (int j = 1; j < J; ++j) children[sk.parent(j)].push_back(j);
+  // The motion lines list channels in the order the hierarchy was written (depth-first), which
+  // differs from the skeleton's order when that is not depth-first (SMPL's is not).
+  std::vector<int> stack = {0};
+  while (!stack.empty()) {
+    const int j = stack.back();
+    stack.pop_back();
+    order_.push_back(j);
+    for (auto it = children[j].rbegin(); it != children[j].rend(); ++it) stack.push_back(*it);
+  }
+}
+
+std::string BvhLineWriter::line(const Motion& m, int f) {
+  const Skeleton& sk = m.skeleton();
+  const int C = sk.num_channels();
+  const auto* src = dynamic_cast<const BvhSource*>(m.source().get());
+  if (src && src->values.cols() != C) src = nullptr;
+  std::vector<double> src_row(C), out_row(C);
+  const int r = src ? m.source_row(f) : -1;
+  if (r >= 0)
+    for (int c = 0; c < C; ++c) src_row[c] = src->values(r, c);
   std::string line;
-  for (int f = 0; f < m.num_frames(); ++f) {
-    const int r = src ? m.source_row(f) : -1;
-    if (r >= 0)
-      for (int c = 0; c < C; ++c) src_row[c] = src->values(r, c);
-    line.clear();
-    for (int j : order) {
-      const int base = sk.channel_offset(j);
-      const int n = static_cast<int>(sk.joint(j).channels.size());
-      if (n == 0) continue;
-      bool same = false;
-      if (r >= 0) {
-        Quat q;
-        Vec3 t;
-        joint_pose_from_channels(sk, j, src_row.data(), q, t);
-        same = q.coeffs() == m.rotation(f, j).coeffs() && t == m.translation(f, j);
+  for (int j : order_) {
+    const int base = sk.channel_offset(j);
+    const int n = static_cast<int>(sk.joint(j).channels.size());
+    if (n == 0) continue;
+    bool same = false;
+    if (r >= 0) {
+      Quat q;
+      Vec3 t;
+      joint_pose_from_channels(sk, j, src_row.data(), q, t);
+      same = q.coeffs() == m.rotation(f, j).coeffs() && t == m.translation(f, j);
+    }
+    if (same) {
+      for (int c = base; c < base + n; ++c) {
+        out_row[c] = src_row[c];
+        if (!line.empty()) line += ' ';
+        if (src->has_text()) {
+          const size_t k = static_cast<size_t>(r) * C + c;
+          line.append(src->text, src->token_start[k], src->token_length[k]);
+        } else {
+          line += format_number(src_row[c]);
+        }
       }
-      if (same) {
-        for (int c = base; c < base + n; ++c) {
-          out_row[c] = src_row[c];
-          if (!line.empty()) line += ' ';
-          if (src->has_text()) {
-            const size_t k = static_cast<size_t>(r) * C + c;
-            line.append(src->text, src->token_start[k], src->token_length[k]);
-          } else {
-            line += format_number(src_row[c]);
-          }
-        }
-      } else {
-        bool finite_source = r >= 0;
-        for (int c = base; c < base + n && finite_source; ++c) finite_source = std::isfinite(src_row[c]);
-        channels_from_pose(sk, j, m.rotation(f, j), m.translation(f, j), (finite_source ? src_row.data() : prev_row.data()) + base,
-                           out_row.data() + base);
-        for (int c = base; c < base + n; ++c) {
-          if (!line.empty()) line += ' ';
-          line += format_number(out_row[c]);
-        }
+    } else {
+      bool finite_source = r >= 0;
+      for (int c = base; c < base + n && finite_source; ++c) finite_source = std::isfinite(src_row[c]);
+      channels_from_pose(sk, j, m.rotation(f, j), m.translation(f, j), (finite_source ? src_row.data() : prev_row_.data()) + base,
+                         out_row.data() + base);
+      for (int c = base; c < base + n; ++c) {
+        if (!line.empty()) line += ' ';
+        line += format_number(out_row[c]);
       }
     }
-    o << line << "\n";
-    prev_row = out_row;
   }
-  return o.str();
+  prev_row_ = out_row;
+  return line;
+}
+
+std::string format_bvh(const Motion& m) {
+  std::string out = format_bvh_header(m, m.num_frames());
+  BvhLineWriter lines(m.skeleton());
+  for (int f = 0; f < m.num_frames(); ++f) {
+    out += lines.line(m, f);
+    out += '\n';
+  }
+  return out;
+}
+
+BvhStreamReader::BvhStreamReader(std::istream& in, std::string name, const BvhReadOptions& options, long lines_before)
+    : in_(in), name_(std::move(name)), options_(options), line_(lines_before) {
+  // The header's lines, up to "Frame Time:"; the frame count is read here and the header parsed
+  // with a count of 0, so that parse_bvh checks everything else as it does for a file.
+  std::string text, line;
+  long frames_line = 0;
+  bool frame_time = false;
+  while (!frame_time && std::getline(in_, line)) {
+    ++line_;
+    if (text.size() + line.size() > options_.limits.max_file_bytes) throw InputError(name_, line_, "the header is over the size limit");
+    std::string_view v = line;
+    while (!v.empty() && is_space(v.front())) v.remove_prefix(1);
+    const std::string head = lower(v.substr(0, 6));
+    if (head.rfind("frames", 0) == 0) {
+      frames_line = line_;
+      std::string_view num = v.substr(6);
+      while (!num.empty() && (is_space(num.front()) || num.front() == ':')) num.remove_prefix(1);
+      while (!num.empty() && is_space(num.back())) num.remove_suffix(1);
+      double d;
+      if (!parse_double(num, d) || d != std::floor(d) || d < 0)
+        throw InputError(name_, line_, "expected a frame count after 'Frames:', found '" + printable(num) + "'");
+      if (d > static_cast<double>(options_.limits.max_frames))
+        throw InputError(name_, line_, "Frames: " + std::string(num) + " is over the limit of " + std::to_string(options_.limits.max_frames) + " frames");
+      declared_ = static_cast<long>(d);
+      line = "Frames: 0";
+    } else if (frames_line > 0 && head.rfind("frame", 0) == 0) {
+      frame_time = true;
+    }
+    text += line;
+    text += '\n';
+  }
+  if (!frame_time)
+    throw InputError(name_, line_, frames_line > 0 ? "the input ends before the header's 'Frame Time:' line"
+                                                   : "the input ends before the header's 'Frames:' line (a BVH starts with HIERARCHY, then MOTION, Frames:, Frame Time:)");
+  BvhReadOptions header_options = options_;
+  header_options.keep_text = false;
+  header_ = parse_bvh(std::string(lines_before, '\n') + text, name_, header_options);
+}
+
+bool BvhStreamReader::next(Motion& frame) {
+  const Skeleton& sk = header_.skeleton();
+  const int C = sk.num_channels();
+  std::string line;
+  while (std::getline(in_, line)) {
+    ++line_;
+    auto src = std::make_shared<BvhSource>();
+    src->format = "bvh";
+    src->frame_time_text = dynamic_cast<const BvhSource&>(*header_.source()).frame_time_text;
+    src->values.resize(1, C);
+    const int count = parse_motion_line(line, 0, line.size(), sk, options_.allow_nonfinite, name_, line_, frames_, src->values.data(),
+                                        options_.keep_text ? src.get() : nullptr, 0);
+    if (count == 0 && C > 0) continue;  // blank line
+    if (count != C)
+      throw InputError(name_, line_, "motion line has " + std::to_string(count) + " values, the CHANNELS declare " + std::to_string(C));
+    if (options_.keep_text) src->text = std::move(line);
+    Motion m(header_.shared_skeleton(), header_.fps(), 1);
+    for (int j = 0; j < m.num_joints(); ++j) joint_pose_from_channels(sk, j, src->values.data(), m.rotation(0, j), m.translation(0, j));
+    m.set_source(std::move(src), {0});
+    frame = std::move(m);
+    ++frames_;
+    return true;
+  }
+  if (in_.bad()) throw InputError(name_, line_, "the input could not be read");
+  return false;
 }
 
 void write_bvh(const Motion& motion, const std::string& path) { write_file_atomically(path, format_bvh(motion)); }

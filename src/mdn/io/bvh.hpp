@@ -11,6 +11,7 @@
 // the declared count, with a warning; fewer is an error.
 #pragma once
 
+#include <istream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -45,6 +46,46 @@ Motion parse_bvh(std::string_view text, const std::string& name, const BvhReadOp
 
 /// The BVH text of a motion (LF line endings, tab indentation, shortest round-trip numbers).
 std::string format_bvh(const Motion& motion);
+/// The header `format_bvh` writes (HIERARCHY to "Frame Time:") with a frame count of `frames`.
+std::string format_bvh_header(const Motion& motion, long frames);
+
+/// The motion lines `format_bvh` writes, one frame at a time (a line reads its frame and the line
+/// before it only), so that a stream writes byte for byte what `format_bvh` writes.
+class BvhLineWriter {
+ public:
+  explicit BvhLineWriter(const Skeleton& skeleton);
+  /// Frame f of `m` (of the skeleton given), without the line end.
+  std::string line(const Motion& m, int f);
+
+ private:
+  std::vector<int> order_;
+  std::vector<double> prev_row_;
+};
+
+/// A BVH read as it arrives: the header first, then one motion line at a time, so that frames
+/// can be cleaned before the input ends. Errors are InputError "name:line: ..." as `parse_bvh`'s.
+class BvhStreamReader {
+ public:
+  /// Reads the header (up to and including "Frame Time:") from `in`, whose first line is line
+  /// `lines_before` + 1 of the input (for messages).
+  BvhStreamReader(std::istream& in, std::string name, const BvhReadOptions& options = {}, long lines_before = 0);
+  /// No frames; the skeleton, the rate, and a source with the file's frame time.
+  const Motion& header() const { return header_; }
+  long declared_frames() const { return declared_; }
+  /// The next motion line (blank lines skipped) as a one-frame motion whose source holds that
+  /// line's values and text; false at the end of the input.
+  bool next(Motion& frame);
+  /// The line last read (1-based).
+  long line() const { return line_; }
+
+ private:
+  std::istream& in_;
+  std::string name_;
+  BvhReadOptions options_;
+  Motion header_;
+  long declared_ = 0, line_ = 0, frames_ = 0;
+};
+
 /// Writes atomically (temporary file, then rename).
 void write_bvh(const Motion& motion, const std::string& path);
 

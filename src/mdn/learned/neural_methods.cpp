@@ -4,6 +4,7 @@
 // its model's rate, in windows of its model's length (nn/denoiser_model.hpp); "mdn-agnostic" and any
 // model file whose sidecar says "agnostic" run on whatever skeleton the clip has (nn/agnostic_model.hpp).
 #include "mdn/io/input_error.hpp"
+#include "mdn/learned/neural_stream.hpp"
 #include "mdn/learned/prior_cache.hpp"
 #include "mdn/learned/register_learned.hpp"
 
@@ -61,7 +62,9 @@ class AgnosticMethod : public Method {
 
 std::unique_ptr<Method> trained_method(const std::string& name, const std::string& path, const ModelStore& store) {
   if (AgnosticModel::is_agnostic(path)) return std::make_unique<AgnosticMethod>(name, shared_agnostic(path, store));
-  return std::make_unique<NeuralMethod>(name, shared_denoiser(path, store));
+  auto model = shared_denoiser(path, store);
+  if (model->config().arch == "gru-stream") return make_neural_stream_method(name, model, model->config().lookahead);
+  return std::make_unique<NeuralMethod>(name, std::move(model));
 }
 
 }  // namespace
@@ -78,6 +81,21 @@ void register_neural_methods(MethodRegistry& r) {
     info.shipped_model = name + ".pt";
     r.add(std::move(info));
   }
+  MethodInfo stream{"mdn-stream", "neural",
+                    "The learned streaming denoiser for the CMU skeleton: frame t out once frame t + lookahead is in "
+                    "(models/mdn-stream-L<k>.pt, the largest k <= lookahead; see docs/streaming.md)",
+                    {{"lookahead", "2"}}, {}, [](const MethodSpec& s, const MethodContext&, const ModelStore& store) -> std::unique_ptr<Method> {
+                      const int lookahead = s.integer("lookahead", 2);
+                      if (lookahead < 0 || lookahead > 120) throw std::invalid_argument("method 'mdn-stream': lookahead must be in 0..120 frames");
+                      int use = -1;
+                      for (const int k : shipped_stream_lookaheads(store.models_dir))
+                        if (k <= lookahead) use = k;
+                      if (use < 0) throw InputError(store.models_dir, "holds no streaming model (mdn-stream-L<k>.pt) for a lookahead of at most " + std::to_string(lookahead));
+                      return make_neural_stream_method("mdn-stream:lookahead=" + std::to_string(lookahead),
+                                                       shared_denoiser(store.models_dir + "/" + stream_model_file(use), store), lookahead);
+                    }};
+  stream.shipped_model = stream_model_file(0);
+  r.add(std::move(stream));
   r.add({"neural", "neural", "A model trained by `mdn train-denoiser`, given with --model PATH", {}, {},
          [](const MethodSpec&, const MethodContext& c, const ModelStore& store) {
            if (c.model.empty()) throw std::invalid_argument("method 'neural' needs --model PATH");

@@ -133,6 +133,8 @@ DenoiserModel DenoiserModel::ensemble(const std::vector<std::string>& paths) {
     } else if (m.config().window != e.config().window) {
       throw InputError(paths[i], "has windows of " + std::to_string(m.config().window) + " frames, " + paths[0] + " of " +
                                      std::to_string(e.config().window));
+    } else if ((m.config().arch == "gru-stream") != (e.config().arch == "gru-stream") || m.config().lookahead != e.config().lookahead) {
+      throw InputError(paths[i], "streams differently from " + paths[0] + " (a streaming model joins only streaming models of its lookahead)");
     } else if (m.tta != e.tta) {
       throw InputError(paths[i], "differs from " + paths[0] + " in test-time augmentation");
     }
@@ -164,6 +166,7 @@ torch::Tensor DenoiserModel::denoise_batch(const torch::Tensor& windows) const {
 }
 
 PoseMatrix DenoiserModel::denoise(const PoseMatrix& noisy) const {
+  if (config().arch == "gru-stream") return to_matrix(denoise_batch(to_tensor(noisy).unsqueeze(0))[0]);  // one causal pass, no windows
   const int T = config().window;
   const Mirror mirror = find_mirror(skeleton, body_joints);
   const bool augment = tta && mirror.valid;

@@ -7,7 +7,7 @@ namespace mdn {
 nlohmann::json DenoiserNetConfig::to_json() const {
   return {{"arch", arch},     {"input_dim", input_dim}, {"window", window}, {"hidden", hidden},
           {"layers", layers}, {"fc", fc},               {"latent", latent},  {"base_sigma", base_sigma},
-          {"gate", gate},
+          {"gate", gate}, {"lookahead", lookahead}, {"skip", skip}, {"window_head", window_head},
           {"sinusoid", {{"harmonics", sinusoid.harmonics}, {"f0", sinusoid.f0}, {"fs", sinusoid.fs}}}};
 }
 
@@ -22,13 +22,17 @@ DenoiserNetConfig DenoiserNetConfig::from_json(const nlohmann::json& j) {
   c.latent = j.value("latent", 28);
   c.base_sigma = j.value("base_sigma", 0.0);
   c.gate = j.value("gate", false);
+  c.lookahead = j.value("lookahead", 0);
+  c.skip = j.value("skip", false);
+  c.window_head = j.value("window_head", false);  // models saved before the window head had the stacked GRU
   if (j.contains("sinusoid")) {
     c.sinusoid.harmonics = j["sinusoid"].at("harmonics").get<int>();
     c.sinusoid.f0 = j["sinusoid"].at("f0").get<double>();
     c.sinusoid.fs = j["sinusoid"].at("fs").get<double>();
   }
   if (c.input_dim < 3 || c.input_dim > 3000 || c.window < 3 || c.window > 10000 || c.hidden < 1 || c.hidden > 8192 || c.layers < 1 ||
-      c.layers > 16 || c.fc < 1 || c.fc > 16384 || c.latent < 1 || c.latent > 4096)
+      c.layers > 16 || c.fc < 1 || c.fc > 16384 || c.latent < 1 || c.latent > 4096 ||
+      c.lookahead < 0 || c.lookahead > 256)
     throw std::invalid_argument("denoiser configuration out of range");
   return c;
 }
@@ -64,6 +68,24 @@ DenoiserNetImpl::DenoiserNetImpl(const DenoiserNetConfig& c, Vae source) : confi
     torch::NoGradGuard ng;
     out->weight.zero_();
     out->bias.zero_();
+  } else if (c.arch == "gru-stream" && c.window_head) {
+    const int L = c.lookahead;
+    gru = register_module("gru", torch::nn::GRU(torch::nn::GRUOptions(D, H).num_layers(c.layers).batch_first(true)));
+    fc1 = register_module("fc1", torch::nn::Linear(H + (L + 1) * D + L, c.fc));
+    out = register_module("out", torch::nn::Linear(c.fc, D));
+    if (c.skip) skip = register_module("skip", torch::nn::Linear(torch::nn::LinearOptions((L + 1) * D, D).bias(false)));
+    torch::NoGradGuard ng;  // starts as the identity: every frame its noisy self
+    out->weight.zero_();
+    out->bias.zero_();
+    if (c.skip) skip->weight.zero_();
+  } else if (c.arch == "gru-stream") {
+    gru = register_module("gru", torch::nn::GRU(torch::nn::GRUOptions((c.lookahead + 1) * D, H).num_layers(c.layers).batch_first(true)));
+    out = register_module("out", torch::nn::Linear(H, (c.lookahead + 1) * D));
+    if (c.skip) skip = register_module("skip", torch::nn::Linear(torch::nn::LinearOptions((c.lookahead + 1) * D, (c.lookahead + 1) * D).bias(false)));
+    torch::NoGradGuard ng;  // starts as the identity: every frame its noisy self
+    out->weight.zero_();
+    out->bias.zero_();
+    if (c.skip) skip->weight.zero_();
   } else if (c.arch == "bigru" || c.arch == "bigru-prior") {
     const bool base = c.arch == "bigru" && c.base_sigma > 0;
     if (base) {
@@ -90,7 +112,7 @@ DenoiserNetImpl::DenoiserNetImpl(const DenoiserNetConfig& c, Vae source) : confi
       residual->bias.zero_();
     }
   } else {
-    throw std::invalid_argument("unknown denoiser architecture '" + c.arch + "' (lstm-sinusoid, mixer, bigru, bigru-prior)");
+    throw std::invalid_argument("unknown denoiser architecture '" + c.arch + "' (lstm-sinusoid, mixer, bigru, bigru-prior, gru-stream)");
   }
   if (c.uses_prior_decoder()) {
     if (!source) throw std::invalid_argument(c.arch + " needs a prior (its decoder)");
@@ -170,6 +192,38 @@ std::pair<torch::Tensor, torch::Tensor> DenoiserNetImpl::forward(const torch::Te
     }
     return {base + out->forward(h) * std, torch::zeros({}, noisy.options())};
   }
+  if (config_.arch == "gru-stream" && config_.window_head) {
+    const int64_t L = config_.lookahead, D = noisy.size(2);
+    const auto h = std::get<0>(gru->forward(x));  // [B, T, H]: frame s's state has read frames 0..s
+    // Frame s's window: frames s .. s + L, the last frame repeated past the end, and which are real.
+    std::vector<int64_t> idx;
+    std::vector<float> real;
+    idx.reserve(T * (L + 1));
+    for (int64_t t = 0; t < T; ++t) {
+      for (int64_t k = 0; k <= L; ++k) idx.push_back(std::min<int64_t>(T - 1, t + k));
+      for (int64_t k = 1; k <= L; ++k) real.push_back(t + k <= T - 1 ? 1.f : 0.f);
+    }
+    const auto win = x.index_select(1, torch::tensor(idx, torch::kLong)).reshape({B, T, (L + 1) * D});
+    const auto mask = torch::tensor(real).reshape({1, T, L}).expand({B, T, L});
+    return {noisy + window_correction(h, win, mask) * std, torch::zeros({}, noisy.options())};
+  }
+  if (config_.arch == "gru-stream") {
+    const int64_t L = config_.lookahead, D = noisy.size(2);
+    // Step t reads frames t - L .. t (frame 0 repeated before the start).
+    std::vector<int64_t> idx;
+    idx.reserve(T * (L + 1));
+    for (int64_t t = 0; t < T; ++t)
+      for (int64_t k = 0; k <= L; ++k) idx.push_back(std::max<int64_t>(0, t - L + k));
+    const auto in = x.index_select(1, torch::tensor(idx, torch::kLong)).reshape({B, T, (L + 1) * D});
+    auto r = out->forward(std::get<0>(gru->forward(in)));
+    if (skip) r = r + skip->forward(in);
+    const auto y = r.reshape({B, T, L + 1, D}) * std;
+    std::vector<torch::Tensor> parts;
+    if (T > L) parts.push_back(noisy.narrow(1, 0, T - L) + y.narrow(1, L, T - L).select(2, 0));
+    const int64_t m = std::min(L, T);  // the flush: the frames still held after the last step
+    if (m > 0) parts.push_back(noisy.narrow(1, T - m, m) + y.select(1, T - 1).narrow(1, L + 1 - m, m));
+    return {torch::cat(parts, 1), torch::zeros({}, noisy.options())};
+  }
   if (config_.arch == "bigru") {
     if (!smoothing.defined()) return {noisy + out->forward(std::get<0>(gru->forward(x))) * std, torch::zeros({}, noisy.options())};
     const auto base = smooth(noisy);
@@ -189,6 +243,37 @@ std::pair<torch::Tensor, torch::Tensor> DenoiserNetImpl::forward(const torch::Te
   auto h = std::get<0>(gru->forward(x));  // [B, T, 2H]
   const auto z = out->forward(h);
   return {vae->decode(z) + residual->forward(h) * std, torch::zeros({}, noisy.options())};
+}
+
+torch::Tensor DenoiserNetImpl::window_correction(const torch::Tensor& h, const torch::Tensor& win, const torch::Tensor& mask) {
+  auto r = out->forward(torch::elu(fc1->forward(torch::cat({h, win, mask}, -1))));
+  return skip ? r + skip->forward(win) : r;
+}
+
+torch::Tensor DenoiserNetImpl::read_frame(const torch::Tensor& frame, torch::Tensor& state) {
+  if (config_.arch != "gru-stream" || !config_.window_head) throw std::logic_error("read_frame: " + config_.arch + " has no window head");
+  const auto x = ((frame - mean) / std).reshape({1, 1, -1});
+  auto [h, next] = state.defined() ? gru->forward(x, state) : gru->forward(x);
+  state = next;
+  return h.reshape({-1});
+}
+
+torch::Tensor DenoiserNetImpl::estimate_frame(const torch::Tensor& h, const torch::Tensor& window, int available) {
+  const int64_t L = config_.lookahead;
+  auto real = torch::zeros({L});
+  if (available > 1) real.narrow(0, 0, available - 1).fill_(1.f);
+  const auto win = ((window - mean) / std).reshape({-1});
+  return window_correction(h, win, real) * std;
+}
+
+torch::Tensor DenoiserNetImpl::step(const torch::Tensor& frames, torch::Tensor& state) {
+  if (config_.arch != "gru-stream" || config_.window_head) throw std::logic_error("step: " + config_.arch + " does not stream by steps");
+  const auto x = ((frames - mean) / std).reshape({1, 1, -1});
+  auto [h, next] = state.defined() ? gru->forward(x, state) : gru->forward(x);
+  state = next;
+  auto r = out->forward(h.reshape({1, -1}));
+  if (skip) r = r + skip->forward(x.reshape({1, -1}));
+  return r.reshape({config_.lookahead + 1, -1}) * std;
 }
 
 }  // namespace mdn

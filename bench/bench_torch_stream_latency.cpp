@@ -1,0 +1,59 @@
+// Per-frame latency of the learned streaming denoiser (issue 17): one push of the CMU body pose
+// (16 joints, 48 values at 30 fps) into `mdn-stream` at lookaheads 0, 2 and 8, measured push by
+// push over a long stream, p50 and p99 reported as counters (microseconds), one thread. Needs the
+// shipped models (models/mdn-stream-L<k>.pt); skipped without them.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "mdn/learned/register_learned.hpp"
+
+using namespace mdn;
+
+namespace {
+
+void learned_stream_latency(benchmark::State& state, int lookahead) {
+  const MethodRegistry reg = standard_registry(MDN_SOURCE_DIR "/models");
+  std::unique_ptr<const Method> method;
+  try {
+    method = reg.make("mdn-stream:lookahead=" + std::to_string(lookahead));
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  constexpr int kChannels = 48;
+  TrackInfo info;
+  info.kind = TrackKind::BodyPose;
+  info.fps = 30;
+  auto stream = method->open_stream(info, kChannels);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0, 0.05);
+  std::vector<double> frame(kChannels), out(kChannels);
+  std::vector<double> micros;
+  long t = 0;
+  for (auto _ : state) {
+    for (int c = 0; c < kChannels; ++c) frame[c] = 0.5 * std::sin(0.05 * t + c) + n(rng);
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(stream->push(frame.data(), out.data()));
+    micros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    ++t;
+  }
+  std::sort(micros.begin(), micros.end());
+  if (!micros.empty()) {
+    state.counters["p50_us"] = micros[micros.size() / 2];
+    state.counters["p99_us"] = micros[std::min(micros.size() - 1, micros.size() * 99 / 100)];
+  }
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(learned_stream_latency, mdn_stream_l0, 0);
+BENCHMARK_CAPTURE(learned_stream_latency, mdn_stream_l2, 2);
+BENCHMARK_CAPTURE(learned_stream_latency, mdn_stream_l8, 8);
+
+BENCHMARK_MAIN();
