@@ -3,13 +3,9 @@
 // p50 and p99 reported as counters (microseconds), one thread.
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
-#include <random>
-#include <vector>
 
 #include "mdn/denoise/registry.hpp"
+#include "stream_latency.hpp"
 
 using namespace mdn;
 
@@ -24,23 +20,7 @@ void stream_latency(benchmark::State& state, const char* spec) {
   info.kind = TrackKind::Coordinates;
   info.fps = 30;
   auto stream = method->open_stream(info, kChannels);
-  std::mt19937 rng(3);
-  std::normal_distribution<double> n(0, 0.05);
-  std::vector<double> frame(kChannels), out(kChannels);
-  std::vector<double> micros;
-  long t = 0;
-  for (auto _ : state) {
-    for (int c = 0; c < kChannels; ++c) frame[c] = std::sin(0.05 * t + c) + n(rng);
-    const auto t0 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(stream->push(frame.data(), out.data()));
-    micros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-    ++t;
-  }
-  std::sort(micros.begin(), micros.end());
-  if (!micros.empty()) {
-    state.counters["p50_us"] = micros[micros.size() / 2];
-    state.counters["p99_us"] = micros[std::min(micros.size() - 1, micros.size() * 99 / 100)];
-  }
+  measure_pushes(state, *stream, kChannels, 1.0);
 }
 
 }  // namespace

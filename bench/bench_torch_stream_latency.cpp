@@ -4,14 +4,10 @@
 // shipped models (models/mdn-stream-L<k>.pt); skipped without them.
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
-#include <random>
 #include <string>
-#include <vector>
 
 #include "mdn/learned/register_learned.hpp"
+#include "stream_latency.hpp"
 
 using namespace mdn;
 
@@ -31,23 +27,7 @@ void learned_stream_latency(benchmark::State& state, int lookahead) {
   info.kind = TrackKind::BodyPose;
   info.fps = 30;
   auto stream = method->open_stream(info, kChannels);
-  std::mt19937 rng(3);
-  std::normal_distribution<double> n(0, 0.05);
-  std::vector<double> frame(kChannels), out(kChannels);
-  std::vector<double> micros;
-  long t = 0;
-  for (auto _ : state) {
-    for (int c = 0; c < kChannels; ++c) frame[c] = 0.5 * std::sin(0.05 * t + c) + n(rng);
-    const auto t0 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(stream->push(frame.data(), out.data()));
-    micros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-    ++t;
-  }
-  std::sort(micros.begin(), micros.end());
-  if (!micros.empty()) {
-    state.counters["p50_us"] = micros[micros.size() / 2];
-    state.counters["p99_us"] = micros[std::min(micros.size() - 1, micros.size() * 99 / 100)];
-  }
+  measure_pushes(state, *stream, kChannels, 0.5);
 }
 
 }  // namespace

@@ -188,8 +188,8 @@ show() { if [ -f "$out/$1.md" ]; then cat "$out/$1.md"; else echo "(not measured
   echo
   echo "\`mdn eval --streaming LOOKAHEAD\`: every window is fed to the method one frame at a time (denoise/stream_run.hpp), so"
   echo "the estimate of frame t uses the frames up to t + lookahead only; each method is tuned on validation at each lookahead."
-  echo "The offline default, for comparison: the mdn-denoiser row of the paper protocol table above. No learned streaming model"
-  echo "ships yet (docs/streaming.md)."
+  echo "The offline default, for comparison: the mdn-denoiser row of the paper protocol table above. mdn-stream is the learned"
+  echo "streaming denoiser (docs/streaming.md): at each lookahead, the shipped model trained for the largest lookahead not above it."
   echo
   if ls "$out"/streaming_L*.md > /dev/null 2>&1; then
     /usr/bin/python3 scripts/streaming_summary.py $(ls "$out"/streaming_L*.md | sort -V)

@@ -1,6 +1,7 @@
 // ACL-style regression of the shipped models: each entry of models/regression.json names a model,
 // the command that measures it on the test split (`mdn eval` on the paper protocol of its "data"
-// folder, CMU unless it says otherwise, or `mdn eval-prior`), and the largest figures it may show. A retrained or edited model that measures
+// folder, CMU unless it says otherwise, streaming at "streaming" frames of lookahead where it
+// says so, or `mdn eval-prior`), and the largest figures it may show. A retrained or edited model that measures
 // worse fails here. Skipped when the shared data is absent.
 #include <gtest/gtest.h>
 
@@ -58,8 +59,13 @@ TEST(ShippedModels, TestSplitFiguresStayWithinTheirThresholds) {
     if (entry.at("measure") == "eval-prior") {
       r = run_mdn({"-q", "eval-prior", "--model", path, "--data", data + "/" + entry.value("data", "cmu"), "--json", json});
     } else {
-      r = run_mdn({"-q", "eval", "--data", data + "/" + entry.value("data", "cmu"), "--protocol", "paper", "--methods",
-                   entry.at("method").get<std::string>(), "--model", path, "--json", json});
+      std::vector<std::string> args = {"-q", "eval", "--data", data + "/" + entry.value("data", "cmu"), "--protocol", "paper", "--methods",
+                                       entry.at("method").get<std::string>(), "--model", path, "--json", json};
+      if (entry.contains("streaming")) {  // a streaming model, fed one frame at a time at its lookahead
+        args.push_back("--streaming");
+        args.push_back(std::to_string(entry.at("streaming").get<int>()));
+      }
+      r = run_mdn(args);
     }
     ASSERT_EQ(r.exit_code, 0) << model << ": " << r.err;
     const auto out = nlohmann::json::parse(read_text(json));

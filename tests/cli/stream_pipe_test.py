@@ -140,6 +140,7 @@ class Stream(unittest.TestCase):
         probe = subprocess.run([MDN, "-q", "methods"], capture_output=True, text=True).stdout
         if "mdn-stream" not in probe:
             self.skipTest("no learned streaming method in this build")
+        streamed = 0
         for lookahead in [0, 2, 8]:
             with self.subTest(lookahead=lookahead):
                 method = f"mdn-stream:lookahead={lookahead}"
@@ -148,6 +149,8 @@ class Stream(unittest.TestCase):
                     continue
                 self.assertEqual(rc, 0, err)
                 self.assertEqual(out, offline(src, method))
+                streamed += 1
+        self.assertGreater(streamed, 0, "mdn-stream is registered but no lookahead found a model")
 
     def test_a_malformed_line_stops_it_naming_the_line_and_keeps_what_was_written(self):
         header, motion = split_bvh(BANDAI)

@@ -4,16 +4,93 @@
 #include <deque>
 #include <filesystem>
 
+#include "mdn/data/mirror.hpp"
 #include "mdn/io/input_error.hpp"
 
 namespace mdn {
 
 namespace {
 
+Eigen::VectorXd to_vector(const torch::Tensor& t) {
+  const auto c = t.to(torch::kDouble).contiguous();
+  return Eigen::Map<const Eigen::VectorXd>(c.data_ptr<double>(), c.numel());
+}
+
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+RowMatrix to_row_matrix(const torch::Tensor& t) {
+  const auto c = t.to(torch::kDouble).contiguous();
+  return Eigen::Map<const RowMatrix>(c.data_ptr<double>(), c.size(0), c.numel() / std::max<int64_t>(1, c.size(0)));
+}
+
+// One member's network for a stream, in Eigen: a push is a few small matrix products, where
+// LibTorch would spend most of its time dispatching them. The same arithmetic as
+// DenoiserNetImpl::forward (nn/denoiser_nets.hpp), in doubles: GRU gates r, z, n in PyTorch's
+// order and formula, the window head's MLP with ELU, the skip filter.
+struct StreamNet {
+  struct Layer {
+    RowMatrix w_ih, w_hh;
+    Eigen::VectorXd b_ih, b_hh;
+  };
+  std::vector<Layer> layers;
+  RowMatrix fc1, out, skip;
+  Eigen::VectorXd fc1_b, out_b, mean, std;
+  int H = 0, L = 0, D = 0;
+
+  explicit StreamNet(const DenoiserNetImpl& net) {
+    const auto& c = net.config();
+    H = c.hidden, L = c.lookahead, D = c.input_dim;
+    auto p = net.named_parameters();
+    for (int l = 0; l < c.layers; ++l) {
+      const std::string k = std::to_string(l);
+      layers.push_back({to_row_matrix(p["gru.weight_ih_l" + k]), to_row_matrix(p["gru.weight_hh_l" + k]), to_vector(p["gru.bias_ih_l" + k]),
+                        to_vector(p["gru.bias_hh_l" + k])});
+    }
+    fc1 = to_row_matrix(p["fc1.weight"]);
+    fc1_b = to_vector(p["fc1.bias"]);
+    out = to_row_matrix(p["out.weight"]);
+    out_b = to_vector(p["out.bias"]);
+    if (c.skip) skip = to_row_matrix(p["skip.weight"]);
+    mean = to_vector(net.mean);
+    std = to_vector(net.std);
+  }
+
+  static Eigen::VectorXd sigmoid(const Eigen::VectorXd& v) { return (1.0 + (-v.array()).exp()).inverse().matrix(); }
+
+  // The state after `frame` (raw units) from `state` (per layer; empty: zeros).
+  void read(const Eigen::VectorXd& frame, std::vector<Eigen::VectorXd>& state) const {
+    if (state.empty()) state.assign(layers.size(), Eigen::VectorXd::Zero(H));
+    Eigen::VectorXd x = ((frame - mean).array() / std.array()).matrix();
+    for (size_t l = 0; l < layers.size(); ++l) {
+      const Layer& w = layers[l];
+      const Eigen::VectorXd gi = w.w_ih * x + w.b_ih, gh = w.w_hh * state[l] + w.b_hh;
+      const Eigen::VectorXd r = sigmoid(gi.head(H) + gh.head(H)), z = sigmoid(gi.segment(H, H) + gh.segment(H, H));
+      const Eigen::VectorXd n = (gi.tail(H).array() + r.array() * gh.tail(H).array()).tanh().matrix();
+      state[l] = ((1.0 - z.array()) * n.array() + z.array() * state[l].array()).matrix();
+      x = state[l];
+    }
+  }
+
+  // The correction (raw units) of frame s from h (the last layer's state after it) and the
+  // window of frames s .. s + L (raw units), of which the first `available` are real.
+  Eigen::VectorXd correct(const Eigen::VectorXd& h, const std::vector<const Eigen::VectorXd*>& window, int available) const {
+    Eigen::VectorXd feat(H + (L + 1) * D + L), win((L + 1) * D);
+    for (int k = 0; k <= L; ++k) win.segment(k * D, D) = ((*window[k] - mean).array() / std.array()).matrix();
+    feat << h, win, Eigen::VectorXd::Zero(L);
+    for (int k = 1; k < available && k <= L; ++k) feat[H + (L + 1) * D + k - 1] = 1.0;
+    Eigen::VectorXd a = fc1 * feat + fc1_b;
+    a = a.unaryExpr([](double v) { return v > 0 ? v : std::expm1(v); });
+    Eigen::VectorXd y = out * a + out_b;
+    if (skip.size()) y += skip * win;
+    return (y.array() * std.array()).matrix();
+  }
+};
+
 class NeuralStream : public Stream {
  public:
-  NeuralStream(std::shared_ptr<const DenoiserModel> model, int lookahead)
-      : model_(std::move(model)), own_(model_->config().lookahead), lookahead_(lookahead), d_(model_->config().input_dim) {
+  NeuralStream(std::shared_ptr<const DenoiserModel> model, std::shared_ptr<const std::vector<StreamNet>> nets, int lookahead)
+      : model_(std::move(model)), nets_(std::move(nets)), own_(model_->config().lookahead), lookahead_(lookahead), d_(model_->config().input_dim) {
+    if (model_->tta) mirror_ = find_mirror(model_->skeleton, model_->body_joints);
     reset();
   }
   int channels() const override { return d_; }
@@ -23,39 +100,27 @@ class NeuralStream : public Stream {
     Eigen::VectorXd frame(d_);
     for (int c = 0; c < d_; ++c) frame[c] = std::isfinite(in[c]) ? in[c] : last_[c];
     last_ = frame;
-    if (window_) {
-      bases_.push_back(frame);
-      if (static_cast<int>(bases_.size()) > own_ + 1) bases_.pop_front();
-      read(frame);
-      if (++pushed_ > own_) held_.push_back(bases_.front() + estimate(0, own_ + 1));
-      return pop_if(lookahead_ - own_, out);
-    }
-    if (bases_.empty()) bases_.assign(own_ + 1, frame);  // frame 0 stands in for the frames before it
-    bases_.push_back(frame);
-    bases_.pop_front();
-    corrections_ = step();
-    if (++pushed_ > own_) held_.push_back(bases_.front() + corrections_.row(0).transpose());
+    for (size_t l = 0; l < lanes_.size(); ++l) read(lanes_[l], l == 0 ? frame : mirrored(frame));
+    if (++pushed_ > own_) held_.push_back(estimate(0, own_ + 1));
     return pop_if(lookahead_ - own_, out);
   }
 
   bool flush(double* out) override {
-    if (!flushed_) {  // the frames the model still holds: the later corrections of its last step
+    if (!flushed_) {  // the frames the model still holds: their windows end with the stream
       flushed_ = true;
       const int m = static_cast<int>(std::min<long>(own_, pushed_));
-      if (window_) {
-        const int R = static_cast<int>(bases_.size());  // frames pushed_ - R .. pushed_ - 1
-        for (int i = R - m; i < R; ++i) held_.push_back(bases_[i] + estimate(i, R - i));
-      } else {
-        for (int k = own_ + 1 - m; k <= own_; ++k) held_.push_back(bases_[k] + corrections_.row(k).transpose());
-      }
+      const int R = static_cast<int>(lanes_.front().frames.size());  // frames pushed_ - R .. pushed_ - 1
+      for (int i = R - m; i < R; ++i) held_.push_back(estimate(i, R - i));
     }
     return pop_if(0, out);
   }
 
   void reset() override {
-    states_.assign(model_->members.size(), torch::Tensor());
-    read_.assign(model_->members.size(), {});
-    bases_.clear();
+    lanes_.assign(mirror_.valid ? 2 : 1, Lane{});
+    for (Lane& lane : lanes_) {
+      lane.states.assign(nets_->size(), {});
+      lane.read.assign(nets_->size(), {});
+    }
     held_.clear();
     pushed_ = 0;
     flushed_ = false;
@@ -63,68 +128,53 @@ class NeuralStream : public Stream {
   }
 
  private:
+  // One way of reading the stream: as it comes, or mirrored (test-time augmentation, as the
+  // offline models do; time reversal cannot stream). Per member the GRU state, and the states
+  // after the last lookahead + 1 frames.
+  struct Lane {
+    std::vector<std::vector<Eigen::VectorXd>> states;  // per member, per layer
+    std::vector<std::deque<Eigen::VectorXd>> read;
+    std::deque<Eigen::VectorXd> frames;
+  };
+
   std::shared_ptr<const DenoiserModel> model_;
+  std::shared_ptr<const std::vector<StreamNet>> nets_;
   int own_, lookahead_, d_;
-  bool window_ = model_->config().window_head;
-  std::vector<torch::Tensor> states_;
-  std::vector<std::deque<torch::Tensor>> read_;  // window head: per member, the states after the frames of bases_
-  std::deque<Eigen::VectorXd> bases_, held_;
-  Eigen::MatrixXd corrections_;
+  Mirror mirror_;
+  std::vector<Lane> lanes_;
+  std::deque<Eigen::VectorXd> held_;
   Eigen::VectorXd last_;
   long pushed_ = 0;
   bool flushed_ = false;
 
-  static Eigen::VectorXd to_vector(const torch::Tensor& t) {
-    const auto c = t.to(torch::kDouble).contiguous();
-    return Eigen::Map<const Eigen::VectorXd>(c.data_ptr<double>(), c.numel());
+  Eigen::VectorXd mirrored(const Eigen::VectorXd& v) const {
+    return mirror_pose(PoseMatrix(v.transpose()), mirror_).row(0).transpose();  // its own inverse
   }
 
-  static torch::Tensor to_tensor(const Eigen::VectorXd& v) {
-    return torch::from_blob(const_cast<double*>(v.data()), {v.size()}, torch::kDouble).to(torch::kFloat32);
-  }
-
-  // Window head: every member reads the frame.
-  void read(const Eigen::VectorXd& frame) {
-    torch::NoGradGuard ng;
-    const auto x = to_tensor(frame).reshape({1, -1});
-    for (size_t i = 0; i < states_.size(); ++i) {
-      DenoiserNet net = model_->members[i];
-      read_[i].push_back(net->read_frame(x, states_[i]));
-      if (static_cast<int>(read_[i].size()) > own_ + 1) read_[i].pop_front();
+  void read(Lane& lane, const Eigen::VectorXd& frame) const {
+    lane.frames.push_back(frame);
+    if (static_cast<int>(lane.frames.size()) > own_ + 1) lane.frames.pop_front();
+    for (size_t m = 0; m < nets_->size(); ++m) {
+      (*nets_)[m].read(frame, lane.states[m]);
+      lane.read[m].push_back(lane.states[m].back());
+      if (static_cast<int>(lane.read[m].size()) > own_ + 1) lane.read[m].pop_front();
     }
   }
 
-  // Window head: the members' correction of frame bases_[i], averaged, from the `available`
-  // frames bases_[i] .. (the last repeated past them).
-  Eigen::VectorXd estimate(int i, int available) {
-    torch::NoGradGuard ng;
-    auto window = torch::empty({own_ + 1, d_});
-    for (int k = 0; k <= own_; ++k) window[k].copy_(to_tensor(bases_[i + std::min(k, available - 1)]));
-    torch::Tensor sum;
-    for (size_t m = 0; m < states_.size(); ++m) {
-      DenoiserNet net = model_->members[m];
-      const auto y = net->estimate_frame(read_[m][i], window, available);
-      sum = sum.defined() ? sum + y : y;
+  // The estimate of the frame at ring position i, from the `available` frames from it on (the
+  // last one repeated past them): every lane's and member's, mapped back and averaged.
+  Eigen::VectorXd estimate(int i, int available) const {
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(d_);
+    std::vector<const Eigen::VectorXd*> window(own_ + 1);
+    for (size_t l = 0; l < lanes_.size(); ++l) {
+      const Lane& lane = lanes_[l];
+      for (int k = 0; k <= own_; ++k) window[k] = &lane.frames[i + std::min(k, available - 1)];
+      Eigen::VectorXd correction = Eigen::VectorXd::Zero(d_);
+      for (size_t m = 0; m < nets_->size(); ++m) correction += (*nets_)[m].correct(lane.read[m][i], window, available);
+      const Eigen::VectorXd est = lane.frames[i] + correction / static_cast<double>(nets_->size());
+      sum += l == 0 ? est : mirrored(est);
     }
-    if (states_.size() > 1) sum = sum / static_cast<double>(states_.size());
-    return to_vector(sum);
-  }
-
-  // The members' corrections [own + 1, D] of the frames in `bases_`, averaged.
-  Eigen::MatrixXd step() {
-    torch::NoGradGuard ng;
-    auto x = torch::empty({own_ + 1, d_});
-    for (int k = 0; k <= own_; ++k)
-      x[k].copy_(torch::from_blob(const_cast<double*>(bases_[k].data()), {d_}, torch::kDouble).to(torch::kFloat32));
-    torch::Tensor sum;
-    for (size_t i = 0; i < states_.size(); ++i) {
-      DenoiserNet net = model_->members[i];
-      const auto y = net->step(x, states_[i]);
-      sum = sum.defined() ? sum + y : y;
-    }
-    if (states_.size() > 1) sum = sum / static_cast<double>(states_.size());
-    const auto c = sum.to(torch::kDouble).contiguous();  // row-major [own + 1, D]
-    return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(c.data_ptr<double>(), c.size(0), c.size(1));
+    return sum / static_cast<double>(lanes_.size());
   }
 
   bool pop_if(int keep, double* out) {
@@ -144,6 +194,9 @@ class NeuralStreamMethod : public Method {
     req_.joints = model_->body_joint_names();
     req_.fps = model_->fps;
     req_.lookahead = lookahead;
+    auto nets = std::make_shared<std::vector<StreamNet>>();
+    for (const auto& member : model_->members) nets->emplace_back(*member);
+    nets_ = std::move(nets);
   }
   std::string name() const override { return name_; }
   const MethodRequirements& requirements() const override { return req_; }
@@ -153,12 +206,13 @@ class NeuralStreamMethod : public Method {
     if (channels != model_->config().input_dim)
       throw InputError(info.name, name_ + " streams " + std::to_string(model_->config().input_dim) + " body-pose values per frame, not " +
                                       std::to_string(channels));
-    return std::make_unique<NeuralStream>(model_, req_.lookahead);
+    return std::make_unique<NeuralStream>(model_, nets_, req_.lookahead);
   }
 
  private:
   std::string name_;
   std::shared_ptr<const DenoiserModel> model_;
+  std::shared_ptr<const std::vector<StreamNet>> nets_;
   MethodRequirements req_;
 };
 

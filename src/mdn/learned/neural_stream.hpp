@@ -8,7 +8,9 @@
 // bounded state. A missing value (NaN) holds the channel's last value (the model's mean pose before
 // any is seen); `flush` hands out the frames still held from the last step's later corrections,
 // then the held-back ones. The offline run is the stream run (Method's default), so a file
-// denoised offline and streamed gives the same numbers.
+// denoised offline and streamed gives the same numbers. A push computes in Eigen, from weights
+// the method copies out of the network once (the network's own arithmetic, in doubles): small
+// products that LibTorch would spend most of its time dispatching.
 //
 // "mdn-stream" picks, among the shipped models `mdn-stream-L<k>.pt`, the one with the largest
 // k <= lookahead; "neural" with a gru-stream model file runs it at its own lookahead.

@@ -5,10 +5,12 @@
 namespace mdn {
 
 nlohmann::json DenoiserNetConfig::to_json() const {
-  return {{"arch", arch},     {"input_dim", input_dim}, {"window", window}, {"hidden", hidden},
+  nlohmann::json j = {{"arch", arch},     {"input_dim", input_dim}, {"window", window}, {"hidden", hidden},
           {"layers", layers}, {"fc", fc},               {"latent", latent},  {"base_sigma", base_sigma},
-          {"gate", gate}, {"lookahead", lookahead}, {"skip", skip}, {"window_head", window_head},
+          {"gate", gate}, {"lookahead", lookahead}, {"skip", skip},
           {"sinusoid", {{"harmonics", sinusoid.harmonics}, {"f0", sinusoid.f0}, {"fs", sinusoid.fs}}}};
+  if (arch == "gru-stream") j["window_head"] = true;  // the form read (the first models had none)
+  return j;
 }
 
 DenoiserNetConfig DenoiserNetConfig::from_json(const nlohmann::json& j) {
@@ -24,7 +26,8 @@ DenoiserNetConfig DenoiserNetConfig::from_json(const nlohmann::json& j) {
   c.gate = j.value("gate", false);
   c.lookahead = j.value("lookahead", 0);
   c.skip = j.value("skip", false);
-  c.window_head = j.value("window_head", false);  // models saved before the window head had the stacked GRU
+  if (c.arch == "gru-stream" && !j.value("window_head", false))
+    throw std::invalid_argument("a gru-stream model of the first form (a GRU over stacked frames), which mdn no longer reads");
   if (j.contains("sinusoid")) {
     c.sinusoid.harmonics = j["sinusoid"].at("harmonics").get<int>();
     c.sinusoid.f0 = j["sinusoid"].at("f0").get<double>();
@@ -68,20 +71,12 @@ DenoiserNetImpl::DenoiserNetImpl(const DenoiserNetConfig& c, Vae source) : confi
     torch::NoGradGuard ng;
     out->weight.zero_();
     out->bias.zero_();
-  } else if (c.arch == "gru-stream" && c.window_head) {
+  } else if (c.arch == "gru-stream") {
     const int L = c.lookahead;
     gru = register_module("gru", torch::nn::GRU(torch::nn::GRUOptions(D, H).num_layers(c.layers).batch_first(true)));
     fc1 = register_module("fc1", torch::nn::Linear(H + (L + 1) * D + L, c.fc));
     out = register_module("out", torch::nn::Linear(c.fc, D));
     if (c.skip) skip = register_module("skip", torch::nn::Linear(torch::nn::LinearOptions((L + 1) * D, D).bias(false)));
-    torch::NoGradGuard ng;  // starts as the identity: every frame its noisy self
-    out->weight.zero_();
-    out->bias.zero_();
-    if (c.skip) skip->weight.zero_();
-  } else if (c.arch == "gru-stream") {
-    gru = register_module("gru", torch::nn::GRU(torch::nn::GRUOptions((c.lookahead + 1) * D, H).num_layers(c.layers).batch_first(true)));
-    out = register_module("out", torch::nn::Linear(H, (c.lookahead + 1) * D));
-    if (c.skip) skip = register_module("skip", torch::nn::Linear(torch::nn::LinearOptions((c.lookahead + 1) * D, (c.lookahead + 1) * D).bias(false)));
     torch::NoGradGuard ng;  // starts as the identity: every frame its noisy self
     out->weight.zero_();
     out->bias.zero_();
@@ -192,7 +187,7 @@ std::pair<torch::Tensor, torch::Tensor> DenoiserNetImpl::forward(const torch::Te
     }
     return {base + out->forward(h) * std, torch::zeros({}, noisy.options())};
   }
-  if (config_.arch == "gru-stream" && config_.window_head) {
+  if (config_.arch == "gru-stream") {
     const int64_t L = config_.lookahead, D = noisy.size(2);
     const auto h = std::get<0>(gru->forward(x));  // [B, T, H]: frame s's state has read frames 0..s
     // Frame s's window: frames s .. s + L, the last frame repeated past the end, and which are real.
@@ -206,23 +201,6 @@ std::pair<torch::Tensor, torch::Tensor> DenoiserNetImpl::forward(const torch::Te
     const auto win = x.index_select(1, torch::tensor(idx, torch::kLong)).reshape({B, T, (L + 1) * D});
     const auto mask = torch::tensor(real).reshape({1, T, L}).expand({B, T, L});
     return {noisy + window_correction(h, win, mask) * std, torch::zeros({}, noisy.options())};
-  }
-  if (config_.arch == "gru-stream") {
-    const int64_t L = config_.lookahead, D = noisy.size(2);
-    // Step t reads frames t - L .. t (frame 0 repeated before the start).
-    std::vector<int64_t> idx;
-    idx.reserve(T * (L + 1));
-    for (int64_t t = 0; t < T; ++t)
-      for (int64_t k = 0; k <= L; ++k) idx.push_back(std::max<int64_t>(0, t - L + k));
-    const auto in = x.index_select(1, torch::tensor(idx, torch::kLong)).reshape({B, T, (L + 1) * D});
-    auto r = out->forward(std::get<0>(gru->forward(in)));
-    if (skip) r = r + skip->forward(in);
-    const auto y = r.reshape({B, T, L + 1, D}) * std;
-    std::vector<torch::Tensor> parts;
-    if (T > L) parts.push_back(noisy.narrow(1, 0, T - L) + y.narrow(1, L, T - L).select(2, 0));
-    const int64_t m = std::min(L, T);  // the flush: the frames still held after the last step
-    if (m > 0) parts.push_back(noisy.narrow(1, T - m, m) + y.select(1, T - 1).narrow(1, L + 1 - m, m));
-    return {torch::cat(parts, 1), torch::zeros({}, noisy.options())};
   }
   if (config_.arch == "bigru") {
     if (!smoothing.defined()) return {noisy + out->forward(std::get<0>(gru->forward(x))) * std, torch::zeros({}, noisy.options())};
@@ -251,7 +229,7 @@ torch::Tensor DenoiserNetImpl::window_correction(const torch::Tensor& h, const t
 }
 
 torch::Tensor DenoiserNetImpl::read_frame(const torch::Tensor& frame, torch::Tensor& state) {
-  if (config_.arch != "gru-stream" || !config_.window_head) throw std::logic_error("read_frame: " + config_.arch + " has no window head");
+  if (config_.arch != "gru-stream") throw std::logic_error("read_frame: " + config_.arch + " does not stream");
   const auto x = ((frame - mean) / std).reshape({1, 1, -1});
   auto [h, next] = state.defined() ? gru->forward(x, state) : gru->forward(x);
   state = next;
@@ -264,16 +242,6 @@ torch::Tensor DenoiserNetImpl::estimate_frame(const torch::Tensor& h, const torc
   if (available > 1) real.narrow(0, 0, available - 1).fill_(1.f);
   const auto win = ((window - mean) / std).reshape({-1});
   return window_correction(h, win, real) * std;
-}
-
-torch::Tensor DenoiserNetImpl::step(const torch::Tensor& frames, torch::Tensor& state) {
-  if (config_.arch != "gru-stream" || config_.window_head) throw std::logic_error("step: " + config_.arch + " does not stream by steps");
-  const auto x = ((frames - mean) / std).reshape({1, 1, -1});
-  auto [h, next] = state.defined() ? gru->forward(x, state) : gru->forward(x);
-  state = next;
-  auto r = out->forward(h.reshape({1, -1}));
-  if (skip) r = r + skip->forward(x.reshape({1, -1}));
-  return r.reshape({config_.lookahead + 1, -1}) * std;
 }
 
 }  // namespace mdn

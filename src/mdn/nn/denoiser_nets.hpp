@@ -20,21 +20,15 @@
 //    along time (an MLP over the T frames, shared by the channels) and across channels (an MLP
 //    per frame), with layer norms and residuals; a linear read-out is the correction added to the
 //    smoothed copy, as in "bigru". Big matrix products instead of a recurrence: fast on a CPU.
-//  - "gru-stream": the streaming denoiser. A unidirectional GRU whose step t reads the normalised
-//    frames t - lookahead .. t (frame 0 repeated before the start), so that its state after frame
-//    t has read frames 0..t only; from that state a linear read-out
-//    gives corrections for the `lookahead` + 1 frames t - lookahead .. t, each added to that noisy
-//    frame. The estimate of frame s is the first of them at step s + lookahead; the last
-//    `lookahead` frames of a window (a stream's flush) take the later ones of the window's last
-//    step. `forward` assembles exactly what a stream run (`step`, frame by frame) hands out, so
-//    training and evaluation see the streaming estimate; any T. No penalty. With `skip`, a
-//    linear map of the frames read at each step (a learned filter over them, zero at the start)
-//    is added to the read-out. That is the first form (`window_head` false). With `window_head`
-//    (the default), the GRU reads one frame per step, and the estimate of frame s is frame s plus
-//    a correction from an MLP over the GRU's state after frame s (the past), the frames s .. s +
-//    lookahead (the future the stream waits for) and a mask of which of those are real: at the
-//    end of a stream the missing ones repeat the last frame. With `skip`, a linear map of that
-//    window is added. A stream keeps the last lookahead + 1 states and frames.
+//  - "gru-stream": the streaming denoiser. A unidirectional GRU reads one normalised frame per
+//    step, so that its state after frame s has read frames 0..s only. The estimate of frame s is
+//    frame s plus a correction from an MLP (`fc` wide) over that state (the past), the frames s ..
+//    s + lookahead (the future a stream waits for) and a mask of which of those are real: at the
+//    end of a stream (its flush) the missing ones repeat the last frame. With `skip`, a linear map
+//    of that window (a learned filter, zero at the start) is added. The read-out starts at zero:
+//    the network starts as the identity. `forward` computes exactly what a stream run
+//    (`read_frame`, `estimate_frame`) hands out, so training and evaluation see the streaming
+//    estimate; any T. No penalty.
 //  - "bigru-prior": the same as "bigru", with the prior's decoder applied to a latent predicted per frame,
 //    plus a per-frame pose residual (the decoder is fine-tuned at the trainer's rate); any T.
 #pragma once
@@ -61,7 +55,6 @@ struct DenoiserNetConfig {
   bool gate = false;        // bigru with a base: gated pass-through of the noisy input, and a speed input
   int lookahead = 0;        // gru-stream: frames read past the estimated one
   bool skip = false;        // gru-stream: a linear path from the frames read to the corrections
-  bool window_head = true;  // gru-stream: the window head (below); false: the stacked GRU of the first models
   SinusoidSpec sinusoid;  // lstm-sinusoid
   /// lstm-sinusoid and bigru-prior carry the prior's decoder (and need its configuration).
   bool uses_prior_decoder() const { return arch == "lstm-sinusoid" || arch == "bigru-prior"; }
@@ -74,11 +67,7 @@ class DenoiserNetImpl : public torch::nn::Module {
   DenoiserNetImpl(const DenoiserNetConfig& config, Vae decoder_source);
   const DenoiserNetConfig& config() const { return config_; }
   std::pair<torch::Tensor, torch::Tensor> forward(const torch::Tensor& noisy);
-  /// gru-stream: one step from `state` ([layers, 1, H]; an undefined tensor starts a stream),
-  /// which it replaces, reading `frames` [lookahead + 1, D] (raw units), frames t - lookahead .. t;
-  /// returns their corrections [lookahead + 1, D] (raw units).
-  torch::Tensor step(const torch::Tensor& frames, torch::Tensor& state);
-  /// gru-stream with the window head: one frame [1, D] (raw units) through the GRU from `state`
+  /// gru-stream: one frame [1, D] (raw units) through the GRU from `state`
   /// (replaced; undefined starts a stream); returns its state h [H].
   torch::Tensor read_frame(const torch::Tensor& frame, torch::Tensor& state);
   /// The correction [D] (raw units) of frame s from h (its read_frame) and `window` [lookahead + 1, D]
