@@ -153,8 +153,6 @@ struct KeypointLine {
   std::vector<double> extra;  // per point: a confidence after the coordinates (NaN: none)
 };
 
-const nlohmann::json& points_of(const KeypointLine& l) { return l.key.empty() ? l.doc : l.doc.at(l.key); }
-
 void stream_keypoints(const Cli& cli, const StreamOptions& o, std::istream& in, const std::string& name, long lines_before) {
   std::shared_ptr<const KeypointLayout> layout;
   std::unique_ptr<const Method> method;
@@ -169,7 +167,6 @@ void stream_keypoints(const Cli& cli, const StreamOptions& o, std::istream& in, 
   const auto emit = [&](const double* est) {
     KeypointLine l = std::move(waiting.front());
     waiting.pop_front();
-    nlohmann::json points = nlohmann::json::array();
     std::string text = "[";
     for (int p = 0; p < P; ++p) {
       if (p) text += ",";
