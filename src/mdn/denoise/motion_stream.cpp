@@ -65,12 +65,13 @@ MotionStream::MotionStream(const Method& method, std::shared_ptr<const Skeleton>
 void MotionStream::push(const Motion& frame, std::vector<Motion>& ready) {
   if (started_) return feed(frame, ready);
   first_.push_back(frame);
-  if (first_.size() == 2 && has_reference_tpose(stacked(first_, 0, 2))) return;  // the take starts at frame 1: wait for its second frame
+  if (first_.size() == 2) tpose_ = has_reference_tpose(stacked(first_, 0, 2));
+  if (first_.size() == 2 && tpose_) return;  // the take starts at frame 1: wait for its second frame
   if (first_.size() >= 2) start(ready);
 }
 
 void MotionStream::start(std::vector<Motion>& ready) {
-  const bool tpose = first_.size() >= 2 && has_reference_tpose(stacked(first_, 0, 2));
+  const bool tpose = tpose_;  // decided at frame 1 (a stream of one frame has none)
   const size_t begin = tpose ? 1 : 0;
   started_ = true;
   if (begin >= first_.size()) {  // the reference T-pose alone

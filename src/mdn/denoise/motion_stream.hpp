@@ -49,7 +49,7 @@ class MotionStream {
   std::string name_;
 
   std::vector<Motion> first_;  // frames before the start
-  bool started_ = false, flushed_ = false;
+  bool started_ = false, flushed_ = false, tpose_ = false;
   int root_ = 0;
   bool root_position_ = false;
   std::vector<int> joints_;
