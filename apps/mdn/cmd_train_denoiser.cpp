@@ -58,13 +58,14 @@ void add_train_denoiser(CLI::App& app, Cli& cli) {
   cmd->add_option("--curriculum", opt->o.curriculum, "Fraction of the epochs over which sigma rises")->capture_default_str();
   cmd->add_option("--augment", opt->o.augment, "Speed, time-reversal and mirror augmentation of training windows (true/false)")->capture_default_str();
   add_training_run_flags(cmd, opt->o, opt->device);
+  add_distributed_flags(cmd, opt->o.distributed);
   cmd->callback([opt, &cli] {
     check_training_device(opt->device);
     apply_recipe(opt->recipe, opt->o);
     opt->o.quiet = cli.quiet;
     opt->o.command_line = cli.command_line;
     const auto r = train_denoiser(opt->o);
-    if (!opt->o.quiet)
+    if (!opt->o.quiet && resolve_distributed(opt->o.distributed).rank == 0)
       fmt::print(stderr, "train-denoiser: {} epochs in {:.0f} s; best validation objective {:.6f} at epoch {} -> {}\n", r.epochs_run, r.seconds,
                  r.best_objective, r.best_epoch, opt->o.out);
   });

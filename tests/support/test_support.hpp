@@ -41,6 +41,9 @@ RunResult run_mdn(const std::vector<std::string>& args);
 /// Runs a shell command line.
 RunResult run_shell(const std::string& command);
 
+/// A TCP port on the loopback address that was free a moment ago (for a rendezvous).
+int free_tcp_port();
+
 /// Whether /usr/bin/python3 can import `module`.
 bool python_has(const std::string& module);
 

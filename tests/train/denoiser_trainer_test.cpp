@@ -10,6 +10,7 @@
 
 #include "mdn/io/bvh.hpp"
 #include "mdn/io/skeleton_json.hpp"
+#include "mdn/nn/agnostic_model.hpp"
 #include "mdn/nn/denoiser_model.hpp"
 #include "support/test_support.hpp"
 
@@ -113,4 +114,85 @@ TEST(DenoiserTraining, TheGraphDenoiserTrainsOnTwoSkeletonsAndServesAnUnseenOne)
   const RunResult den = run_mdn({"denoise", clip, clean, "--method", "neural", "--model", out + "/g.pt"});
   ASSERT_EQ(den.exit_code, 0) << den.err;
   EXPECT_EQ(read_bvh(clean).num_frames(), read_bvh(clip).num_frames());
+}
+
+namespace {
+
+std::string shell_line(const std::vector<std::string>& args) {
+  std::string cmd = MDN_BINARY;
+  for (const auto& a : args) cmd += " '" + a + "'";
+  return cmd;
+}
+
+std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+torch::OrderedDict<std::string, torch::Tensor> model_parameters(const std::string& path) {
+  if (AgnosticModel::is_agnostic(path)) return AgnosticModel::load(path).net->named_parameters();
+  return DenoiserModel::load(path).members.at(0)->named_parameters();
+}
+
+double largest_parameter_difference(const std::string& a, const std::string& b) {
+  const auto pa = model_parameters(a), pb = model_parameters(b);
+  EXPECT_EQ(pa.size(), pb.size());
+  double d = 0;
+  for (const auto& p : pa) d = std::max(d, (p.value() - pb[p.key()]).abs().max().item<double>());
+  return d;
+}
+
+}  // namespace
+
+// Data-parallel training (issue 20): two ranks, one thread each, train what one process trains on
+// the same global batch (to float rounding: the all-reduce sums in another order), rank 0 alone
+// writes, the bigru and the graph denoiser alike.
+TEST(DenoiserTraining, TwoRanksTrainWhatOneProcessTrainsOnTheSameGlobalBatch) {
+  MDN_REQUIRE_DATA(data);
+  const std::string d = small_cmu_data(data), out = temp_dir("denoiser_ddp");
+  const std::vector<std::vector<std::string>> recipes = {
+      train_args(d, "", 2),
+      {"-q", "train-denoiser", "--arch", "graph", "--data", d, "--epochs", "2", "--steps", "3", "--batch", "4", "--hidden", "8", "--layers", "1",
+       "--base-sigma", "1", "--seed", "5", "--threads", "1"}};
+  for (size_t k = 0; k < recipes.size(); ++k) {
+    auto args = recipes[k];
+    auto out_at = std::find(args.begin(), args.end(), "--out");
+    if (out_at != args.end()) args.erase(out_at, out_at + 2);
+    const std::string tag = out + "/r" + std::to_string(k);
+    const RunResult one = run_mdn(with(args, {"--out", tag + "_one.pt"}));
+    ASSERT_EQ(one.exit_code, 0) << one.err;
+    const std::string master = "127.0.0.1:" + std::to_string(free_tcp_port());
+    const RunResult two = run_shell("(" + shell_line(with(args, {"--out", tag + "_rank1.pt", "--world-size", "2", "--rank", "1", "--master", master})) +
+                                    " & " + shell_line(with(args, {"--out", tag + "_two.pt", "--world-size", "2", "--rank", "0", "--master", master})) +
+                                    "; a=$?; wait $!; b=$?; exit $((a + b)))");
+    ASSERT_EQ(two.exit_code, 0) << two.err;
+    EXPECT_FALSE(fs::exists(tag + "_rank1.pt") || fs::exists(tag + "_rank1.ckpt")) << "rank 1 wrote";
+    EXPECT_LT(largest_parameter_difference(tag + "_one.pt", tag + "_two.pt"), 1e-5) << recipes[k][3];
+    const auto h1 = training_history(tag + "_one.pt"), h2 = training_history(tag + "_two.pt");
+    ASSERT_EQ(h1.size(), h2.size());
+    for (size_t e = 0; e < h1.size(); ++e) EXPECT_NEAR(h2[e]["loss"].get<double>(), h1[e]["loss"].get<double>(), 1e-5 * std::abs(h1[e]["loss"].get<double>()));
+  }
+}
+
+TEST(DenoiserTraining, AKilledRankStopsTheOtherWithAMessageAndBothResume) {
+  MDN_REQUIRE_DATA(data);
+  const std::string d = small_cmu_data(data), out = temp_dir("denoiser_ddp_kill");
+  auto args = train_args(d, out + "/m.pt", 3);
+  args[std::find(args.begin(), args.end(), "--steps") - args.begin() + 1] = "150";
+  const std::string master = "127.0.0.1:" + std::to_string(free_tcp_port());
+  const auto rank = [&](int r) { return with(args, {"--world-size", "2", "--rank", std::to_string(r), "--master", master, "--dist-timeout", "60"}); };
+  const std::string seal = out + "/m.ckpt/epoch_000001.seal";
+  const RunResult killed = run_shell("(" + shell_line(rank(1)) + " & one=$!; " + shell_line(rank(0)) + " & zero=$!; until [ -e '" + seal +
+                                     "' ] || ! kill -0 $zero 2>/dev/null; do sleep 0.01; done; kill -9 $one; start=$(date +%s); wait $zero; code=$?; "
+                                     "echo \"rank0 exit $code after $(( $(date +%s) - start )) s\"; exit 0)");
+  ASSERT_NE(killed.out.find("rank0 exit 1 "), std::string::npos) << killed.out << killed.err;
+  const int after = std::stoi(killed.out.substr(killed.out.find(" after ") + 7));
+  EXPECT_LE(after, 20) << "rank 0 took " << after << " s to notice";
+  EXPECT_NE(killed.err.find("mdn: error: rank 0 of 2: "), std::string::npos) << killed.err;
+  ASSERT_GE(training_history(out + "/m.pt").size(), 1u);
+  ASSERT_LT(training_history(out + "/m.pt").size(), 3u) << "the run ended before the kill; the test needs a longer epoch";
+  const RunResult resumed = run_shell("(" + shell_line(with(rank(1), {"--resume"})) + " & " + shell_line(with(rank(0), {"--resume"})) +
+                                      "; a=$?; wait $!; b=$?; exit $((a + b)))");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(training_history(out + "/m.pt").size(), 3u);
 }

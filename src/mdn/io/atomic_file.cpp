@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -27,6 +29,19 @@ AtomicOutput::AtomicOutput(std::string destination) : destination_(std::move(des
 
 AtomicOutput::~AtomicOutput() {
   if (!committed_) std::remove(temp_.c_str());
+}
+
+void remove_stale_temporaries(const std::vector<std::string>& destinations) {
+  std::map<fs::path, std::set<std::string>> by_folder;
+  for (const auto& d : destinations) by_folder[fs::path(d).parent_path()].insert(fs::path(d).filename().string());
+  for (const auto& [folder, names] : by_folder) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(folder.empty() ? fs::path(".") : folder, ec)) {
+      const std::string n = e.path().filename().string();
+      const auto tmp = n.rfind(".tmp");
+      if (n.size() > 1 && n[0] == '.' && tmp != std::string::npos && names.count(n.substr(1, tmp - 1))) fs::remove(e.path(), ec);
+    }
+  }
 }
 
 void AtomicOutput::commit() {

@@ -28,6 +28,10 @@ class AtomicOutput {
   bool committed_ = false;
 };
 
+/// Removes the temporary files that AtomicOutputs for `destinations` left behind when their process
+/// was killed; for a caller that alone writes those destinations (a batch resuming its own files).
+void remove_stale_temporaries(const std::vector<std::string>& destinations);
+
 /// Writes `content` produced by `fill` to `path` atomically (text or binary).
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& fill);
 void write_file_atomically(const std::string& path, const std::string& bytes);

@@ -15,6 +15,7 @@
 #include "mdn/nn/torch_rotations.hpp"
 #include "mdn/nn/torch_threads.hpp"
 #include "mdn/train/checkpoint.hpp"
+#include "mdn/train/data_parallel.hpp"
 #include "mdn/train/prior_data.hpp"
 #include "mdn/train/training_windows.hpp"
 #include "mdn/util/progress.hpp"
@@ -88,11 +89,11 @@ ValFigures validate(AgnosticNet& net, const Source& s, const DenoiserTrainOption
 }
 
 // On the heap: the sampler keeps a reference to the source's clips.
-std::unique_ptr<Source> load_source(const std::string& folder, const DenoiserTrainOptions& o, int T) {
+std::unique_ptr<Source> load_source(const std::string& folder, const DenoiserTrainOptions& o, int T, bool quiet) {
   auto owned = std::make_unique<Source>();
   Source& s = *owned;
   s.folder = folder;
-  s.data = PriorData::load(folder, DatasetOptions{}, o.quiet);
+  s.data = PriorData::load(folder, DatasetOptions{}, quiet);
   if (s.data.validation.empty()) throw InputError(folder, "no clip falls in the validation split");
   s.fk = TorchFk(s.data.skeleton, s.data.body_joints, s.data.fixed_rotations);
   s.graph = JointGraph::of(s.data.skeleton, s.data.body_joints);
@@ -138,6 +139,9 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
   if (o.mixture_jitter != "uniform" && o.mixture_jitter != "log" && o.mixture_jitter != "none")
     throw InputError("--mixture-jitter", "expected uniform, log or none, found '" + o.mixture_jitter + "'");
   if (o.epochs < 1 || o.steps < 1 || o.batch < 1) throw InputError("--epochs/--steps/--batch", "must be positive");
+  DataParallel dp(resolve_distributed(o.distributed));
+  const auto [first_window, end_window] = dp.slice(o.batch);
+  const bool quiet = o.quiet || !dp.is_root();
   NoiseDraw base;
   base.noise = o.noise;
   base.sigma_draw = o.sigma_draw;
@@ -157,7 +161,7 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
   cfg.fps = DatasetOptions{}.fps;
   if (cfg.kernel < 1 || cfg.kernel % 2 == 0) throw InputError("--kernel", "must be odd and positive");
   std::vector<std::unique_ptr<Source>> sources;
-  for (const auto& f : o.data) sources.push_back(load_source(f, o, cfg.window));
+  for (const auto& f : o.data) sources.push_back(load_source(f, o, cfg.window, quiet));
   std::vector<double> pick_weights;
   for (const auto& s : sources) pick_weights.push_back(std::sqrt(static_cast<double>(s->frames)));
 
@@ -166,17 +170,21 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
 
   const std::string ckpt = !o.checkpoints.empty() ? o.checkpoints : std::filesystem::path(o.out).replace_extension(".ckpt").string();
   TrainingRun run;
-  if (o.resume) run.resume(ckpt, *net, opt, rng, o.quiet);
+  run.writes = dp.is_root();
+  if (o.resume) run.resume(ckpt, *net, opt, rng, quiet);
+  dp.check_same(run.start_epoch, "the epoch resumed from (every rank must read the same checkpoint folder)");
+  dp.check_same(parameter_checksum(*net), "the initial parameters");
 
-  Progress bar("train-denoiser", static_cast<long>(o.epochs) * o.steps, o.quiet);
-  if (!o.quiet) {
+  Progress bar("train-denoiser", static_cast<long>(o.epochs) * o.steps, quiet);
+  if (!quiet) {
     int64_t n = 0;
     for (auto& p : net->parameters()) n += p.numel();
     std::string what;
     for (const auto& s : sources)
       what += fmt::format("{}{}: {} joints, {} training clips, noise on {}", what.empty() ? "" : "; ", s->folder, s->graph.size, s->data.train.size(),
                           noise_space_name(s->space));
-    bar.log(fmt::format("train-denoiser: graph ({} parameters), windows of {} frames, batch {}, {} steps/epoch; {}", n, cfg.window, o.batch, o.steps, what));
+    bar.log(fmt::format("train-denoiser: graph ({} parameters), windows of {} frames, batch {}, {} steps/epoch; {}", n, cfg.window, o.batch, o.steps, what) +
+            (dp.size() > 1 ? fmt::format("; {} ranks of {} windows", dp.size(), end_window - first_window) : ""));
   }
   net->train();
   std::uniform_real_distribution<double> u(0, 1);
@@ -187,23 +195,25 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
     opt.param_groups()[0].options().set_lr(o.lr * factor);
     double s_loss = 0, s_rot = 0, s_pos = 0, s_acc = 0;
     for (int step = 0; step < o.steps; ++step) {
-      const Source& s = *sources[std::discrete_distribution<int>(pick_weights.begin(), pick_weights.end())(rng)];
+      std::mt19937_64 step_rng = window_rng(o.seed, epoch, step, -1);  // what every rank draws alike: the source, the leaves dropped
+      const Source& s = *sources[std::discrete_distribution<int>(pick_weights.begin(), pick_weights.end())(step_rng)];
       NoiseDraw draw = base;
       draw.space = s.space;
       std::vector<PoseMatrix> clean, noisy;
-      for (int b = 0; b < o.batch; ++b) {
-        PoseMatrix w = s.sampler->draw(rng);
+      for (int b = first_window; b < end_window; ++b) {
+        std::mt19937_64 wr = window_rng(o.seed, epoch, step, b);
+        PoseMatrix w = s.sampler->draw(wr);
         clean.push_back(w);
-        corrupt_window(w, s.data.fps, draw, sigma_hi, rng);
+        corrupt_window(w, s.data.fps, draw, sigma_hi, wr);
         noisy.push_back(std::move(w));
       }
       // Leaf dropping: the graph of the joints kept.
       std::vector<int> kept(s.graph.size);
       for (int k = 0; k < s.graph.size; ++k) kept[k] = k;
-      if (o.augment && u(rng) < 0.25 && s.graph.leaves.size() > 1) {
+      if (o.augment && u(step_rng) < 0.25 && s.graph.leaves.size() > 1) {
         std::vector<int> leaves = s.graph.leaves;
-        std::shuffle(leaves.begin(), leaves.end(), rng);
-        const int drop = 1 + static_cast<int>(u(rng) * std::min<size_t>(3, leaves.size() - 1));
+        std::shuffle(leaves.begin(), leaves.end(), step_rng);
+        const int drop = 1 + static_cast<int>(u(step_rng) * std::min<size_t>(3, leaves.size() - 1));
         for (int i = 0; i < drop; ++i) kept.erase(std::find(kept.begin(), kept.end(), leaves[i]));
       }
       std::vector<int> kept_joints;
@@ -228,6 +238,7 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
       auto loss = l.rot + o.w_pos * l.pos + o.w_acc * l.acc;
       opt.zero_grad();
       loss.backward();
+      dp.average_gradients(net->parameters());
       torch::nn::utils::clip_grad_norm_(net->parameters(), 10.0);
       opt.step();
       s_loss += loss.item<double>();
@@ -237,6 +248,13 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
       bar.update(static_cast<long>(epoch) * o.steps + step + 1,
                  fmt::format("epoch {} loss {:.4g} rot {:.3g} sigma<={:.2f}", epoch + 1, s_loss / (step + 1), s_rot / (step + 1), sigma_hi));
     }
+    {
+      std::vector<double> sums = {s_loss, s_rot, s_pos, s_acc};
+      dp.sum(sums);
+      for (auto& x : sums) x /= dp.size();
+      s_loss = sums[0], s_rot = sums[1], s_pos = sums[2], s_acc = sums[3];
+    }
+    dp.check_same(parameter_checksum(*net), fmt::format("the parameters after epoch {}", epoch + 1));
     double objective = 0;
     nlohmann::json per_folder = nlohmann::json::array();
     std::string line;
@@ -252,7 +270,7 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
     run.history.push_back({{"epoch", epoch + 1}, {"loss", s_loss / o.steps}, {"rot", s_rot / o.steps}, {"pos", s_pos / o.steps}, {"acc", s_acc / o.steps},
                        {"sigma_max", sigma_hi}, {"val_objective", objective}, {"validation", per_folder}});
     bar.log(fmt::format("epoch {:4d}  loss {:.5f}  | val{}{}", epoch + 1, s_loss / o.steps, line, improved ? " *" : ""));
-    if (improved) {
+    if (improved && dp.is_root()) {
       AgnosticModel m;
       m.net = net;
       m.tta = o.augment;

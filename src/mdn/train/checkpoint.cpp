@@ -161,6 +161,20 @@ bool TrainingRun::record(int epoch, double objective) {
   return false;
 }
 
+double parameter_checksum(torch::nn::Module& model) {
+  torch::NoGradGuard ng;
+  double sum = 0;
+  int64_t k = 0;
+  auto add = [&](const torch::Tensor& t) {
+    const auto d = t.detach().to(torch::kFloat64).reshape({-1});
+    const auto w = torch::arange(1, d.numel() + 1, torch::kFloat64).mul_(1e-3).add_(static_cast<double>(++k));
+    sum += (d * w).sum().item<double>() + d.square().sum().item<double>();
+  };
+  for (const auto& p : model.parameters()) add(p);
+  for (const auto& b : model.buffers()) add(b);
+  return sum;
+}
+
 bool TrainingRun::end_epoch(const std::string& folder, int epoch, double seconds, const std::mt19937_64& rng, torch::nn::Module& model,
                             torch::optim::Optimizer& optimizer, int patience, int stop_after, std::string* why) {
   CheckpointRecord rec;
@@ -168,9 +182,11 @@ bool TrainingRun::end_epoch(const std::string& folder, int epoch, double seconds
   std::ostringstream rs;
   rs << rng;
   rec.state = {{"best", best}, {"best_epoch", best_epoch}, {"since_best", since_best}, {"history", history}, {"seconds", seconds}, {"rng", rs.str()}};
-  std::filesystem::create_directories(folder);
-  write_json_file((std::filesystem::path(folder) / "history.json").string(), history);
-  save_checkpoint(folder, rec, model, optimizer);
+  if (writes) {
+    std::filesystem::create_directories(folder);
+    write_json_file((std::filesystem::path(folder) / "history.json").string(), history);
+    save_checkpoint(folder, rec, model, optimizer);
+  }
   ++run_epochs;
   if (patience > 0 && since_best >= patience) {
     if (why) *why = "no improvement for " + std::to_string(patience) + " epochs: stopping (best epoch " + std::to_string(best_epoch) + ")";

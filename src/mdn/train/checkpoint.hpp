@@ -36,6 +36,7 @@ struct TrainingRun {
   int start_epoch = 0, best_epoch = 0, since_best = 0, run_epochs = 0;
   double best = 1e300, seconds_before = 0;
   nlohmann::json history = nlohmann::json::array();
+  bool writes = true;  // false: end_epoch writes nothing (the ranks of a data-parallel run other than 0)
 
   /// Loads the newest good checkpoint of `folder` into model, optimiser and `rng` (warnings and
   /// what it did on stderr unless `quiet`); a missing one starts afresh.
@@ -48,6 +49,10 @@ struct TrainingRun {
   bool end_epoch(const std::string& folder, int epoch, double seconds, const std::mt19937_64& rng, torch::nn::Module& model,
                  torch::optim::Optimizer& optimizer, int patience, int stop_after, std::string* why);
 };
+
+/// A sum over the module's parameters and buffers that any change of a value changes (almost
+/// surely): what data-parallel ranks compare to know that they agree.
+double parameter_checksum(torch::nn::Module& model);
 
 /// CRC-32 (IEEE) of a file's bytes; -1 when unreadable.
 long long file_crc32(const std::string& path, long long* size = nullptr);

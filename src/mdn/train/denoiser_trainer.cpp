@@ -15,6 +15,7 @@
 #include "mdn/noise/noise_model.hpp"
 #include "mdn/train/agnostic_trainer.hpp"
 #include "mdn/train/checkpoint.hpp"
+#include "mdn/train/data_parallel.hpp"
 #include "mdn/train/prior_data.hpp"
 #include "mdn/train/training_windows.hpp"
 #include "mdn/io/skeleton_json.hpp"
@@ -108,6 +109,10 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
   if (o.mixture_jitter == "log" && !(o.sigma_min > 0)) throw InputError("--sigma-min", "must be positive with --mixture-jitter log");
   if (o.noise != "mixture" && o.noise != "gaussian") throw InputError("--noise", "expected mixture or gaussian, found '" + o.noise + "'");
   if (o.epochs < 1 || o.steps < 1 || o.batch < 1) throw InputError("--epochs/--steps/--batch", "must be positive");
+  DataParallel dp(resolve_distributed(o.distributed));
+  const auto [first_window, end_window] = dp.slice(o.batch);
+  const int local_batch = end_window - first_window;
+  const bool quiet = o.quiet || !dp.is_root();
 
   Prior prior;
   bool have_prior = false;
@@ -118,7 +123,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
     throw InputError("--prior", o.net.arch + " needs a prior (--prior PATH)");
   }
   DatasetOptions dopt;
-  PriorData data = have_prior ? PriorData::load_with_joints(folder, dopt, prior.body_joint_names(), o.quiet) : PriorData::load(folder, dopt, o.quiet);
+  PriorData data = have_prior ? PriorData::load_with_joints(folder, dopt, prior.body_joint_names(), quiet) : PriorData::load(folder, dopt, quiet);
   if (have_prior) prior.match_clip(data.skeleton, folder);
   if (data.validation.empty()) throw InputError(folder, "no clip falls in the validation split");
   PoseSpace space;
@@ -181,17 +186,21 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
 
   const std::string ckpt = !o.checkpoints.empty() ? o.checkpoints : std::filesystem::path(o.out).replace_extension(".ckpt").string();
   TrainingRun run;
-  if (o.resume) run.resume(ckpt, *net, *opt, rng, o.quiet);
+  run.writes = dp.is_root();
+  if (o.resume) run.resume(ckpt, *net, *opt, rng, quiet);
+  dp.check_same(run.start_epoch, "the epoch resumed from (every rank must read the same checkpoint folder)");
+  dp.check_same(parameter_checksum(*net), "the initial parameters (every rank must read the same data)");
 
-  Progress bar("train-denoiser", static_cast<long>(o.epochs) * o.steps, o.quiet);
-  if (!o.quiet)
+  Progress bar("train-denoiser", static_cast<long>(o.epochs) * o.steps, quiet);
+  if (!quiet)
     bar.log(fmt::format("train-denoiser: {} ({} parameters), {} training clips, windows of {} frames, batch {}, {} steps/epoch, noise {}",
                         cfg.arch, [&] {
                           int64_t n = 0;
                           for (auto& p : net->network_parameters()) n += p.numel();
                           return n;
                         }(),
-                        data.train.size(), cfg.window, o.batch, o.steps, o.noise));
+                        data.train.size(), cfg.window, o.batch, o.steps, o.noise) +
+            (dp.size() > 1 ? fmt::format(", {} ranks of {} windows", dp.size(), local_batch) : ""));
   net->train();
   for (int epoch = run.start_epoch; epoch < o.epochs; ++epoch) {
     const double progress = static_cast<double>(epoch) / o.epochs;
@@ -200,12 +209,13 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
     set_lr(factor);
     double s_loss = 0, s_rot = 0, s_pos = 0, s_acc = 0, s_amp = 0;
     for (int step = 0; step < o.steps; ++step) {
-      auto noisy = torch::empty({o.batch, cfg.window, cfg.input_dim});
+      auto noisy = torch::empty({local_batch, cfg.window, cfg.input_dim});
       auto clean = torch::empty_like(noisy);
-      for (int b = 0; b < o.batch; ++b) {
-        PoseMatrix w = train_windows.draw(rng);
+      for (int b = 0; b < local_batch; ++b) {
+        std::mt19937_64 wr = window_rng(o.seed, epoch, step, first_window + b);
+        PoseMatrix w = train_windows.draw(wr);
         clean[b].copy_(to_tensor(w));
-        corrupt_window(w, space.fps, draw, sigma_hi, rng);
+        corrupt_window(w, space.fps, draw, sigma_hi, wr);
         noisy[b].copy_(to_tensor(w));
       }
       torch::Tensor cpos;
@@ -218,6 +228,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
       auto loss = l.rot + o.w_pos * l.pos + o.w_acc * l.acc + o.w_amp * amp;
       opt->zero_grad();
       loss.backward();
+      dp.average_gradients(net->parameters());
       torch::nn::utils::clip_grad_norm_(net->parameters(), 10.0);
       opt->step();
       s_loss += loss.item<double>();
@@ -228,6 +239,13 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
       bar.update(static_cast<long>(epoch) * o.steps + step + 1,
                  fmt::format("epoch {} loss {:.4g} rot {:.3g} sigma<={:.2f}", epoch + 1, s_loss / (step + 1), s_rot / (step + 1), sigma_hi));
     }
+    {
+      std::vector<double> sums = {s_loss, s_rot, s_pos, s_acc, s_amp};
+      dp.sum(sums);
+      for (auto& x : sums) x /= dp.size();
+      s_loss = sums[0], s_rot = sums[1], s_pos = sums[2], s_acc = sums[3], s_amp = sums[4];
+    }
+    dp.check_same(parameter_checksum(*net), fmt::format("the parameters after epoch {}", epoch + 1));
     const ValFigures v = validate(net, fk, vnoisy, vclean, vpos, o);
     const bool improved = run.record(epoch, v.objective);
     const double seconds = run.seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -236,7 +254,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
                        {"val_objective", v.objective}});
     bar.log(fmt::format("epoch {:4d}  loss {:.5f}  rot {:.5f}  | val mse {:.5f} mpjpe {:.1f} mm accel {:.2f}{}  sigma<={:.2f}", epoch + 1,
                         s_loss / o.steps, s_rot / o.steps, v.mse, v.mpjpe_mm, v.accel, improved ? " *" : "", sigma_hi));
-    if (improved) {
+    if (improved && dp.is_root()) {
       DenoiserModel m;
       static_cast<PoseSpace&>(m) = space;
       m.members = {net};

@@ -13,6 +13,12 @@
 // validation set (100 windows of the validation split, i.i.d. sigma 0.1: the paper protocol on
 // validation); the epoch with the lowest validation objective (the loss's first three terms) is
 // written to `out`.
+// Data-parallel (train/data_parallel.hpp): `batch` is the global batch; each of N ranks draws and
+// differentiates its slice (window i of a step drawn from window_rng, whichever rank draws it), the
+// gradients are averaged, so every rank takes the step one process takes on the whole batch. Every
+// rank validates; rank 0 alone shows progress and writes the model, history and checkpoints; the
+// ranks check after each epoch that their parameters agree, and on --resume that they resumed the
+// same epoch (the checkpoint folder must be one every rank reads).
 #pragma once
 
 #include <string>
@@ -20,6 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mdn/nn/denoiser_nets.hpp"
+#include "mdn/train/data_parallel.hpp"
 
 namespace mdn {
 
@@ -52,6 +59,7 @@ struct DenoiserTrainOptions {
   int threads = 1;
   bool resume = false, quiet = false;
   std::string command_line;
+  DistributedOptions distributed;  // world size 1: one process (train/data_parallel.hpp)
 };
 
 struct DenoiserTrainResult {

@@ -6,6 +6,18 @@
 
 namespace mdn {
 
+std::mt19937_64 window_rng(unsigned long long seed, int epoch, int step, int index) {
+  auto mix = [](unsigned long long z) {  // splitmix64's finaliser
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  };
+  unsigned long long h = mix(seed + 0x9e3779b97f4a7c15ULL);
+  for (unsigned long long v : {static_cast<unsigned long long>(epoch), static_cast<unsigned long long>(step), static_cast<unsigned long long>(index)})
+    h = mix(h ^ (v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2)));
+  return std::mt19937_64(h);
+}
+
 WindowSampler::WindowSampler(const std::vector<PoseMatrix>& clips, int T, const Mirror* mirror) : clips_(clips), T_(T), mirror_(mirror) {
     for (size_t i = 0; i < clips.size(); ++i)
       if (clips[i].rows() >= 2 * T) {

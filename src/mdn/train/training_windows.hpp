@@ -9,6 +9,9 @@
 // log-uniform), and for a mixture, in the share 1 - gaussian_share, one of `others` with random
 // parameters; spikes and dropout windows get a light Gaussian on top ("uniform" U(0, 0.05), "log"
 // log-uniform in [sigma_min, 0.05], or "none"). The noise is added in `space` (noise/noise_model.hpp).
+// `window_rng(seed, epoch, step, index)` is the generator of one window of one step's global
+// batch: a window's draw does not depend on which rank of a data-parallel run draws it, so N ranks
+// drawing their slices of a batch draw the batch one process draws.
 #pragma once
 
 #include <random>
@@ -42,6 +45,8 @@ struct NoiseDraw {
   std::vector<NoiseKind> others;          // the mixture's other models
   NoiseSpace space = NoiseSpace::AxisAngle;
 };
+
+std::mt19937_64 window_rng(unsigned long long seed, int epoch, int step, int index);
 
 /// The mixture's other noise models from their names; InputError for a name that is not one.
 std::vector<NoiseKind> mixture_kinds(const std::vector<std::string>& names);

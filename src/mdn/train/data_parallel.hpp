@@ -1,0 +1,61 @@
+// Data-parallel training over LibTorch's c10d: N processes (ranks), on one machine or several, each
+// computing the gradient of its slice of every step's global batch; the gradients are averaged by
+// an all-reduce (ProcessGroupGloo over a TCPStore rendezvous) so that every rank takes the same
+// step, the one a single process takes on the whole batch.
+//
+// Contract. `resolve_distributed` fills what the flags leave unset from the variables torchrun
+// sets (WORLD_SIZE, RANK, MASTER_ADDR, MASTER_PORT) and checks the result (InputError naming the
+// flag). With world size 1 a DataParallel is inert: no store, no process group, every call a
+// no-op, so a one-process run is the same code. Otherwise rank 0 serves the store at
+// `master` (host:port) and every rank joins within `timeout_s`; each operation (all-reduce,
+// broadcast) waits at most `timeout_s` for the others. A rank that dies or cannot be reached makes
+// the others throw a std::runtime_error that says so in one line: they stop, they do not hang.
+// `slice(batch)` is this rank's share [begin, end) of a global batch (InputError unless the world
+// size divides it). `average_gradients` replaces each parameter's gradient by its mean over the
+// ranks; `broadcast` copies rank 0's tensors to every rank; `check_same` throws when a value
+// (an epoch to resume from, a parameter checksum) differs between ranks, naming `what`.
+#pragma once
+
+#include <ATen/core/Tensor.h>
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mdn {
+
+struct DistributedOptions {
+  int world_size = 0;  // 0: from WORLD_SIZE, else 1
+  int rank = -1;       // -1: from RANK, else 0
+  std::string master;  // host:port; empty: MASTER_ADDR:MASTER_PORT, else 127.0.0.1:29500
+  int timeout_s = 300;
+};
+
+DistributedOptions resolve_distributed(DistributedOptions given);
+
+class DataParallel {
+ public:
+  explicit DataParallel(const DistributedOptions& resolved);
+  ~DataParallel();
+  DataParallel(const DataParallel&) = delete;
+  DataParallel& operator=(const DataParallel&) = delete;
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  bool is_root() const { return rank_ == 0; }
+  std::pair<int, int> slice(int batch) const;
+
+  void average_gradients(const std::vector<at::Tensor>& parameters);
+  void broadcast(const std::vector<at::Tensor>& tensors);
+  /// Sums `values` over the ranks, in place (loss figures for the log).
+  void sum(std::vector<double>& values);
+  void check_same(double value, const std::string& what);
+
+ private:
+  struct Group;
+  int rank_ = 0, size_ = 1;
+  std::unique_ptr<Group> group_;
+};
+
+}  // namespace mdn
