@@ -11,4 +11,7 @@ for b in build/release/bench/bench_*; do
   "$b" --benchmark_min_time=0.01 --benchmark_filter="${MDN_BENCH_FILTER:-.}" > /dev/null
 done
 bash bench/viewer_open.sh 2 > /dev/null  # the viewer's page-size and open-time benchmark, briefly
+bash bench/batch_denoise.sh 40 > /dev/null  # batch denoising: a fortieth of the files, checked against one-file runs
+bash bench/ddp_training.sh 1 3 > /dev/null  # data-parallel training: one epoch of three steps, 1 and 2 ranks
+bash bench/cache_memory.sh 1 -- 2 > /dev/null  # training memory through the pose cache, briefly
 echo "tests: all passed"

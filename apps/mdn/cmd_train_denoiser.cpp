@@ -25,6 +25,7 @@ void add_train_denoiser(CLI::App& app, Cli& cli) {
   cmd->add_option("--temporal", opt->o.temporal, "graph: temporal layer, conv (dilated depthwise convolution) or fc (a T x T mixing of the window)")->capture_default_str();
   cmd->add_option("--out", opt->o.out, "Model path (NAME.pt; NAME.json beside it)")->required();
   cmd->add_option("--checkpoints", opt->o.checkpoints, "Checkpoint folder (default NAME.ckpt)");
+  cmd->add_option("--cache", opt->o.cache, "Folder of the packed pose caches the clips are read through (default: $MDN_CACHE, else $XDG_CACHE_HOME/mdn, else ~/.cache/mdn)");
   cmd->add_option("--recipe", opt->recipe, "paper: SGD Nesterov 0.9, lr 0.1, Gaussian noise with curriculum, L1 amplitudes");
   cmd->add_option("--window", opt->o.net.window, "Frames per window")->capture_default_str();
   cmd->add_option("--hidden", opt->o.net.hidden, "Recurrent hidden size")->capture_default_str();

@@ -38,12 +38,13 @@ void add_train_prior(CLI::App& app, Cli& cli) {
   cmd->add_option("--position-metric", opt->o.position_metric, "Weight of joint positions in the metric of the linear path's initial fit (0: plain PCA)")->capture_default_str();
   cmd->add_option("--mirror", opt->o.mirror, "Augment with left/right mirrored poses (true/false)")->capture_default_str();
   add_training_run_flags(cmd, opt->o, opt->device);
+  add_distributed_flags(cmd, opt->o.distributed);
   cmd->callback([opt, &cli] {
     check_training_device(opt->device);
     opt->o.quiet = cli.quiet;
     opt->o.command_line = cli.command_line;
     const auto r = train_prior(opt->o);
-    if (!opt->o.quiet)
+    if (!opt->o.quiet && resolve_distributed(opt->o.distributed).rank == 0)
       fmt::print(stderr, "train-prior: {} epochs in {:.0f} s; best validation objective {:.6f} at epoch {} -> {}\n", r.epochs_run, r.seconds,
                  r.best_val_objective, r.best_epoch, opt->o.out);
   });

@@ -181,3 +181,12 @@ mdn::Track noisy_sines(int frames, int channels, unsigned seed, double frequency
 }
 
 }  // namespace mdn::test
+
+namespace mdn::test {
+// Training commands read clips through a pose cache (data/pose_cache.hpp); a test process's caches
+// go into a temporary folder of its own, not the user's.
+static const bool kPoseCacheInTemp = [] {
+  if (!std::getenv("MDN_CACHE")) ::setenv("MDN_CACHE", temp_dir("pose_cache").c_str(), 1);
+  return true;
+}();
+}  // namespace mdn::test

@@ -6,6 +6,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <random>
@@ -116,4 +117,43 @@ TEST(PriorTraining, BadInputsExitWithCode2) {
     EXPECT_NE(r.err.find("has no joint 'chest'"), std::string::npos) << r.err;
     EXPECT_FALSE(file_exists(d + "/o.bvh"));
   }
+}
+
+// Data-parallel (issue 20): two ranks train the prior one process trains on the same global batch,
+// the last, uneven batch of each epoch included (each rank's loss weighted by its share), with the
+// noise one process draws for each sample.
+TEST(PriorTraining, TwoRanksTrainThePriorOneProcessTrains) {
+  MDN_REQUIRE_DATA(data);
+  const std::string d = small_cmu_data(data), out = temp_dir("prior_ddp");
+  auto args = train_args(d, out + "/one.pt", 2);
+  args.insert(args.end(), {"--input-noise", "0.01"});
+  // SGD: its step is linear in the gradient, so the all-reduce's rounding stays rounding. (Adam
+  // divides by the gradient's running magnitude: on a near-zero gradient a rounding difference of
+  // its sign moves a weight by up to 2 lr, which would hide a real difference in the noise.)
+  args[std::find(args.begin(), args.end(), "--optimizer") - args.begin() + 1] = "sgd";
+  args[std::find(args.begin(), args.end(), "--batch") - args.begin() + 1] = "127";  // odd: every step splits 63 / 64
+  const RunResult one = run_mdn(args);
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const std::string master = "127.0.0.1:" + std::to_string(free_tcp_port());
+  auto rank = [&](int r, const std::string& model) {
+    std::vector<std::string> a = args;
+    a[std::find(a.begin(), a.end(), "--out") - a.begin() + 1] = model;
+    a.insert(a.end(), {"--world-size", "2", "--rank", std::to_string(r), "--master", master});
+    std::string cmd = MDN_BINARY;
+    for (const auto& x : a) cmd += " '" + x + "'";
+    return cmd;
+  };
+  const RunResult two = run_shell("(" + rank(1, out + "/rank1.pt") + " & " + rank(0, out + "/two.pt") + "; a=$?; wait $!; b=$?; exit $((a + b)))");
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  EXPECT_FALSE(fs::exists(out + "/rank1.pt") || fs::exists(out + "/rank1.ckpt")) << "rank 1 wrote";
+  const Prior a = Prior::load(out + "/one.pt"), b = Prior::load(out + "/two.pt");
+  const auto pa = a.vae->named_parameters(), pb = b.vae->named_parameters();
+  ASSERT_EQ(pa.size(), pb.size());
+  double largest = 0;
+  for (const auto& p : pa) largest = std::max(largest, (p.value() - pb[p.key()]).abs().max().item<double>());
+  EXPECT_LT(largest, 3e-8);  // measured 9.3e-10; weighting the uneven halves equally instead gives 2.7e-7
+  const auto h1 = training_history(out + "/one.pt"), h2 = training_history(out + "/two.pt");
+  ASSERT_EQ(h1.size(), 2u);
+  ASSERT_EQ(h2.size(), 2u);
+  for (size_t e = 0; e < 2; ++e) EXPECT_NEAR(h2[e]["val_mse"].get<double>(), h1[e]["val_mse"].get<double>(), 1e-6 + 1e-4 * h1[e]["val_mse"].get<double>());
 }

@@ -16,7 +16,7 @@
 #include "mdn/nn/torch_threads.hpp"
 #include "mdn/train/checkpoint.hpp"
 #include "mdn/train/data_parallel.hpp"
-#include "mdn/train/prior_data.hpp"
+#include "mdn/data/pose_cache.hpp"
 #include "mdn/train/training_windows.hpp"
 #include "mdn/util/progress.hpp"
 
@@ -26,8 +26,10 @@ namespace {
 
 // One training folder with everything its steps need.
 struct Source {
+  Source(std::string f, PoseCache d) : folder(std::move(f)), data(std::move(d)) {}
   std::string folder;
-  PriorData data;
+  PoseCache data;
+  std::vector<int> validation;
   TorchFk fk;
   JointGraph graph;
   Mirror mirror;
@@ -90,30 +92,38 @@ ValFigures validate(AgnosticNet& net, const Source& s, const DenoiserTrainOption
 
 // On the heap: the sampler keeps a reference to the source's clips.
 std::unique_ptr<Source> load_source(const std::string& folder, const DenoiserTrainOptions& o, int T, bool quiet) {
-  auto owned = std::make_unique<Source>();
+  auto owned = std::make_unique<Source>(folder, PoseCache::open(folder, DatasetOptions{}, nullptr, o.cache.empty() ? default_pose_cache_dir() : o.cache, quiet));
   Source& s = *owned;
-  s.folder = folder;
-  s.data = PriorData::load(folder, DatasetOptions{}, quiet);
-  if (s.data.validation.empty()) throw InputError(folder, "no clip falls in the validation split");
-  s.fk = TorchFk(s.data.skeleton, s.data.body_joints, s.data.fixed_rotations);
-  s.graph = JointGraph::of(s.data.skeleton, s.data.body_joints);
-  s.mirror = find_mirror(s.data.skeleton, s.data.body_joints);
-  s.sampler = std::make_unique<WindowSampler>(s.data.train, T, o.augment ? &s.mirror : nullptr);
-  s.space = default_noise_space(s.data.train);
-  for (const auto& c : s.data.train) s.frames += c.rows();
+  s.validation = s.data.of_split(Split::Validation);
+  if (s.validation.empty()) throw InputError(folder, "no clip falls in the validation split");
+  s.fk = TorchFk(s.data.skeleton(), s.data.body_joints(), s.data.fixed_rotations());
+  s.graph = JointGraph::of(s.data.skeleton(), s.data.body_joints());
+  s.mirror = find_mirror(s.data.skeleton(), s.data.body_joints());
+  s.sampler = std::make_unique<WindowSampler>(s.data, T, o.augment ? &s.mirror : nullptr);
+  {
+    std::vector<PoseMatrix> sampled;  // the rows default_noise_space samples, read alone
+    for (int c : s.data.of_split(Split::Train)) {
+      const int64_t rows = s.data.clips()[c].rows, stride = std::max<int64_t>(1, rows / 200);
+      PoseMatrix p((rows + stride - 1) / stride, s.data.cols());
+      for (int64_t f = 0, k = 0; f < rows; f += stride, ++k) p.row(k) = s.data.read(c, f, 1);
+      sampled.push_back(std::move(p));
+    }
+    s.space = default_noise_space(sampled);
+  }
+  s.frames = s.sampler->frames();
   std::vector<int> lengths;
-  for (const auto& c : s.data.validation) lengths.push_back(static_cast<int>(c.rows()));
+  for (int c : s.validation) lengths.push_back(static_cast<int>(s.data.clips()[c].rows));
   const auto refs = draw_windows(lengths, T, 100, 12345);
   if (refs.empty()) throw InputError(folder, "no validation clip is as long as the window");
   std::vector<PoseMatrix> clean, noisy;
   for (size_t i = 0; i < refs.size(); ++i) {
-    PoseMatrix w = s.data.validation[refs[i].clip].middleRows(refs[i].start, T);
+    PoseMatrix w = s.data.read(s.validation[refs[i].clip], refs[i].start, T);
     make_axis_angle_continuous(w);
     clean.push_back(w);
     std::mt19937_64 vr(777 + i);
     NoiseSpec n;
     n.space = s.space;
-    add_noise(w, s.data.fps, n, vr);
+    add_noise(w, s.data.fps(), n, vr);
     noisy.push_back(w);
   }
   s.vnoisy = canonical_windows(noisy);
@@ -181,7 +191,7 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
     for (auto& p : net->parameters()) n += p.numel();
     std::string what;
     for (const auto& s : sources)
-      what += fmt::format("{}{}: {} joints, {} training clips, noise on {}", what.empty() ? "" : "; ", s->folder, s->graph.size, s->data.train.size(),
+      what += fmt::format("{}{}: {} joints, {} training clips, noise on {}", what.empty() ? "" : "; ", s->folder, s->graph.size, s->data.of_split(Split::Train).size(),
                           noise_space_name(s->space));
     bar.log(fmt::format("train-denoiser: graph ({} parameters), windows of {} frames, batch {}, {} steps/epoch; {}", n, cfg.window, o.batch, o.steps, what) +
             (dp.size() > 1 ? fmt::format("; {} ranks of {} windows", dp.size(), end_window - first_window) : ""));
@@ -204,7 +214,7 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
         std::mt19937_64 wr = window_rng(o.seed, epoch, step, b);
         PoseMatrix w = s.sampler->draw(wr);
         clean.push_back(w);
-        corrupt_window(w, s.data.fps, draw, sigma_hi, wr);
+        corrupt_window(w, s.data.fps(), draw, sigma_hi, wr);
         noisy.push_back(std::move(w));
       }
       // Leaf dropping: the graph of the joints kept.
@@ -217,8 +227,8 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
         for (int i = 0; i < drop; ++i) kept.erase(std::find(kept.begin(), kept.end(), leaves[i]));
       }
       std::vector<int> kept_joints;
-      for (int k : kept) kept_joints.push_back(s.data.body_joints[k]);
-      const JointGraph graph = kept.size() == static_cast<size_t>(s.graph.size) ? s.graph : JointGraph::of(s.data.skeleton, kept_joints);
+      for (int k : kept) kept_joints.push_back(s.data.body_joints()[k]);
+      const JointGraph graph = kept.size() == static_cast<size_t>(s.graph.size) ? s.graph : JointGraph::of(s.data.skeleton(), kept_joints);
       const auto kept_t = torch::tensor(std::vector<int64_t>(kept.begin(), kept.end()), torch::kLong);
       torch::Tensor clean_q, clean_pos;
       {
@@ -283,8 +293,8 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
                                {"augment", o.augment}, {"pos_loss", o.pos_loss}, {"weights", {{"pos", o.w_pos}, {"acc", o.w_acc}}}};
       nlohmann::json data = nlohmann::json::array();
       for (const auto& s : sources)
-        data.push_back({{"folder", s->folder}, {"joints", s->graph.size}, {"noise_space", noise_space_name(s->space)}, {"train_clips", s->data.train_clips},
-                        {"validation_clips", s->data.validation_clips}});
+        data.push_back({{"folder", s->folder}, {"joints", s->graph.size}, {"noise_space", noise_space_name(s->space)}, {"train_clips", s->data.paths_of_split(Split::Train)},
+                        {"validation_clips", s->data.paths_of_split(Split::Validation)}});
       m.sidecar["data"] = data;
       m.sidecar["metrics"] = per_folder;
       m.sidecar["training_seconds"] = seconds;

@@ -112,8 +112,11 @@ void guarded(int rank, int size, const char* op, F&& f) {
 void DataParallel::average_gradients(const std::vector<at::Tensor>& parameters) {
   if (size_ == 1) return;
   std::vector<at::Tensor> grads;
-  for (const auto& p : parameters)
-    if (p.grad().defined()) grads.push_back(p.grad());
+  for (const auto& p : parameters) {
+    if (!p.requires_grad()) continue;
+    if (!p.grad().defined()) p.mutable_grad() = torch::zeros_like(p);  // a rank with nothing to learn this step still takes part
+    grads.push_back(p.grad());
+  }
   if (grads.empty()) return;
   std::vector<at::Tensor> flat = {torch::cat([&] {
     std::vector<at::Tensor> v;

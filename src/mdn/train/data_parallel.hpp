@@ -12,7 +12,7 @@
 // the others throw a std::runtime_error that says so in one line: they stop, they do not hang.
 // `slice(batch)` is this rank's share [begin, end) of a global batch (InputError unless the world
 // size divides it). `average_gradients` replaces each parameter's gradient by its mean over the
-// ranks; `broadcast` copies rank 0's tensors to every rank; `check_same` throws when a value
+// ranks (a trainable parameter without a gradient counts as zeros); `broadcast` copies rank 0's tensors to every rank; `check_same` throws when a value
 // (an epoch to resume from, a parameter checksum) differs between ranks, naming `what`.
 #pragma once
 

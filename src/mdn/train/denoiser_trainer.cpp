@@ -8,6 +8,7 @@
 #include <random>
 
 #include "mdn/data/mirror.hpp"
+#include "mdn/data/pose_cache.hpp"
 #include "mdn/io/input_error.hpp"
 #include "mdn/nn/denoiser_model.hpp"
 #include "mdn/nn/prior.hpp"
@@ -16,7 +17,6 @@
 #include "mdn/train/agnostic_trainer.hpp"
 #include "mdn/train/checkpoint.hpp"
 #include "mdn/train/data_parallel.hpp"
-#include "mdn/train/prior_data.hpp"
 #include "mdn/train/training_windows.hpp"
 #include "mdn/io/skeleton_json.hpp"
 #include "mdn/util/progress.hpp"
@@ -123,14 +123,16 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
     throw InputError("--prior", o.net.arch + " needs a prior (--prior PATH)");
   }
   DatasetOptions dopt;
-  PriorData data = have_prior ? PriorData::load_with_joints(folder, dopt, prior.body_joint_names(), quiet) : PriorData::load(folder, dopt, quiet);
-  if (have_prior) prior.match_clip(data.skeleton, folder);
-  if (data.validation.empty()) throw InputError(folder, "no clip falls in the validation split");
+  const std::vector<std::string> prior_joints = have_prior ? prior.body_joint_names() : std::vector<std::string>();
+  const PoseCache data = PoseCache::open(folder, dopt, have_prior ? &prior_joints : nullptr, o.cache.empty() ? default_pose_cache_dir() : o.cache, quiet);
+  if (have_prior) prior.match_clip(data.skeleton(), folder);
+  const std::vector<int> validation = data.of_split(Split::Validation);
+  if (validation.empty()) throw InputError(folder, "no clip falls in the validation split");
   PoseSpace space;
-  space.skeleton = data.skeleton;
-  space.body_joints = data.body_joints;
-  space.fixed_rotations = have_prior ? prior.fixed_rotations : data.fixed_rotations;
-  space.fps = data.fps;
+  space.skeleton = data.skeleton();
+  space.body_joints = data.body_joints();
+  space.fixed_rotations = have_prior ? prior.fixed_rotations : data.fixed_rotations();
+  space.fps = data.fps();
   const TorchFk fk(space.skeleton, space.body_joints, space.fixed_rotations);
 
   DenoiserNetConfig cfg = o.net;
@@ -138,12 +140,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
   cfg.sinusoid.fs = space.fps;
   if (have_prior) cfg.latent = prior.latent_dim();
   DenoiserNet net(cfg, have_prior ? prior.vae : Vae(nullptr));
-  {
-    const PoseMatrix all = stack_rows(data.train);
-    const Eigen::RowVectorXd mean = all.colwise().mean();
-    const Eigen::RowVectorXd sd = ((all.rowwise() - mean).array().square().colwise().mean()).sqrt();
-    net->set_normalisation(to_tensor(mean).squeeze(0), to_tensor(sd).squeeze(0));
-  }
+  net->set_normalisation(to_tensor(data.train_mean()).squeeze(0), to_tensor(data.train_sd()).squeeze(0));
 
   std::vector<torch::optim::OptimizerParamGroup> groups;
   groups.emplace_back(net->network_parameters());
@@ -163,17 +160,17 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
 
   // The fixed validation set: the paper protocol's noise on validation windows.
   const Mirror mirror = find_mirror(space.skeleton, space.body_joints);
-  const WindowSampler train_windows(data.train, cfg.window, o.augment ? &mirror : nullptr);
+  const WindowSampler train_windows(data, cfg.window, o.augment ? &mirror : nullptr);
   torch::Tensor vnoisy, vclean, vpos;
   {
     std::vector<int> lengths;
-    for (const auto& c : data.validation) lengths.push_back(static_cast<int>(c.rows()));
+    for (int c : validation) lengths.push_back(static_cast<int>(data.clips()[c].rows));
     const auto refs = draw_windows(lengths, cfg.window, 100, 12345);
     if (refs.empty()) throw InputError(folder, "no validation clip is as long as the window");
     vnoisy = torch::empty({static_cast<int64_t>(refs.size()), cfg.window, cfg.input_dim});
     vclean = torch::empty_like(vnoisy);
     for (size_t i = 0; i < refs.size(); ++i) {
-      PoseMatrix w = data.validation[refs[i].clip].middleRows(refs[i].start, cfg.window);
+      PoseMatrix w = data.read(validation[refs[i].clip], refs[i].start, cfg.window);
       make_axis_angle_continuous(w);
       vclean[i].copy_(to_tensor(w));
       std::mt19937_64 vr(777 + i);
@@ -199,7 +196,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
                           for (auto& p : net->network_parameters()) n += p.numel();
                           return n;
                         }(),
-                        data.train.size(), cfg.window, o.batch, o.steps, o.noise) +
+                        data.of_split(Split::Train).size(), cfg.window, o.batch, o.steps, o.noise) +
             (dp.size() > 1 ? fmt::format(", {} ranks of {} windows", dp.size(), local_batch) : ""));
   net->train();
   for (int epoch = run.start_epoch; epoch < o.epochs; ++epoch) {
@@ -272,7 +269,8 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
                                {"schedule", o.schedule}, {"batch", o.batch}, {"steps", o.steps}, {"epochs", o.epochs}, {"best_epoch", run.best_epoch},
                                {"seed", o.seed}, {"threads", o.threads}, {"noise", o.noise}, {"gaussian_share", o.gaussian_share}, {"mixture_jitter", o.mixture_jitter}, {"mixture_noises", o.mixture_noises}, {"sigma_draw", o.sigma_draw}, {"sigma_min", o.sigma_min}, {"sigma_max", o.sigma_max},
                                {"curriculum", o.curriculum}, {"augment", o.augment}, {"pos_loss", o.pos_loss}, {"weights", {{"pos", o.w_pos}, {"acc", o.w_acc}, {"amp", o.w_amp}}}};
-      m.sidecar["data"] = {{"folder", folder}, {"fps", data.fps}, {"train_clips", data.train_clips}, {"validation_clips", data.validation_clips}};
+      m.sidecar["data"] = {{"folder", folder}, {"fps", data.fps()}, {"train_clips", data.paths_of_split(Split::Train)},
+                           {"validation_clips", data.paths_of_split(Split::Validation)}};
       m.sidecar["metrics"] = {{"validation_mse", v.mse}, {"validation_mpjpe_mm", v.mpjpe_mm}, {"validation_accel", v.accel}};
       m.sidecar["training_seconds"] = seconds;
       m.save(o.out);

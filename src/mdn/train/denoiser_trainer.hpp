@@ -1,7 +1,8 @@
 // Training the neural denoisers (paper section 5, equation 7, and the project's own) with the
 // same progress, checkpoint, resume, seed and sidecar behaviour as the prior's trainer.
 //
-// Contract. Every step draws `batch` windows of `window` frames from the training split (clip
+// Contract. The clips are read through the folder's pose cache (data/pose_cache.hpp: built once,
+// rebuilt when a file changes), window by window. Every step draws `batch` windows of `window` frames from the training split (clip
 // chosen in proportion to its length, start uniform; with `augment`, played at a random speed,
 // reversed and mirrored: the networks otherwise learn the five training subjects), corrupts each with the noise mixture
 // (gaussian with sigma uniform in [sigma_min, current sigma_max], correlated jitter, spikes,
@@ -33,6 +34,7 @@ namespace mdn {
 struct DenoiserTrainOptions {
   std::vector<std::string> data;  // folders; arch "graph" takes several (any skeletons), the others one
   std::string prior, out, checkpoints;
+  std::string cache;  // the pose cache folder (data/pose_cache.hpp); empty: default_pose_cache_dir()
   int kernel = 5;  // graph: temporal convolution width
   std::string temporal = "fc";  // graph: conv | fc (the shipped mdn-agnostic: fc)
   DenoiserNetConfig net;

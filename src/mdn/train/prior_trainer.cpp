@@ -11,6 +11,8 @@
 #include "mdn/nn/prior.hpp"
 #include "mdn/nn/torch_threads.hpp"
 #include "mdn/train/checkpoint.hpp"
+#include "mdn/train/data_parallel.hpp"
+#include "mdn/train/training_windows.hpp"
 #include "mdn/train/linear_init.hpp"
 #include "mdn/train/prior_data.hpp"
 #include "mdn/io/skeleton_json.hpp"
@@ -84,9 +86,11 @@ PriorTrainResult train_prior(const PriorTrainOptions& o) {
   if (o.schedule != "cosine" && o.schedule != "constant" && o.schedule != "plateau")
     throw InputError("--schedule", "expected cosine, constant or plateau, found '" + o.schedule + "'");
   if (o.epochs < 1 || o.batch < 1) throw InputError("--epochs/--batch", "must be positive");
+  DataParallel dp(resolve_distributed(o.distributed));
+  const bool quiet = o.quiet || !dp.is_root();
 
   DatasetOptions dopt;
-  PriorData data = PriorData::load(o.data, dopt, o.quiet);
+  PriorData data = PriorData::load(o.data, dopt, quiet);
   if (data.validation.empty()) throw InputError(o.data, "no clip falls in the validation split");
   const Mirror mirror = find_mirror(data.skeleton, data.body_joints);
   std::vector<PoseMatrix> train_clips = data.train;
@@ -147,18 +151,21 @@ PriorTrainResult train_prior(const PriorTrainOptions& o) {
       plateau = rec->state.at("plateau").get<double>();
       history = rec->state.at("history");
       seconds_before = rec->state.value("seconds", 0.0);
-      if (!o.quiet) fmt::print(stderr, "resuming after epoch {} from {}\n", start_epoch, ckpt);
-    } else if (!o.quiet) {
+      if (!quiet) fmt::print(stderr, "resuming after epoch {} from {}\n", start_epoch, ckpt);
+    } else if (!quiet) {
       fmt::print(stderr, "no checkpoint in {}; starting afresh\n", ckpt);
     }
   }
 
+  dp.check_same(start_epoch, "the epoch resumed from (every rank must read the same checkpoint folder)");
+  dp.check_same(parameter_checksum(*vae), "the initial parameters (every rank must read the same data)");
   const int64_t N = X.size(0);
   const int64_t steps = (N + o.batch - 1) / o.batch;
-  Progress bar("train-prior", static_cast<long>(o.epochs) * steps, o.quiet);
-  if (!o.quiet)
+  Progress bar("train-prior", static_cast<long>(o.epochs) * steps, quiet);
+  if (!quiet)
     bar.log(fmt::format("train-prior: {} training poses ({} clips{}), {} validation poses, D={}, latent={}, {} steps/epoch",
-                        N, data.train.size(), o.mirror && mirror.valid ? ", mirrored" : "", Xv.size(0), cfg.input_dim, cfg.latent, steps));
+                        N, data.train.size(), o.mirror && mirror.valid ? ", mirrored" : "", Xv.size(0), cfg.input_dim, cfg.latent, steps) +
+            (dp.size() > 1 ? fmt::format(", {} ranks", dp.size()) : ""));
   vae->train();
   int epochs_this_run = 0;
   double alpha = 0, alpha_cv = 0;
@@ -166,15 +173,29 @@ PriorTrainResult train_prior(const PriorTrainOptions& o) {
     std::tie(alpha, alpha_cv) = successive_latent_distance(vae, seq);
     vae->train();
     set_lr(*opt, lr_at(o, epoch, plateau));
-    const auto perm = torch::randperm(N, torch::kLong);
+    // The generators are the epoch's and the step's, not the process's: every rank draws the same
+    // permutation and, for each sample of a step, the noise one process would draw for it.
+    const auto perm = torch::randperm(N, torch_generator(o.seed, epoch, -1), torch::kLong);
     double s_loss = 0, s_kl = 0, s_rot = 0, s_pos = 0, s_grad = 0;
     for (int64_t b = 0; b < steps; ++b) {
-      const auto idx = perm.narrow(0, b * o.batch, std::min<int64_t>(o.batch, N - b * o.batch));
+      const int64_t nb = std::min<int64_t>(o.batch, N - b * o.batch);
+      const int64_t lo = nb * dp.rank() / dp.size(), hi = nb * (dp.rank() + 1) / dp.size();
+      opt->zero_grad();
+      if (lo == hi) {  // a last batch smaller than the world: this rank has no sample of it
+        dp.average_gradients(vae->parameters());
+        opt->step();
+        continue;
+      }
+      auto gen = torch_generator(o.seed, epoch, static_cast<int>(b));
+      const auto eps_in = o.input_noise > 0 ? torch::randn({nb, X.size(1)}, gen).narrow(0, lo, hi - lo) : torch::Tensor();
+      const auto eps_z = torch::randn({nb, cfg.latent}, gen).narrow(0, lo, hi - lo);
+      const auto eps_d = torch::randn({nb, cfg.latent}, gen).narrow(0, lo, hi - lo);
+      const auto idx = perm.narrow(0, b * o.batch + lo, hi - lo);
       const auto x = X.index_select(0, idx);
       const auto p = P.index_select(0, idx);
-      auto xin = o.input_noise > 0 ? x + o.input_noise * torch::randn_like(x) : x;
+      auto xin = o.input_noise > 0 ? x + o.input_noise * eps_in : x;
       auto [mu, logvar] = vae->encode(xin);
-      const auto z = mu + torch::exp(0.5 * logvar) * torch::randn_like(mu);
+      const auto z = mu + torch::exp(0.5 * logvar) * eps_z;
       const auto rec = vae->decode(z);
       const auto l_rot = (rec - x).pow(2).mean();
       const auto l_pos = (prior.fk.positions(rec) - p).pow(2).mean();
@@ -182,26 +203,33 @@ PriorTrainResult train_prior(const PriorTrainOptions& o) {
       auto loss = o.w_rot * l_rot + o.w_pos * l_pos + o.w_kl * l_kl;
       torch::Tensor l_grad = torch::zeros({});
       if (o.w_grad > 0 && alpha > 0) {
-        auto d = torch::randn_like(mu);
-        d = d / d.norm(2, {-1}, true);
+        auto d = eps_d / eps_d.norm(2, {-1}, true);
         const auto center = vae->decode(mu);
         const auto dp = (center - vae->decode(mu + alpha * d)).norm(2, {-1});
         const auto dm = (center - vae->decode(mu - alpha * d)).norm(2, {-1});
         l_grad = (dp - dm).pow(2).mean();
         loss = loss + o.w_grad * l_grad;
       }
-      opt->zero_grad();
-      loss.backward();
+      const double share = static_cast<double>((hi - lo) * dp.size()) / nb;  // the ranks' average gradient is the whole batch's
+      (loss * share).backward();
+      dp.average_gradients(vae->parameters());
       opt->step();
-      s_loss += loss.item<double>();
-      s_kl += l_kl.item<double>();
-      s_rot += l_rot.item<double>();
-      s_pos += l_pos.item<double>();
-      s_grad += l_grad.item<double>();
+      s_loss += loss.item<double>() * share;
+      s_kl += l_kl.item<double>() * share;
+      s_rot += l_rot.item<double>() * share;
+      s_pos += l_pos.item<double>() * share;
+      s_grad += l_grad.item<double>() * share;
       bar.update(static_cast<long>(epoch) * steps + b + 1,
                  fmt::format("epoch {} loss {:.4g} rot {:.3g} pos {:.3g} kl {:.3g} grad {:.3g}", epoch + 1, s_loss / (b + 1), s_rot / (b + 1),
                              s_pos / (b + 1), s_kl / (b + 1), s_grad / (b + 1)));
     }
+    {
+      std::vector<double> sums = {s_loss, s_kl, s_rot, s_pos, s_grad};
+      dp.sum(sums);
+      for (auto& x : sums) x /= dp.size();
+      s_loss = sums[0], s_kl = sums[1], s_rot = sums[2], s_pos = sums[3], s_grad = sums[4];
+    }
+    dp.check_same(parameter_checksum(*vae), fmt::format("the parameters after epoch {}", epoch + 1));
     const ValMetrics v = validate(vae, prior.fk, Xv, Pv);
     const double objective = o.w_rot * v.mse + o.w_pos * v.pos_mse;
     const bool improved = objective < best;
@@ -220,7 +248,7 @@ PriorTrainResult train_prior(const PriorTrainOptions& o) {
     bar.log(fmt::format("epoch {:4d}  loss {:.5f}  rot {:.5f}  pos {:.6f}  kl {:.2f}  grad {:.2e}  | val mse {:.5f} mpjpe {:.1f} mm{}  alpha {:.3f}",
                         epoch + 1, s_loss / steps, s_rot / steps, s_pos / steps, s_kl / steps, s_grad / steps, v.mse, v.mpjpe_mm,
                         improved ? " *" : "", alpha));
-    if (improved) {
+    if (improved && dp.is_root()) {
       prior.alpha = alpha;
       prior.sidecar = nlohmann::json::object();
       prior.describe_into_sidecar();
@@ -245,9 +273,11 @@ PriorTrainResult train_prior(const PriorTrainOptions& o) {
                  {"seconds", seconds}};
     // history.json first: the checkpoint's seal is the last act of an epoch, so a sealed epoch is
     // always in history.json (after a kill, it may list one epoch more; --resume rewrites it).
-    std::filesystem::create_directories(ckpt);
-    write_json_file((std::filesystem::path(ckpt) / "history.json").string(), history);
-    save_checkpoint(ckpt, rec, *vae, *opt);
+    if (dp.is_root()) {
+      std::filesystem::create_directories(ckpt);
+      write_json_file((std::filesystem::path(ckpt) / "history.json").string(), history);
+      save_checkpoint(ckpt, rec, *vae, *opt);
+    }
     ++epochs_this_run;
     if (o.patience > 0 && since_best >= o.patience) {
       bar.log(fmt::format("no improvement for {} epochs: stopping (best epoch {})", o.patience, best_epoch));

@@ -8,7 +8,12 @@
 // Validation (posterior-mean reconstruction of the validation split) runs after every epoch; the
 // epoch with the lowest validation objective (w_rot MSE + w_pos position MSE) is written to `out`. A checkpoint is written after every epoch;
 // `resume` continues from the newest good one and, on one thread with the same seed, reproduces
-// the uninterrupted run exactly.
+// the uninterrupted run exactly. Each epoch's permutation and each step's noise (input noise, the
+// reparameterisation, L_grad's directions) come from generators of (seed, epoch, step).
+// Data-parallel (train/data_parallel.hpp): `batch` is the global batch; rank r of N takes samples
+// [nb r / N, nb (r+1) / N) of each step's nb, with the noise one process draws for them, and its
+// loss weighted by its share, so the averaged gradient is the whole batch's. Rank 0 alone writes;
+// the ranks check after each epoch that their parameters agree.
 #pragma once
 
 #include <functional>
@@ -17,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mdn/nn/vae.hpp"
+#include "mdn/train/data_parallel.hpp"
 
 namespace mdn {
 
@@ -43,6 +49,7 @@ struct PriorTrainOptions {
   bool resume = false;
   bool quiet = false;
   std::string command_line;
+  DistributedOptions distributed;  // world size 1: one process (train/data_parallel.hpp)
 };
 
 struct PriorTrainResult {

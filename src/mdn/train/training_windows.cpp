@@ -1,5 +1,7 @@
 #include "mdn/train/training_windows.hpp"
 
+#include <ATen/CPUGeneratorImpl.h>
+
 #include <cmath>
 
 #include "mdn/io/input_error.hpp"
@@ -18,35 +20,46 @@ std::mt19937_64 window_rng(unsigned long long seed, int epoch, int step, int ind
   return std::mt19937_64(h);
 }
 
-WindowSampler::WindowSampler(const std::vector<PoseMatrix>& clips, int T, const Mirror* mirror) : clips_(clips), T_(T), mirror_(mirror) {
-    for (size_t i = 0; i < clips.size(); ++i)
-      if (clips[i].rows() >= 2 * T) {
-        eligible_.push_back(static_cast<int>(i));
-        weights_.push_back(static_cast<double>(clips[i].rows() - T + 1));
-      }
-    if (eligible_.empty()) throw InputError("--data", "no training clip is twice as long as the window (" + std::to_string(T) + " frames)");
+at::Generator torch_generator(unsigned long long seed, int epoch, int step) {
+  return at::detail::createCPUGenerator(window_rng(seed, epoch, step, -2)());
+}
+
+WindowSampler::WindowSampler(const PoseCache& poses, int T, const Mirror* mirror) : poses_(poses), train_(poses.of_split(Split::Train)), T_(T), mirror_(mirror) {
+  for (int c : train_) {
+    const int64_t rows = poses.clips()[c].rows;
+    frames_ += rows;
+    if (rows >= 2 * T) {
+      eligible_.push_back(c);
+      weights_.push_back(static_cast<double>(rows - T + 1));
+    }
+  }
+  if (eligible_.empty()) throw InputError("--data", "no training clip is twice as long as the window (" + std::to_string(T) + " frames)");
 }
 
 PoseMatrix WindowSampler::draw(std::mt19937_64& rng) const {
-    std::discrete_distribution<int> pick(weights_.begin(), weights_.end());
-    std::uniform_real_distribution<double> u(0, 1);
-    const PoseMatrix& c = clips_[eligible_[pick(rng)]];
-    const double speed = mirror_ ? 0.8 * std::pow(1.25 / 0.8, u(rng)) : 1.0;
-    const double span = (T_ - 1) * speed;
-    const double start = u(rng) * (c.rows() - 1 - span);
-    PoseMatrix w(T_, c.cols());
-    for (int t = 0; t < T_; ++t) {
-      const double x = start + t * speed;
-      const int i = std::min(static_cast<int>(x), static_cast<int>(c.rows()) - 2);
-      const double a = x - i;
-      w.row(t) = (1 - a) * c.row(i) + a * c.row(i + 1);
-    }
-    if (mirror_) {
-      if (u(rng) < 0.5) w = w.colwise().reverse().eval();
-      if (mirror_->valid && u(rng) < 0.5) w = mirror_pose(w, *mirror_);
-    }
-    make_axis_angle_continuous(w);
-    return w;
+  std::discrete_distribution<int> pick(weights_.begin(), weights_.end());
+  std::uniform_real_distribution<double> u(0, 1);
+  const int clip = eligible_[pick(rng)];
+  const int64_t rows = poses_.clips()[clip].rows;
+  const double speed = mirror_ ? 0.8 * std::pow(1.25 / 0.8, u(rng)) : 1.0;
+  const double span = (T_ - 1) * speed;
+  const double start = u(rng) * (rows - 1 - span);
+  auto at = [&](int t) { return std::min(static_cast<int64_t>(start + t * speed), rows - 2); };
+  const int64_t first = at(0), last = at(T_ - 1) + 1;
+  const PoseMatrix c = poses_.read(clip, first, last - first + 1);
+  PoseMatrix w(T_, c.cols());
+  for (int t = 0; t < T_; ++t) {
+    const double x = start + t * speed;
+    const int64_t i = at(t);
+    const double a = x - i;
+    w.row(t) = (1 - a) * c.row(i - first) + a * c.row(i - first + 1);
+  }
+  if (mirror_) {
+    if (u(rng) < 0.5) w = w.colwise().reverse().eval();
+    if (mirror_->valid && u(rng) < 0.5) w = mirror_pose(w, *mirror_);
+  }
+  make_axis_angle_continuous(w);
+  return w;
 }
 
 std::vector<NoiseKind> mixture_kinds(const std::vector<std::string>& mixture_noises) {

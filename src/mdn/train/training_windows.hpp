@@ -1,7 +1,8 @@
 // What every denoiser trainer draws each step: training windows (with augmentation) and the noise
 // put on them.
 //
-// Contract. `WindowSampler::draw` picks a clip in proportion to its length and a start uniformly;
+// Contract. `WindowSampler::draw` picks a training clip of a pose cache (data/pose_cache.hpp) in
+// proportion to its length and a start uniformly, and reads the frames it spans;
 // with augmentation the window is played at a speed uniform in [0.8, 1.25] (linear resampling of
 // the continuous axis-angle tracks), reversed in time half of the time, and mirrored left/right
 // half of the time where the selection has a mirror. `corrupt_window` draws one noise model:
@@ -14,23 +15,31 @@
 // drawing their slices of a batch draw the batch one process draws.
 #pragma once
 
+#include <ATen/core/Generator.h>
+
 #include <random>
 #include <string>
 #include <vector>
 
 #include "mdn/data/mirror.hpp"
+#include "mdn/data/pose_cache.hpp"
 #include "mdn/noise/noise_model.hpp"
 
 namespace mdn {
 
 class WindowSampler {
  public:
-  /// InputError when no clip is twice as long as the window. `mirror` null: no augmentation.
-  WindowSampler(const std::vector<PoseMatrix>& clips, int T, const Mirror* mirror);
+  /// Draws from the training clips of `poses` (read window by window; it must outlive the
+  /// sampler). InputError when no clip is twice as long as the window. `mirror` null: no augmentation.
+  WindowSampler(const PoseCache& poses, int T, const Mirror* mirror);
   PoseMatrix draw(std::mt19937_64& rng) const;
+  /// Frames of the training clips.
+  long frames() const { return frames_; }
 
  private:
-  const std::vector<PoseMatrix>& clips_;
+  const PoseCache& poses_;
+  std::vector<int> train_;
+  long frames_ = 0;
   int T_;
   const Mirror* mirror_;
   std::vector<int> eligible_;
@@ -47,6 +56,8 @@ struct NoiseDraw {
 };
 
 std::mt19937_64 window_rng(unsigned long long seed, int epoch, int step, int index);
+/// A LibTorch CPU generator seeded from (seed, epoch, step), for the draws of a step made in tensors.
+at::Generator torch_generator(unsigned long long seed, int epoch, int step);
 
 /// The mixture's other noise models from their names; InputError for a name that is not one.
 std::vector<NoiseKind> mixture_kinds(const std::vector<std::string>& names);
