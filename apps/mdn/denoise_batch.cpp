@@ -90,6 +90,8 @@ void run_denoise_batch(const Cli& cli, const DenoiseFlags& flags, const BatchFla
   const std::string summary = !batch.summary.empty() ? batch.summary
                               : options.shards > 1   ? (fs::path(out_dir) / fmt::format("denoise-summary-{}-of-{}.json", options.shard, options.shards)).string()
                                                      : (fs::path(out_dir) / "denoise-summary.json").string();
+  if (!batch.summary.empty() && !fs::path(batch.summary).parent_path().empty() && !fs::is_directory(fs::path(batch.summary).parent_path()))
+    throw InputError(batch.summary, "its folder does not exist");
   fs::create_directories(out_dir);
 
   std::vector<Outcome> outcomes(items.size());

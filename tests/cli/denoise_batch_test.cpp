@@ -133,6 +133,7 @@ TEST(DenoiseBatch, BadBatchOptionsGetOneLineAndExitTwo) {
       {{"denoise", d + "/in", d + "/out", "--ext", "fbx"}, "no file to denoise"},
       {{"denoise", d + "/in", d + "/out", "--method", "nope"}, "nope"},
       {{"denoise", d + "/file.bvh", d + "/o.bvh", "--shard", "1/2"}, "--shard"},
+      {{"denoise", d + "/in", d + "/out", "--summary", d + "/nowhere/s.json"}, "folder does not exist"},
   };
   for (const auto& [args, says] : cases) {
     const RunResult r = run_mdn(args);

@@ -80,7 +80,7 @@ TEST(DataParallel, TwoRanksTakeTheStepOneProcessTakesOnTheWholeBatch) {
   const int port = free_tcp_port();
   const auto codes = run_ranks(2, [&](int rank) {
     DataParallel dp(two_ranks(rank, port));
-    const auto [first, end] = dp.slice(8);
+    const auto [first, end] = batch_slice(8, two_ranks(rank, port));
     auto p = one_step(dp, first, end);
     torch::save(p, d + "/rank" + std::to_string(rank) + ".pt");
     return 0;
@@ -157,5 +157,7 @@ TEST(DataParallel, FlagsAndTorchrunVariablesAreChecked) {
   EXPECT_THROW(resolve_distributed(DistributedOptions{2, 2, "", 30}), std::exception);
   EXPECT_THROW(resolve_distributed(DistributedOptions{2, 0, "nohost", 30}), std::exception);
   EXPECT_THROW(resolve_distributed(DistributedOptions{2, 0, "h:99999", 30}), std::exception);
-  EXPECT_EQ(DataParallel(DistributedOptions{1, 0, "127.0.0.1:1", 30}).slice(3), std::make_pair(0, 3));
+  EXPECT_EQ(batch_slice(3, DistributedOptions{1, 0, "127.0.0.1:1", 30}), std::make_pair(0, 3));
+  EXPECT_EQ(batch_slice(12, DistributedOptions{3, 2, "127.0.0.1:1", 30}), std::make_pair(8, 12));
+  EXPECT_THROW(batch_slice(64, DistributedOptions{3, 0, "127.0.0.1:1", 30}), std::exception);
 }

@@ -85,6 +85,17 @@ TEST(DenoiserTraining, BadOptionsExitWithCode2) {
   EXPECT_NE(b.err.find("gate"), std::string::npos) << b.err;
   EXPECT_FALSE(file_exists(out + "/a.pt"));
   EXPECT_FALSE(file_exists(out + "/b.pt"));
+  // Data-parallel options that cannot work fail at once, before the ranks would wait for each other.
+  for (const auto& [extra, says] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"--world-size", "3", "--rank", "0"}, "--batch"}, {{"--world-size", "2", "--rank", "2"}, "--rank"},
+           {{"--world-size", "2", "--master", "nohost"}, "--master"}}) {
+    auto a = train_args(d, out + "/ddp.pt", 1);
+    a.insert(a.end(), extra.begin(), extra.end());
+    const RunResult r = run_mdn(a);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(file_exists(out + "/ddp.pt"));
 }
 
 TEST(DenoiserTraining, TheGraphDenoiserTrainsOnTwoSkeletonsAndServesAnUnseenOne) {

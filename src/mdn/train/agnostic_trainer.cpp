@@ -149,8 +149,9 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
   if (o.mixture_jitter != "uniform" && o.mixture_jitter != "log" && o.mixture_jitter != "none")
     throw InputError("--mixture-jitter", "expected uniform, log or none, found '" + o.mixture_jitter + "'");
   if (o.epochs < 1 || o.steps < 1 || o.batch < 1) throw InputError("--epochs/--steps/--batch", "must be positive");
-  DataParallel dp(resolve_distributed(o.distributed));
-  const auto [first_window, end_window] = dp.slice(o.batch);
+  const DistributedOptions dist = resolve_distributed(o.distributed);
+  const auto [first_window, end_window] = batch_slice(o.batch, dist);
+  DataParallel dp(dist);
   const bool quiet = o.quiet || !dp.is_root();
   NoiseDraw base;
   base.noise = o.noise;

@@ -89,10 +89,10 @@ DataParallel::DataParallel(const DistributedOptions& o) : rank_(o.rank), size_(o
 
 DataParallel::~DataParallel() = default;
 
-std::pair<int, int> DataParallel::slice(int batch) const {
-  if (batch % size_ != 0) throw InputError("--batch", fmt::format("{} windows do not split evenly over {} ranks", batch, size_));
-  const int n = batch / size_;
-  return {rank_ * n, (rank_ + 1) * n};
+std::pair<int, int> batch_slice(int batch, const DistributedOptions& o) {
+  if (batch % o.world_size != 0) throw InputError("--batch", fmt::format("{} windows do not split evenly over {} ranks", batch, o.world_size));
+  const int n = batch / o.world_size;
+  return {o.rank * n, (o.rank + 1) * n};
 }
 
 namespace {

@@ -10,8 +10,7 @@
 // `master` (host:port) and every rank joins within `timeout_s`; each operation (all-reduce,
 // broadcast) waits at most `timeout_s` for the others. A rank that dies or cannot be reached makes
 // the others throw a std::runtime_error that says so in one line: they stop, they do not hang.
-// `slice(batch)` is this rank's share [begin, end) of a global batch (InputError unless the world
-// size divides it). `average_gradients` replaces each parameter's gradient by its mean over the
+// `average_gradients` replaces each parameter's gradient by its mean over the
 // ranks (a trainable parameter without a gradient counts as zeros); `broadcast` copies rank 0's tensors to every rank; `check_same` throws when a value
 // (an epoch to resume from, a parameter checksum) differs between ranks, naming `what`.
 #pragma once
@@ -33,6 +32,9 @@ struct DistributedOptions {
 };
 
 DistributedOptions resolve_distributed(DistributedOptions given);
+/// Rank `o.rank`'s share [begin, end) of a global batch; InputError naming --batch unless the
+/// world size divides it (checked before the ranks meet, so a bad batch fails at once).
+std::pair<int, int> batch_slice(int batch, const DistributedOptions& o);
 
 class DataParallel {
  public:
@@ -44,7 +46,6 @@ class DataParallel {
   int rank() const { return rank_; }
   int size() const { return size_; }
   bool is_root() const { return rank_ == 0; }
-  std::pair<int, int> slice(int batch) const;
 
   void average_gradients(const std::vector<at::Tensor>& parameters);
   void broadcast(const std::vector<at::Tensor>& tensors);

@@ -109,8 +109,9 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
   if (o.mixture_jitter == "log" && !(o.sigma_min > 0)) throw InputError("--sigma-min", "must be positive with --mixture-jitter log");
   if (o.noise != "mixture" && o.noise != "gaussian") throw InputError("--noise", "expected mixture or gaussian, found '" + o.noise + "'");
   if (o.epochs < 1 || o.steps < 1 || o.batch < 1) throw InputError("--epochs/--steps/--batch", "must be positive");
-  DataParallel dp(resolve_distributed(o.distributed));
-  const auto [first_window, end_window] = dp.slice(o.batch);
+  const DistributedOptions dist = resolve_distributed(o.distributed);
+  const auto [first_window, end_window] = batch_slice(o.batch, dist);
+  DataParallel dp(dist);
   const int local_batch = end_window - first_window;
   const bool quiet = o.quiet || !dp.is_root();
 
