@@ -83,7 +83,7 @@ TEST(DenoiseBatch, EveryFileGetsTheBytesOfItsOneFileRunAndABadFileFailsAlone) {
 TEST(DenoiseBatch, AKilledRunResumesWithoutRedoingTheFinishedFiles) {
   MDN_REQUIRE_DATA(data);
   const std::string d = temp_dir("batch_kill"), in = small_cmu_data(data), out = d + "/clean";
-  const std::vector<std::string> args = {"denoise", in, out, "-j", "1", "--method", "laplacian-adam:iterations=3000"};
+  const std::vector<std::string> args = {"denoise", in, out, "-j", "1", "--method", "laplacian-adam:iterations=1000"};
   std::string cmd = MDN_BINARY;
   for (const auto& a : args) cmd += " '" + a + "'";
   run_shell("(" + cmd + " & pid=$!; until [ \"$(ls '" + out + "' 2>/dev/null | grep -c 'bvh$')\" -ge 3 ] || ! kill -0 $pid 2>/dev/null; do sleep 0.01; done; kill -9 $pid; wait $pid; exit 0)");
@@ -92,7 +92,7 @@ TEST(DenoiseBatch, AKilledRunResumesWithoutRedoingTheFinishedFiles) {
   for (const auto& [name, t] : before) (name[0] == '.' ? temporaries : finished) += 1;
   ASSERT_GE(finished, 3u);
   ASSERT_LT(finished, 8u) << "the run ended before the kill; the test needs a slower method";
-  const RunResult r = run_mdn({"denoise", in, out, "-j", "1", "--method", "laplacian-adam:iterations=3000"});
+  const RunResult r = run_mdn({"denoise", in, out, "-j", "1", "--method", "laplacian-adam:iterations=1000"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto s = read_json(out + "/denoise-summary.json");
   EXPECT_EQ(s["skipped"].get<size_t>(), finished);
@@ -110,7 +110,7 @@ TEST(DenoiseBatch, AKilledRunResumesWithoutRedoingTheFinishedFiles) {
   }
   EXPECT_EQ(clips, 8u);
   // Every output, the ones from before the kill included, equals an uninterrupted run's.
-  const RunResult whole = run_mdn({"denoise", in, d + "/whole", "-j", "2", "--method", "laplacian-adam:iterations=3000"});
+  const RunResult whole = run_mdn({"denoise", in, d + "/whole", "-j", "2", "--method", "laplacian-adam:iterations=1000"});
   ASSERT_EQ(whole.exit_code, 0) << whole.err;
   for (const auto& e : fs::directory_iterator(in)) {
     const std::string name = e.path().filename().string();
