@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 PKGS=(
   build-essential cmake ninja-build pkg-config git
-  libtorch-dev libopenblas0-pthread libgloo-dev
+  libtorch-dev libopenblas0-pthread libgloo-dev libgoogle-glog-dev
   libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev
   libzip-dev zipcmp zipmerge ziptool zlib1g-dev
   libcairo2-dev libcgif-dev

@@ -5,6 +5,7 @@
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>
 #include <torch/torch.h>
+#include <glog/logging.h>
 
 #include <cstdlib>
 #include <stdexcept>
@@ -39,6 +40,17 @@ std::pair<std::string, int> host_port(const std::string& master) {
 
 std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
+// c10d logs what it also throws (a timed-out socket, a closed peer) through glog, before the
+// exception; mdn says it once, in its own one-line error, so glog is quiet while c10d works.
+class QuietGlog {
+ public:
+  QuietGlog() : saved_(FLAGS_minloglevel) { FLAGS_minloglevel = google::GLOG_FATAL; }
+  ~QuietGlog() { FLAGS_minloglevel = saved_; }
+
+ private:
+  int saved_;
+};
+
 }  // namespace
 
 DistributedOptions resolve_distributed(DistributedOptions o) {
@@ -66,6 +78,7 @@ DataParallel::DataParallel(const DistributedOptions& o) : rank_(o.rank), size_(o
   const auto [host, port] = host_port(o.master);
   const std::chrono::milliseconds timeout(1000LL * o.timeout_s);
   group_ = std::make_unique<Group>();
+  QuietGlog quiet;
   try {
     c10d::TCPStoreOptions so;
     so.port = static_cast<std::uint16_t>(port);
@@ -99,6 +112,7 @@ namespace {
 
 template <class F>
 void guarded(int rank, int size, const char* op, F&& f) {
+  QuietGlog quiet;
   try {
     f();
   } catch (const std::exception& e) {
