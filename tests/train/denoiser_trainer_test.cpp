@@ -200,6 +200,7 @@ TEST(DenoiserTraining, AKilledRankStopsTheOtherWithAMessageAndBothResume) {
   const int after = std::stoi(killed.out.substr(killed.out.find(" after ") + 7));
   EXPECT_LE(after, 20) << "rank 0 took " << after << " s to notice";
   EXPECT_NE(killed.err.find("mdn: error: rank 0 of 2: "), std::string::npos) << killed.err;
+  EXPECT_EQ(std::count(killed.err.begin(), killed.err.end(), '\n'), 1) << "one line, not c10d's log as well: " << killed.err;
   ASSERT_GE(training_history(out + "/m.pt").size(), 1u);
   ASSERT_LT(training_history(out + "/m.pt").size(), 3u) << "the run ended before the kill; the test needs a longer epoch";
   const RunResult resumed = run_shell("(" + shell_line(with(rank(1), {"--resume"})) + " & " + shell_line(with(rank(0), {"--resume"})) +
