@@ -34,8 +34,10 @@ std::string version_text(const MethodRegistry& registry) {
   namespace fs = std::filesystem;
   std::string s = fmt::format("mdn {}\nmodels in {}:\n", version(), registry.models_dir());
   std::map<std::string, std::vector<std::string>> users;  // model file -> methods
-  for (const auto& m : registry.all())
+  for (const auto& m : registry.all()) {
     if (!m.shipped_model.empty()) users[m.shipped_model].push_back(m.name);
+    for (const auto& f : m.other_models) users[f].push_back(m.name);
+  }
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(registry.models_dir(), ec))
     if (e.path().extension() == ".pt") users[e.path().filename().string()];

@@ -44,4 +44,12 @@ TEST(GlobalFlags, VersionNamesEachShippedModelWithItsCrc) {
     EXPECT_NE(row.find("crc32 " + hex), std::string::npos) << row;
     EXPECT_NE(row.find("mdn-"), std::string::npos) << "the sidecar's kind: " << row;
   }
+  // Every streaming model is mdn-stream's, at its lookahead and above, not "no method's default".
+  if (run_mdn({"methods"}).out.find("mdn-stream") == std::string::npos) return;  // a build without LibTorch
+  for (const char* model : {"mdn-stream-L0.pt", "mdn-stream-L2.pt", "mdn-stream-L8.pt"}) {
+    const size_t line = r.out.find(model);
+    ASSERT_NE(line, std::string::npos) << r.out;
+    const std::string row = r.out.substr(line, r.out.find('\n', line) - line);
+    EXPECT_NE(row.find("(mdn-stream)"), std::string::npos) << row;
+  }
 }

@@ -45,6 +45,8 @@ struct MethodInfo {
   std::function<std::unique_ptr<Method>(const MethodSpec&, const MethodContext&, const ModelStore&)> make;
   /// The shipped model file the method needs (relative to the models folder); empty: none.
   std::string shipped_model;
+  /// Further shipped files it uses for some parameters (mdn-stream's larger lookaheads).
+  std::vector<std::string> other_models = {};
 };
 
 class MethodRegistry {

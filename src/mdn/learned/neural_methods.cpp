@@ -95,6 +95,8 @@ void register_neural_methods(MethodRegistry& r) {
                                                        shared_denoiser(store.models_dir + "/" + stream_model_file(use), store), lookahead);
                     }};
   stream.shipped_model = stream_model_file(0);
+  for (const int k : shipped_stream_lookaheads(r.models_dir()))
+    if (k > 0) stream.other_models.push_back(stream_model_file(k));
   r.add(std::move(stream));
   r.add({"neural", "neural", "A model trained by `mdn train-denoiser`, given with --model PATH", {}, {},
          [](const MethodSpec&, const MethodContext& c, const ModelStore& store) {

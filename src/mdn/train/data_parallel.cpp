@@ -7,6 +7,7 @@
 #include <torch/torch.h>
 #include <glog/logging.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -75,6 +76,9 @@ struct DataParallel::Group {
 
 DataParallel::DataParallel(const DistributedOptions& o) : rank_(o.rank), size_(o.world_size) {
   if (size_ == 1) return;
+  // A peer that dies leaves a closed socket: a write to it must fail (and be reported), not end
+  // this process with SIGPIPE and no word (Python, and so PyTorch, ignores SIGPIPE from the start).
+  std::signal(SIGPIPE, SIG_IGN);
   const auto [host, port] = host_port(o.master);
   const std::chrono::milliseconds timeout(1000LL * o.timeout_s);
   group_ = std::make_unique<Group>();

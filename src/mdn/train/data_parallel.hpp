@@ -9,7 +9,8 @@
 // no-op, so a one-process run is the same code. Otherwise rank 0 serves the store at
 // `master` (host:port) and every rank joins within `timeout_s`; each operation (all-reduce,
 // broadcast) waits at most `timeout_s` for the others. A rank that dies or cannot be reached makes
-// the others throw a std::runtime_error that says so in one line: they stop, they do not hang.
+// the others throw a std::runtime_error that says so in one line: they stop, they do not hang
+// (a process with several ranks ignores SIGPIPE, so a write to a dead peer is an error, not death).
 // `average_gradients` replaces each parameter's gradient by its mean over the
 // ranks (a trainable parameter without a gradient counts as zeros); `broadcast` copies rank 0's tensors to every rank; `check_same` throws when a value
 // (an epoch to resume from, a parameter checksum) differs between ranks, naming `what`.
