@@ -167,11 +167,14 @@ void DataParallel::broadcast(const std::vector<at::Tensor>& tensors) {
   }
 }
 
-void DataParallel::sum(std::vector<double>& values) {
-  if (size_ == 1 || values.empty()) return;
-  std::vector<at::Tensor> t = {torch::tensor(values, torch::kFloat64)};
+void DataParallel::average(std::initializer_list<double*> values) {
+  if (size_ == 1 || values.size() == 0) return;
+  std::vector<double> v;
+  for (const double* x : values) v.push_back(*x);
+  std::vector<at::Tensor> t = {torch::tensor(v, torch::kFloat64)};
   guarded(rank_, size_, "all-reduce", [&] { group_->pg->allreduce(t)->wait(); });
-  for (size_t i = 0; i < values.size(); ++i) values[i] = t[0][static_cast<int64_t>(i)].item<double>();
+  int64_t i = 0;
+  for (double* x : values) *x = t[0][i++].item<double>() / size_;
 }
 
 void DataParallel::check_same(double value, const std::string& what) {

@@ -18,6 +18,7 @@
 
 #include <ATen/core/Tensor.h>
 
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <utility>
@@ -50,8 +51,8 @@ class DataParallel {
 
   void average_gradients(const std::vector<at::Tensor>& parameters);
   void broadcast(const std::vector<at::Tensor>& tensors);
-  /// Sums `values` over the ranks, in place (loss figures for the log).
-  void sum(std::vector<double>& values);
+  /// Replaces each value by its mean over the ranks (loss figures for the log).
+  void average(std::initializer_list<double*> values);
   void check_same(double value, const std::string& what);
 
  private:

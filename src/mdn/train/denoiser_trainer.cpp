@@ -237,12 +237,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
       bar.update(static_cast<long>(epoch) * o.steps + step + 1,
                  fmt::format("epoch {} loss {:.4g} rot {:.3g} sigma<={:.2f}", epoch + 1, s_loss / (step + 1), s_rot / (step + 1), sigma_hi));
     }
-    {
-      std::vector<double> sums = {s_loss, s_rot, s_pos, s_acc, s_amp};
-      dp.sum(sums);
-      for (auto& x : sums) x /= dp.size();
-      s_loss = sums[0], s_rot = sums[1], s_pos = sums[2], s_acc = sums[3], s_amp = sums[4];
-    }
+    dp.average({&s_loss, &s_rot, &s_pos, &s_acc, &s_amp});  // the epoch means over every rank's windows
     dp.check_same(parameter_checksum(*net), fmt::format("the parameters after epoch {}", epoch + 1));
     const ValFigures v = validate(net, fk, vnoisy, vclean, vpos, o);
     const bool improved = run.record(epoch, v.objective);

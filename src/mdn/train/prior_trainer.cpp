@@ -223,12 +223,7 @@ PriorTrainResult train_prior(const PriorTrainOptions& o) {
                  fmt::format("epoch {} loss {:.4g} rot {:.3g} pos {:.3g} kl {:.3g} grad {:.3g}", epoch + 1, s_loss / (b + 1), s_rot / (b + 1),
                              s_pos / (b + 1), s_kl / (b + 1), s_grad / (b + 1)));
     }
-    {
-      std::vector<double> sums = {s_loss, s_kl, s_rot, s_pos, s_grad};
-      dp.sum(sums);
-      for (auto& x : sums) x /= dp.size();
-      s_loss = sums[0], s_kl = sums[1], s_rot = sums[2], s_pos = sums[3], s_grad = sums[4];
-    }
+    dp.average({&s_loss, &s_kl, &s_rot, &s_pos, &s_grad});  // the epoch means over every rank's windows
     dp.check_same(parameter_checksum(*vae), fmt::format("the parameters after epoch {}", epoch + 1));
     const ValMetrics v = validate(vae, prior.fk, Xv, Pv);
     const double objective = o.w_rot * v.mse + o.w_pos * v.pos_mse;
