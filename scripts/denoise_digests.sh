@@ -4,7 +4,9 @@
 # It was written once by the binary before the core redesign (issue 14), its Bandai rows once more
 # when Bandai's Hips became the motion root (issue 15), and the rows of the fixed-rate methods on
 # the two 120 fps clips once more when those came to read every phase of a faster clip (issue 15,
-# 18 rows); rerunning it with a later binary shows what changed. Usage: scripts/denoise_digests.sh MDN_BINARY [DATA] > table.tsv
+# 18 rows), and the One-Euro rows once more when a streaming method's offline run came to hold
+# each joint it chooses until it moves, as its stream does (issue 17, 6 rows); rerunning it with a
+# later binary shows what changed. Usage: scripts/denoise_digests.sh MDN_BINARY [DATA] > table.tsv
 # The CPU kernels of OpenBLAS and ATen are pinned (AVX2), so that learned methods give the same
 # bytes on any x86-64 machine that has AVX2 and FMA.
 set -uo pipefail

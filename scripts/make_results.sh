@@ -85,11 +85,14 @@ if want bandai_latent; then
   fi
 fi
 if want streaming; then
-  learned_stream=""  # the learned streaming models' rows, where they ship
+  learned_stream="" any_stream=""  # the learned streaming models' rows, where they ship
   ls models/mdn-stream-L*.pt > /dev/null 2>&1 && learned_stream=",mdn-stream"
+  [ -f models/mdn-agnostic-stream.pt ] && any_stream=",mdn-agnostic-stream"
   for L in 0 1 2 4 8; do
-    "$mdn" -q eval --data "$data" --protocol paper --streaming "$L" --methods "one-euro,kalman,savgol-online,butterworth-online$learned_stream" \
+    "$mdn" -q eval --data "$data" --protocol paper --streaming "$L" --methods "one-euro,kalman,savgol-online,butterworth-online$learned_stream$any_stream" \
       --markdown "$out/streaming_L$L.md" > /dev/null
+    "$mdn" -q eval --data "$bandai" --protocol paper --streaming "$L" --methods "one-euro,kalman,savgol-online,butterworth-online$any_stream" \
+      --markdown "$out/streaming_bandai_L$L.md" > /dev/null
   done
 fi
 show() { if [ -f "$out/$1.md" ]; then cat "$out/$1.md"; else echo "(not measured yet: scripts/make_results.sh writes $out/$1.md)"; fi; }
@@ -194,6 +197,18 @@ show() { if [ -f "$out/$1.md" ]; then cat "$out/$1.md"; else echo "(not measured
   if ls "$out"/streaming_L*.md > /dev/null 2>&1; then
     /usr/bin/python3 scripts/streaming_summary.py $(ls "$out"/streaming_L*.md | sort -V)
     for f in $(ls "$out"/streaming_L*.md | sort -V); do echo; cat "$f"; done
+  else
+    echo "(not measured yet: scripts/make_results.sh --only streaming)"
+  fi
+  echo
+  echo "## Streaming on the Bandai skeleton (paper protocol, sigma 0.1)"
+  echo
+  echo "The same evaluation on Bandai Namco's skeleton (PROTOCOL.md's style split). mdn-agnostic-stream is the learned"
+  echo "streaming denoiser for any skeleton (docs/streaming.md): one model for every lookahead from 0 to 8."
+  echo
+  if ls "$out"/streaming_bandai_L*.md > /dev/null 2>&1; then
+    /usr/bin/python3 scripts/streaming_summary.py $(ls "$out"/streaming_bandai_L*.md | sort -V)
+    for f in $(ls "$out"/streaming_bandai_L*.md | sort -V); do echo; cat "$f"; done
   else
     echo "(not measured yet: scripts/make_results.sh --only streaming)"
   fi

@@ -20,6 +20,8 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "mdn/data/pose_vector.hpp"
+#include "mdn/denoise/default_method.hpp"
 #include "mdn/denoise/motion_stream.hpp"
 #include "mdn/denoise/registry.hpp"
 #include "mdn/io/bvh.hpp"
@@ -72,16 +74,20 @@ std::string at_lookahead(const Cli& cli, const std::string& text, int lookahead)
   return spec.text();
 }
 
-// The default: the learned streaming model where it serves the clip, else the best classical
-// streaming filter at this lookahead (docs/streaming.md: One-Euro when causal, else the Kalman smoother).
+// The default: the learned streaming model for the CMU skeleton where it serves the clip, else
+// the one for any skeleton at its rate where the skeleton looks human, else the best classical streaming filter at this
+// lookahead (docs/streaming.md: One-Euro when causal, else the Kalman smoother).
 std::string default_stream_method(const Cli& cli, const ClipDescription& desc, int lookahead, const ModelFlags& models) {
-  if (desc.kind == ClipKind::Rotations && cli.registry.available("mdn-stream")) {
-    try {
-      const auto m = make_method(cli, "mdn-stream:lookahead=" + std::to_string(lookahead), models);
-      if (m->requirements().check(desc).empty() && same_fps(m->requirements().fps, desc.fps)) return m->name();
-    } catch (const InputError&) {  // no model for so short a lookahead
+  if (desc.kind == ClipKind::Rotations)
+    for (const std::string learned : {"mdn-stream", "mdn-agnostic-stream"}) {
+      if (!cli.registry.available(learned)) continue;
+      if (learned == "mdn-agnostic-stream" && !not_humanoid_reason(*desc.skeleton, candidate_body_joints(*desc.skeleton, 0)).empty()) continue;
+      try {
+        const auto m = make_method(cli, learned + ":lookahead=" + std::to_string(lookahead), models);
+        if (m->requirements().check(desc).empty() && same_fps(m->requirements().fps, desc.fps)) return m->name();
+      } catch (const InputError&) {  // no model for so short a lookahead
+      }
     }
-  }
   return lookahead == 0 ? "one-euro" : "kalman:lookahead=" + std::to_string(lookahead);
 }
 

@@ -20,7 +20,9 @@ void add_train_denoiser(CLI::App& app, Cli& cli) {
   cmd->add_option("--prior", opt->o.prior, "VAE prior (needed by lstm-sinusoid and bigru-prior; its joint selection is used)");
   cmd->add_option("--arch", opt->o.net.arch, "lstm-sinusoid | bigru | bigru-prior | mixer | gru-stream (streaming, see --lookahead) | graph (skeleton-agnostic: any skeleton, several folders)")->capture_default_str();
   cmd->add_flag("--skip", opt->o.net.skip, "gru-stream: add a linear path from the frames each step reads to its corrections");
-  cmd->add_option("--lookahead", opt->o.net.lookahead, "gru-stream: frames the stream reads past the one it estimates (0: causal)")->check(CLI::Range(0, 256))->capture_default_str();
+  cmd->add_option("--lookahead", opt->o.net.lookahead, "gru-stream: frames the stream reads past the one it estimates (0: causal); graph with --stream: the largest such lookahead it serves")->check(CLI::Range(0, 256))->capture_default_str();
+  cmd->add_flag("--stream", opt->o.stream, "graph: train for streams, every lookahead 0..--lookahead (the estimate from the window that ends that many frames later)");
+  cmd->add_option("--init", opt->o.init, "graph: start from this trained model's weights (its shape too: fine-tuning on your data, or for streams)");
   cmd->add_option("--kernel", opt->o.kernel, "graph: width of the temporal convolutions (odd)")->capture_default_str();
   cmd->add_option("--temporal", opt->o.temporal, "graph: temporal layer, conv (dilated depthwise convolution) or fc (a T x T mixing of the window)")->capture_default_str();
   cmd->add_option("--out", opt->o.out, "Model path (NAME.pt; NAME.json beside it)")->required();

@@ -62,7 +62,9 @@ DenoiseFileReport denoise_file(const DenoiseFlags& flags, MethodPicker& methods,
   const Method& method = methods.get(Clip(clip), &why);
   const std::vector<int> body = select_joints(method, clip, flags.joints, in);
   const auto t0 = std::chrono::steady_clock::now();
-  const Motion result = denoise_clip(method, clip, body, ClipDenoiseOptions{flags.keep_root, flags.keep_contacts, flags.feet}, in);
+  ClipDenoiseOptions o{flags.keep_root, flags.keep_contacts, flags.feet};
+  o.joints_by_motion = joints_chosen_by_motion(method, clip, flags.joints);
+  const Motion result = denoise_clip(method, clip, body, o, in);
   r.seconds = seconds_since(t0);
   write_motion(result, out);
   r.method = method.name() + why;

@@ -314,6 +314,17 @@ mdn_status mdn_stream_open(const mdn_denoiser* denoiser, int channels, double fp
   });
 }
 
+mdn_status mdn_stream_open_rotations(const mdn_denoiser* denoiser, const mdn_clip* skeleton, double fps, mdn_stream** out) {
+  return guarded("mdn_stream_open_rotations", [&] {
+    need(denoiser, "denoiser");
+    need(skeleton, "skeleton");
+    need(out, "out");
+    if (skeleton->file.clip.kind() != mdn::ClipKind::Rotations) throw ArgumentError("skeleton is a keypoint clip, not rotations on a skeleton");
+    *out = new mdn_stream{std::make_unique<mdn::RotationStream>(*denoiser->method, skeleton->file.clip.motion().shared_skeleton(), mdn::check_fps(fps),
+                                                                "rotations")};
+  });
+}
+
 void mdn_stream_free(mdn_stream* stream) { delete stream; }
 
 mdn_status mdn_stream_push(mdn_stream* stream, const double* frame, double* out, int channels, int* ready) {

@@ -260,13 +260,23 @@ PYBIND11_MODULE(mdn, m) {
         py::arg("out") = py::none(),
         "Denoise keypoints (frames, points, 2|3) in `layout` (into `out`, a float64 array of that shape, when given), or with "
         "skeleton= a clip, rotations (frames, joints, 4) of its joints");
-  m.def("stream", [](const std::string& method, int channels, double fps) {
+  m.def("stream", [](const std::string& method, std::optional<int> channels, double fps, const mdn::ClipFile* skeleton) {
     std::shared_ptr<const mdn::Method> meth = make_method(method);
+    if (skeleton) {
+      if (skeleton->clip.kind() != mdn::ClipKind::Rotations) throw mdn::InputError("skeleton", "a keypoint clip, not rotations on a skeleton");
+      auto s = std::make_unique<mdn::RotationStream>(*meth, skeleton->clip.motion().shared_skeleton(), mdn::check_fps(fps), "stream");
+      if (channels && *channels != s->channels())
+        throw mdn::InputError("stream", "channels is " + std::to_string(*channels) + ", the skeleton's poses have " + std::to_string(s->channels()));
+      return PyStream{meth, std::move(s)};
+    }
+    if (!channels) throw mdn::InputError("stream", "give channels (values per frame), or skeleton= a clip whose poses to stream");
     mdn::TrackInfo info;
     info.kind = mdn::TrackKind::Coordinates;
     info.fps = mdn::check_fps(fps);
     info.name = "stream";
-    auto s = meth->open_stream(info, channels);
+    auto s = meth->open_stream(info, *channels);
     return PyStream{meth, std::move(s)};
-  }, py::arg("method"), py::arg("channels"), py::arg("fps") = 30.0, "A stream of `channels` values per frame");
+  }, py::arg("method"), py::arg("channels") = py::none(), py::arg("fps") = 30.0, py::arg("skeleton") = nullptr,
+        "A stream of `channels` values per frame, or with skeleton= a clip, of its poses: every joint's local rotation, "
+        "(joints * 4) values w, x, y, z per frame, as denoise(..., skeleton=) takes them");
 }

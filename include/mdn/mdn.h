@@ -110,6 +110,13 @@ MDN_API mdn_status mdn_denoise_rotations(const mdn_denoiser* denoiser, const mdn
 
 /* A stream of `channels` values per frame (keypoint coordinates, any signal) at `fps`. */
 MDN_API mdn_status mdn_stream_open(const mdn_denoiser* denoiser, int channels, double fps, mdn_stream** out);
+/* A stream of poses of `skeleton`'s skeleton (a clip of rotations) at `fps`: each frame holds every
+ * joint's local rotation, joints x 4 values (w, x, y, z, the clip's joint order: channels =
+ * 4 * joints), as mdn_denoise_rotations takes them, and the stream hands out what that call gives
+ * for the same frames. Its lookahead is the method's plus one (the first two frames tell it
+ * whether the take starts with a reference T-pose). Learned methods stream this way too. The
+ * stream uses the denoiser: free it before the denoiser. */
+MDN_API mdn_status mdn_stream_open_rotations(const mdn_denoiser* denoiser, const mdn_clip* skeleton, double fps, mdn_stream** out);
 MDN_API void mdn_stream_free(mdn_stream* stream);
 /* Pushes one frame (`channels` values, NaN: missing). When the estimate of the frame pushed
  * `lookahead` calls ago is ready, writes it to `out` and sets *ready to 1, else to 0. */

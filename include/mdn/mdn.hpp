@@ -13,7 +13,8 @@
 //               denoise/method.hpp (Method, Stream, TrackInfo), denoise/requirements.hpp,
 //               denoise/method_spec.hpp, denoise/model_cache.hpp, filters/track.hpp (views),
 //               denoise/stream_run.hpp (a method fed one frame at a time, its lookahead checked)
-//   driving     denoise/clip_denoise.hpp (a method over a whole clip), denoise/default_method.hpp
+//   driving     denoise/clip_denoise.hpp (a method over a whole clip), denoise/default_method.hpp,
+//               denoise/motion_stream.hpp and denoise/rotation_stream.hpp (a clip's frames as they arrive)
 //   feet        feet/foot_rig.hpp (legs of any skeleton), feet/contacts.hpp (contact detection),
 //               feet/foot_metrics.hpp (skating, penetration), feet/keep_contacts.hpp (leg IK pins)
 //   install     util/install_paths.hpp (version, the shipped models' folder)
@@ -40,6 +41,7 @@
 #include "mdn/denoise/registry.hpp"
 #include "mdn/denoise/requirements.hpp"
 #include "mdn/denoise/motion_stream.hpp"
+#include "mdn/denoise/rotation_stream.hpp"
 #include "mdn/denoise/stream_run.hpp"
 #include "mdn/feet/contacts.hpp"
 #include "mdn/feet/foot_metrics.hpp"

@@ -260,6 +260,30 @@ int main(int argc, char** argv) {
   check(strlen(mdn_last_error()) > 0, "the message stays until the next call");
   check(mdn_stream_reset(stream) == MDN_OK && strlen(mdn_last_error()) == 0, "a good call clears the message");
 
+  /* a stream of poses: what mdn_denoise_rotations gives for the same frames, frame by frame */
+  mdn_stream* poses = NULL;
+  refused(mdn_stream_open_rotations(gaussian, clip, 30, &poses), MDN_ERROR_INPUT, "does not stream", "poses through a method that does not stream");
+  refused(mdn_stream_open_rotations(euro, kp, 30, &poses), MDN_ERROR_ARGUMENT, "keypoint", "a keypoint clip as skeleton");
+  check(mdn_stream_open_rotations(euro, clip, 30, &poses) == MDN_OK && poses, "a stream of poses");
+  double* expected = malloc(sizeof(double) * F * 2 * 4);
+  double* streamed = malloc(sizeof(double) * F * 2 * 4);
+  check(mdn_denoise_rotations(euro, clip, smooth_rotations, expected, F, 2, 30) == MDN_OK, "One-Euro on raw rotations");
+  handed = 0;
+  for (int t = 0; t < F; ++t) {
+    check(mdn_stream_push(poses, smooth_rotations + t * 8, streamed + handed * 8, 8, &ready) == MDN_OK, "push a pose");
+    handed += ready;
+    check(handed == t, "a pose stream holds back its lookahead (One-Euro's 0, plus one)");
+  }
+  while (mdn_stream_flush(poses, streamed + handed * 8, 8, &ready) == MDN_OK && ready) ++handed;
+  worst = 0;
+  for (int i = 0; i < F * 2 * 4; ++i) worst = fmax(worst, fabs(streamed[i] - expected[i]));
+  check(handed == F && worst < 1e-12, "the streamed poses are the offline run's");
+  double zero_pose[8] = {0};
+  check(mdn_stream_reset(poses) == MDN_OK, "reset the pose stream");
+  refused(mdn_stream_push(poses, zero_pose, streamed, 8, &ready), MDN_ERROR_INPUT, "frame 0, joint", "a zero quaternion pushed");
+  mdn_stream_free(poses);
+  free(expected), free(streamed);
+
   mdn_stream_free(stream);
   mdn_denoiser_free(euro);
   mdn_denoiser_free(gaussian);

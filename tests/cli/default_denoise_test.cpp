@@ -4,11 +4,13 @@
 // method it chose and why, keeps the frame count and the skeleton, and writes the channels of every
 // joint that does not move, and cgspeed's reference T-pose frame, byte for byte as read; every
 // output, imported into headless Blender (where it is installed), puts each joint where mdn's
-// forward kinematics does over its first 30 frames.
+// forward kinematics does over its first 30 frames. Each folder is one batch run (`mdn denoise
+// FOLDER OUT`), whose per-file summary says each file's method and why.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "blender_check.hpp"
 #include "mdn/core/motion_analysis.hpp"
@@ -24,18 +26,19 @@ namespace fs = std::filesystem;
 namespace {
 
 void check_folder(const std::string& folder) {
+  // One batch run over the folder (its one-file runs write the same bytes: the batch tests check
+  // it), every output then checked on its own.
   const std::string dir = temp_dir("default");
+  const RunResult r = run_mdn({"-q", "denoise", folder, dir + "/out", "--ext", "bvh", "-j", "2", "--summary", dir + "/summary.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(read_text(dir + "/summary.json"));
   int files = 0;
-  std::vector<std::string> paths;
-  for (const auto& e : fs::recursive_directory_iterator(folder))
-    if (e.path().extension() == ".bvh") paths.push_back(e.path().string());
-  std::sort(paths.begin(), paths.end());
-  std::vector<std::string> outputs;
-  for (const auto& in : paths) {
-    const std::string out = dir + "/" + std::to_string(files) + ".bvh";
-    const RunResult r = run_mdn({"denoise", in, out});
-    ASSERT_EQ(r.exit_code, 0) << in << ": " << r.err;
-    EXPECT_NE(r.err.find("(default: "), std::string::npos) << r.err;
+  std::vector<std::string> paths, outputs;
+  for (const auto& f : summary.at("per_file")) {
+    const std::string in = f.at("input"), out = f.at("output");
+    ASSERT_EQ(f.at("status"), "done") << in;
+    EXPECT_NE(f.at("method").get<std::string>().find("(default: "), std::string::npos) << in << ": " << f.at("method");
+    paths.push_back(in);
     const std::string a = read_text(in), b = read_text(out);
     const auto ta = bvh_motion_tokens(a), tb = bvh_motion_tokens(b);
     const Motion m = read_bvh(in), o = read_bvh(out);
@@ -55,6 +58,9 @@ void check_folder(const std::string& folder) {
     outputs.push_back(out);
     ++files;
   }
+  int expected = 0;
+  for (const auto& e : fs::recursive_directory_iterator(folder)) expected += e.path().extension() == ".bvh";
+  EXPECT_EQ(files, expected) << "every BVH of " << folder;
   EXPECT_GT(files, 0);
   std::cout << folder << ": " << files << " files\n";
   if (!blender_available()) {

@@ -7,7 +7,11 @@
 // body translation it carries are now filtered as the root, not Hips as a body joint. The rows
 // of the methods that run at 30 fps (learned, latent, sinusoid-dict) on the two 120 fps clips were
 // written anew when they came to read all four phases of such a clip, not every 4th frame alone
-// (denoise/clip_denoise.hpp). Every other row is still the pre-redesign binary's.
+// (denoise/clip_denoise.hpp). The One-Euro rows (the one streaming method here) were written anew
+// when the offline run of a streaming method came to follow its stream's rule for the joints it
+// chooses (each written as read until it moves: 1 line differs on each 120 fps clip, 4 on the
+// Bandai one, each the first lines of a joint that starts still; issue 17). Every other row is
+// still the pre-redesign binary's.
 // LibTorch's kernels are pinned to AVX2 by the script; on a CPU without AVX2 and FMA the learned
 // rows cannot be reproduced bit for bit, and a build without LibTorch has no learned method: their
 // rows are then left out, saying so.

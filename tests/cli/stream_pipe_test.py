@@ -131,6 +131,18 @@ class Stream(unittest.TestCase):
                 self.assertEqual(rc, 0, err)
                 self.assertEqual(out, offline(CMU, method, "--joints", "abdomen,chest,neck,head,rShldr,rForeArm,lShldr,lForeArm,rThigh,rShin,lThigh,lShin"))
 
+    def test_the_default_joints_equal_the_offline_run(self):
+        # No --joints: the joints that move, each written as read until it first moves (the
+        # stream cannot know a still joint will move; the offline run follows the same rule).
+        files = [BANDAI, CMU, os.path.join(DATA, "other", "threejs", "pirouette.bvh"),
+                 os.path.join(DATA, "other", "animated_drawings", "rokoko_jesse_dance.bvh")]
+        for src in [f for f in files if os.path.exists(f)]:
+            for method in ["one-euro", "kalman:lookahead=2", "savgol-online:window=9:lookahead=4"]:
+                with self.subTest(file=os.path.basename(src), method=method):
+                    rc, out, err = stream_file(src, method)
+                    self.assertEqual(rc, 0, err)
+                    self.assertEqual(out, offline(src, method))
+
     def test_the_learned_stream_equals_its_offline_run(self):
         # Every 4th frame of a CMU take (30 fps, the model's rate), the T-pose frame first.
         header, motion = split_bvh(CMU)

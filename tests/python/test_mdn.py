@@ -168,6 +168,27 @@ class Rotations(unittest.TestCase):
         raw32 = mdn.denoise(clip.values.astype(np.float32), skeleton=clip, fps=clip.fps, method="gaussian:sigma=2")
         self.assertLessEqual(float(np.abs(raw32 - raw).max()), 1e-6)
 
+    def test_a_pose_stream_hands_out_the_offline_run(self):
+        path = work("two_joint_stream.bvh")
+        two_joint_bvh(path)
+        clip = mdn.read(path)
+        offline = mdn.denoise(clip.values, skeleton=clip, fps=clip.fps, method="kalman:lookahead=2")
+        s = mdn.stream("kalman:lookahead=2", skeleton=clip, fps=clip.fps)
+        self.assertEqual((s.lookahead, s.channels), (3, 8), "the method's 2 frames, plus the one that tells what the take is")
+        got = []
+        for t, pose in enumerate(clip.values):
+            out = s.push(pose)
+            if out is not None:
+                got.append(out)
+            self.assertEqual(len(got), max(0, t + 1 - 3))
+        while (out := s.flush()) is not None:
+            got.append(out)
+        np.testing.assert_allclose(np.array(got).reshape(offline.shape), offline, atol=1e-12)
+        with self.assertRaisesRegex(mdn.InputError, "does not stream"):
+            mdn.stream("gaussian", skeleton=clip)
+        with self.assertRaisesRegex(mdn.InputError, "give channels"):
+            mdn.stream("one-euro")
+
     @unittest.skipUnless(DATA and os.path.isdir(os.path.join(DATA, "cmu")), "no shared data: the CMU clip is skipped")
     def test_cmu_clip_with_the_learned_default_equals_the_command(self):
         clip, _ = self.check_clip(os.path.join(DATA, "cmu", "02", "02_01.bvh"), "cmu")

@@ -104,10 +104,16 @@ RunResult run_shell(const std::string& command) {
   return r;
 }
 
-RunResult run_mdn(const std::vector<std::string>& args) {
+std::string mdn_command(const std::vector<std::string>& args) {
   std::string cmd = quote(MDN_BINARY);
   for (const auto& a : args) cmd += " " + quote(a);
-  return run_shell(cmd);
+  return cmd;
+}
+
+RunResult run_mdn(const std::vector<std::string>& args) { return run_shell(mdn_command(args)); }
+
+RunResult run_two_ranks(const std::function<std::vector<std::string>(int rank)>& rank) {
+  return run_shell("(" + mdn_command(rank(1)) + " & " + mdn_command(rank(0)) + "; a=$?; wait $!; b=$?; exit $((a + b)))");
 }
 
 bool python_has(const std::string& module) {

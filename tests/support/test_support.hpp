@@ -40,6 +40,11 @@ struct RunResult {
 RunResult run_mdn(const std::vector<std::string>& args);
 /// Runs a shell command line.
 RunResult run_shell(const std::string& command);
+/// The shell line that runs the mdn binary with `args` (shell-quoted here).
+std::string mdn_command(const std::vector<std::string>& args);
+/// Runs the mdn commands `rank(1)` (in the background) and `rank(0)` at once, as two ranks of a
+/// data-parallel run; the exit code is the sum of theirs, the output both together.
+RunResult run_two_ranks(const std::function<std::vector<std::string>(int rank)>& rank);
 
 /// A TCP port on the loopback address that was free a moment ago (for a rendezvous).
 int free_tcp_port();

@@ -3,7 +3,9 @@
 // epoch and resumed continues exactly as the uninterrupted one; the saved model loads, denoises,
 // and its sidecar records the command, the gate and the noise draw (spikes and dropped frames,
 // without jitter); bad options exit 2. The skeleton-agnostic graph denoiser trains on two
-// skeletons in one run (CMU and Bandai folders, each split by its own rule) and serves a third.
+// skeletons in one run (CMU and Bandai folders, each split by its own rule) and serves a third;
+// fine-tuned from a model (--init) for streams, it streams another skeleton as `mdn stream` and
+// gives the same bytes offline.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -129,12 +131,6 @@ TEST(DenoiserTraining, TheGraphDenoiserTrainsOnTwoSkeletonsAndServesAnUnseenOne)
 
 namespace {
 
-std::string shell_line(const std::vector<std::string>& args) {
-  std::string cmd = MDN_BINARY;
-  for (const auto& a : args) cmd += " '" + a + "'";
-  return cmd;
-}
-
 std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
   args.insert(args.end(), more.begin(), more.end());
   return args;
@@ -155,6 +151,45 @@ double largest_parameter_difference(const std::string& a, const std::string& b) 
 
 }  // namespace
 
+TEST(DenoiserTraining, AGraphModelFineTunesForStreamsAndStreamsAnySkeleton) {
+  MDN_REQUIRE_DATA(data);
+  const std::string bandai = temp_dir("bandai_stream_data"), out = temp_dir("graph_stream_out");
+  for (const char* c : {"dataset-1_walk_active_001.bvh", "dataset-1_walk_normal_001.bvh", "dataset-1_walk_happy_001.bvh"})
+    fs::create_symlink(fs::absolute(fs::path(data) / "bandai" / c), fs::path(bandai) / c);
+  const std::vector<std::string> common = {"-q", "train-denoiser", "--arch", "graph", "--data", bandai, "--epochs", "1", "--steps", "2",
+                                           "--batch", "2", "--threads", "1"};
+  const RunResult offline = run_mdn(with(common, {"--out", out + "/g.pt", "--hidden", "8", "--layers", "1", "--base-sigma", "1"}));
+  ASSERT_EQ(offline.exit_code, 0) << offline.err;
+  // --init takes the model's shape (the --hidden given is not read) and weights: at lr 0 nothing moves.
+  const RunResult still = run_mdn(with(common, {"--out", out + "/still.pt", "--init", out + "/g.pt", "--stream", "--lookahead", "2", "--hidden", "16", "--lr", "0"}));
+  ASSERT_EQ(still.exit_code, 0) << still.err;
+  EXPECT_EQ(largest_parameter_difference(out + "/g.pt", out + "/still.pt"), 0.0);
+  const RunResult tuned = run_mdn(with(common, {"--out", out + "/s.pt", "--init", out + "/g.pt", "--stream", "--lookahead", "2"}));
+  ASSERT_EQ(tuned.exit_code, 0) << tuned.err;
+  EXPECT_GT(largest_parameter_difference(out + "/g.pt", out + "/s.pt"), 0.0);
+  const auto side = nlohmann::json::parse(read_text(out + "/s.json"));
+  EXPECT_EQ(side.at("config").at("hidden"), 8);
+  EXPECT_EQ(side.at("config").at("stream_lookahead"), 2);
+  EXPECT_EQ(side.at("training").at("init"), out + "/g.pt");
+  EXPECT_FALSE(side.at("inference").at("tta").get<bool>()) << "time reversal cannot stream";
+
+  // Another skeleton than it was tuned on (a Mixamo-style rig, 30 fps), streamed and offline alike.
+  const std::string clip = data + "/other/animated_drawings/fair1_dab.bvh";
+  const RunResult streamed = run_shell(mdn_command({"-q", "stream", "--method", "mdn-agnostic-stream:lookahead=1", "--model", out + "/s.pt"}) + " < '" +
+                                       clip + "'");
+  ASSERT_EQ(streamed.exit_code, 0) << streamed.err;
+  const RunResult den = run_mdn({"-q", "denoise", clip, out + "/offline.bvh", "--method", "mdn-agnostic-stream:lookahead=1", "--model", out + "/s.pt"});
+  ASSERT_EQ(den.exit_code, 0) << den.err;
+  EXPECT_EQ(streamed.out, read_text(out + "/offline.bvh"));
+  EXPECT_EQ(read_bvh(out + "/offline.bvh").num_frames(), read_bvh(clip).num_frames());
+  const RunResult refused = run_mdn({"-q", "denoise", clip, out + "/no.bvh", "--method", "mdn-agnostic-stream", "--model", out + "/g.pt"});
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("g.pt: was not trained for streams"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(out + "/no.bvh"));
+  const RunResult bad = run_mdn(with(common, {"--out", out + "/b.pt", "--arch", "bigru", "--stream"}));
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+}
+
 // Data-parallel training (issue 20): two ranks, one thread each, train what one process trains on
 // the same global batch (to float rounding: the all-reduce sums in another order), rank 0 alone
 // writes, the bigru and the graph denoiser alike.
@@ -173,9 +208,9 @@ TEST(DenoiserTraining, TwoRanksTrainWhatOneProcessTrainsOnTheSameGlobalBatch) {
     const RunResult one = run_mdn(with(args, {"--out", tag + "_one.pt"}));
     ASSERT_EQ(one.exit_code, 0) << one.err;
     const std::string master = "127.0.0.1:" + std::to_string(free_tcp_port());
-    const RunResult two = run_shell("(" + shell_line(with(args, {"--out", tag + "_rank1.pt", "--world-size", "2", "--rank", "1", "--master", master})) +
-                                    " & " + shell_line(with(args, {"--out", tag + "_two.pt", "--world-size", "2", "--rank", "0", "--master", master})) +
-                                    "; a=$?; wait $!; b=$?; exit $((a + b)))");
+    const RunResult two = run_two_ranks([&](int r) {
+      return with(args, {"--out", tag + (r ? "_rank1.pt" : "_two.pt"), "--world-size", "2", "--rank", std::to_string(r), "--master", master});
+    });
     ASSERT_EQ(two.exit_code, 0) << two.err;
     EXPECT_FALSE(fs::exists(tag + "_rank1.pt") || fs::exists(tag + "_rank1.ckpt")) << "rank 1 wrote";
     EXPECT_LT(largest_parameter_difference(tag + "_one.pt", tag + "_two.pt"), 1e-5) << recipes[k][3];
@@ -193,7 +228,7 @@ TEST(DenoiserTraining, AKilledRankStopsTheOtherWithAMessageAndBothResume) {
   const std::string master = "127.0.0.1:" + std::to_string(free_tcp_port());
   const auto rank = [&](int r) { return with(args, {"--world-size", "2", "--rank", std::to_string(r), "--master", master, "--dist-timeout", "60"}); };
   const std::string seal = out + "/m.ckpt/epoch_000001.seal";
-  const RunResult killed = run_shell("(" + shell_line(rank(1)) + " & one=$!; " + shell_line(rank(0)) + " & zero=$!; until [ -e '" + seal +
+  const RunResult killed = run_shell("(" + mdn_command(rank(1)) + " & one=$!; " + mdn_command(rank(0)) + " & zero=$!; until [ -e '" + seal +
                                      "' ] || ! kill -0 $zero 2>/dev/null; do sleep 0.01; done; kill -9 $one; start=$(date +%s); wait $zero; code=$?; "
                                      "echo \"rank0 exit $code after $(( $(date +%s) - start )) s\"; exit 0)");
   ASSERT_NE(killed.out.find("rank0 exit 1 "), std::string::npos) << killed.out << killed.err;
@@ -203,8 +238,7 @@ TEST(DenoiserTraining, AKilledRankStopsTheOtherWithAMessageAndBothResume) {
   EXPECT_EQ(std::count(killed.err.begin(), killed.err.end(), '\n'), 1) << "one line, not c10d's log as well: " << killed.err;
   ASSERT_GE(training_history(out + "/m.pt").size(), 1u);
   ASSERT_LT(training_history(out + "/m.pt").size(), 3u) << "the run ended before the kill; the test needs a longer epoch";
-  const RunResult resumed = run_shell("(" + shell_line(with(rank(1), {"--resume"})) + " & " + shell_line(with(rank(0), {"--resume"})) +
-                                      "; a=$?; wait $!; b=$?; exit $((a + b)))");
+  const RunResult resumed = run_two_ranks([&](int r) { return with(rank(r), {"--resume"}); });
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_EQ(training_history(out + "/m.pt").size(), 3u);
 }

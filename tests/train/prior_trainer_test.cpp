@@ -135,15 +135,12 @@ TEST(PriorTraining, TwoRanksTrainThePriorOneProcessTrains) {
   const RunResult one = run_mdn(args);
   ASSERT_EQ(one.exit_code, 0) << one.err;
   const std::string master = "127.0.0.1:" + std::to_string(free_tcp_port());
-  auto rank = [&](int r, const std::string& model) {
+  const RunResult two = run_two_ranks([&](int r) {
     std::vector<std::string> a = args;
-    a[std::find(a.begin(), a.end(), "--out") - a.begin() + 1] = model;
+    a[std::find(a.begin(), a.end(), "--out") - a.begin() + 1] = out + (r ? "/rank1.pt" : "/two.pt");
     a.insert(a.end(), {"--world-size", "2", "--rank", std::to_string(r), "--master", master});
-    std::string cmd = MDN_BINARY;
-    for (const auto& x : a) cmd += " '" + x + "'";
-    return cmd;
-  };
-  const RunResult two = run_shell("(" + rank(1, out + "/rank1.pt") + " & " + rank(0, out + "/two.pt") + "; a=$?; wait $!; b=$?; exit $((a + b)))");
+    return a;
+  });
   ASSERT_EQ(two.exit_code, 0) << two.err;
   EXPECT_FALSE(fs::exists(out + "/rank1.pt") || fs::exists(out + "/rank1.ckpt")) << "rank 1 wrote";
   const Prior a = Prior::load(out + "/one.pt"), b = Prior::load(out + "/two.pt");

@@ -206,6 +206,13 @@ std::vector<Quat> denoise_rotation_array(const Method& method, const std::shared
 
 std::vector<int> select_joints(const Method& method, const Motion& clip, const std::vector<std::string>& names, const std::string& clip_name) {
   const std::vector<std::string>& want = names.empty() ? method.requirements().joints : names;
+  if (want.empty() && method.requirements().streams() && candidates_need_motion(clip.skeleton())) {
+    // A stream cannot know which joints will move: it takes every candidate and writes each as
+    // read until it moves (ClipDenoiseOptions::joints_by_motion); so does the offline run.
+    auto j = candidate_body_joints(clip.skeleton(), motion_root(clip));
+    if (j.empty()) throw InputError(clip_name, "no joint below the root has three rotation channels: nothing to denoise");
+    return j;
+  }
   if (want.empty()) {
     auto j = default_body_joints(clip);
     if (j.empty()) throw InputError(clip_name, "no joint with three rotation channels moves in this clip: nothing to denoise");
@@ -236,13 +243,34 @@ Motion denoise_motion(const Method& method, const Motion& noisy, const std::vect
   return out;
 }
 
+bool joints_chosen_by_motion(const Method& method, const Motion& clip, const std::vector<std::string>& names) {
+  return names.empty() && method.requirements().joints.empty() && candidates_need_motion(clip.skeleton());
+}
+
 namespace {
 
-Motion keep_contacts_of(const Motion& denoised, const Motion& input, const ClipDenoiseOptions& options, const std::string& clip_name) {
-  if (!options.keep_contacts) return denoised;
-  const FootRig rig = find_foot_rig(input.skeleton(), options.feet, clip_name);
+// What a stream of lookahead L writes for a joint chosen because it moves: the input on frame t
+// until the joint has moved (against the take's first frame) on some frame up to t + L.
+void hold_until_moved(Motion& out, const Motion& take, const std::vector<int>& joints, int lookahead) {
+  const int F = take.num_frames();
+  for (int j : joints) {
+    int first = 1;
+    while (first < F && !joint_moved(take, first, take, 0, j)) ++first;
+    const int held = first < F ? std::min(F, first - lookahead) : F;
+    for (int t = 0; t < held; ++t) out.rotation(t, j) = take.rotation(t, j);
+  }
+}
+
+// The method on the take (the clip without its reference T-pose frame), then the stream's rule
+// for moving joints and the pinned feet.
+Motion denoise_take(const Method& method, const Motion& take, const std::vector<int>& joints, const ClipDenoiseOptions& options,
+                    const std::string& clip_name) {
+  Motion out = denoise_at_rate(method, take, joints, options, clip_name);
+  if (options.joints_by_motion && method.requirements().streams()) hold_until_moved(out, take, joints, method.requirements().lookahead);
+  if (!options.keep_contacts) return out;
+  const FootRig rig = find_foot_rig(take.skeleton(), options.feet, clip_name);
   if (rig.empty()) throw InputError(clip_name, "--keep-contacts: no legs found (no joint named like a foot or ankle); name the ankles with --ankles");
-  return keep_contacts(denoised, rig, detect_contacts(input, rig));
+  return keep_contacts(out, rig, detect_contacts(take, rig));
 }
 
 }  // namespace
@@ -250,9 +278,9 @@ Motion keep_contacts_of(const Motion& denoised, const Motion& input, const ClipD
 Motion denoise_clip(const Method& method, const Motion& clip, const std::vector<int>& joints, const ClipDenoiseOptions& options,
                     const std::string& clip_name) {
   method.requirements().require(clip.description(), clip_name);
-  if (!has_reference_tpose(clip)) return keep_contacts_of(denoise_at_rate(method, clip, joints, options, clip_name), clip, options, clip_name);
+  if (!has_reference_tpose(clip)) return denoise_take(method, clip, joints, options, clip_name);
   const Motion take = clip.slice(1, clip.num_frames());
-  const Motion body = keep_contacts_of(denoise_at_rate(method, take, joints, options, clip_name), take, options, clip_name);
+  const Motion body = denoise_take(method, take, joints, options, clip_name);
   Motion out = clip;
   for (int f = 1; f < clip.num_frames(); ++f)
     for (int j = 0; j < clip.num_joints(); ++j) {
@@ -272,7 +300,9 @@ Clip denoise_clip(const Method& method, const Clip& clip, const std::vector<std:
     return Clip(std::move(out));
   }
   const Motion& m = clip.motion();
-  return Clip(denoise_clip(method, m, select_joints(method, m, joint_names, clip_name), options, clip_name));
+  ClipDenoiseOptions o = options;
+  o.joints_by_motion = joints_chosen_by_motion(method, m, joint_names);
+  return Clip(denoise_clip(method, m, select_joints(method, m, joint_names, clip_name), o, clip_name));
 }
 
 std::vector<int> nonfinite_frames(const Motion& m) {

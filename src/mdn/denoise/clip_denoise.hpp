@@ -44,12 +44,24 @@ struct ClipDenoiseOptions {
   /// Keypoints: the result holds the method's estimate at missing points too (their confidence
   /// stays as given) instead of leaving them missing.
   bool fill_missing = false;
+  /// The joints were chosen because they move (`select_joints` with no names, for a method that
+  /// names none; see `joints_chosen_by_motion`). A streaming method then writes each joint as read
+  /// until `lookahead` frames before it first moves, as its stream must, not knowing the future
+  /// (denoise/motion_stream.hpp): a file denoised offline and the same file streamed are the same
+  /// bytes, learned models (which see every joint given) included. The Clip overload of
+  /// `denoise_clip` sets it itself.
+  bool joints_by_motion = false;
 };
 
 /// The joints `method` denoises in `clip`: `names` when given, else the method's, else the
-/// clip's moving joints. InputError naming `clip_name` and the first joint that is missing or
-/// has no three rotation channels, or when nothing moves.
+/// clip's moving joints (for a streaming method every candidate, each then written as read until
+/// it moves: see joints_by_motion). InputError naming `clip_name` and the first joint that is
+/// missing or has no three rotation channels, or when nothing moves.
 std::vector<int> select_joints(const Method& method, const Motion& clip, const std::vector<std::string>& names, const std::string& clip_name);
+
+/// Whether `select_joints` chooses the joints of `clip` by whether they move: no names given, the
+/// method names none, and the skeleton's candidates need motion (data/pose_vector.hpp).
+bool joints_chosen_by_motion(const Method& method, const Motion& clip, const std::vector<std::string>& names);
 
 /// The motion with `joints` denoised (and the root, see above), at the motion's own rate, every
 /// frame included: the step below the clip driver.

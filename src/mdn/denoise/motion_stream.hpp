@@ -13,7 +13,9 @@
 //  - the motion root (core/motion_analysis.hpp), from the take's first two frames;
 //  - the joints: those named, else the method's, else every candidate (data/pose_vector.hpp);
 //    where the offline driver keeps only the joints that move, a joint is handed out as it came
-//    until it first moves (the same test, against the take's first frame), then its estimate.
+//    until it first moves (the same test, against the take's first frame), then its estimate;
+//    the offline driver of a streaming method follows the same rule (ClipDenoiseOptions::
+//    joints_by_motion), so the two write the same bytes.
 // So the stream holds a frame at most `lookahead()` pushes: the method's lookahead plus one. A
 // method that does not stream, runs at another rate, or cannot serve the skeleton is an
 // InputError naming the stream. State is bounded by the lookahead.

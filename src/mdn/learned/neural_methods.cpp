@@ -4,6 +4,7 @@
 // its model's rate, in windows of its model's length (nn/denoiser_model.hpp); "mdn-agnostic" and any
 // model file whose sidecar says "agnostic" run on whatever skeleton the clip has (nn/agnostic_model.hpp).
 #include "mdn/io/input_error.hpp"
+#include "mdn/learned/agnostic_stream.hpp"
 #include "mdn/learned/neural_stream.hpp"
 #include "mdn/learned/prior_cache.hpp"
 #include "mdn/learned/register_learned.hpp"
@@ -61,7 +62,11 @@ class AgnosticMethod : public Method {
 };
 
 std::unique_ptr<Method> trained_method(const std::string& name, const std::string& path, const ModelStore& store) {
-  if (AgnosticModel::is_agnostic(path)) return std::make_unique<AgnosticMethod>(name, shared_agnostic(path, store));
+  if (AgnosticModel::is_agnostic(path)) {
+    auto model = shared_agnostic(path, store);
+    if (const int L = model->config().stream_lookahead; L >= 0) return make_agnostic_stream_method(name, std::move(model), L, path);
+    return std::make_unique<AgnosticMethod>(name, std::move(model));
+  }
   auto model = shared_denoiser(path, store);
   if (model->config().arch == "gru-stream") return make_neural_stream_method(name, model, model->config().lookahead);
   return std::make_unique<NeuralMethod>(name, std::move(model));
@@ -98,6 +103,18 @@ void register_neural_methods(MethodRegistry& r) {
   for (const int k : shipped_stream_lookaheads(r.models_dir()))
     if (k > 0) stream.other_models.push_back(stream_model_file(k));
   r.add(std::move(stream));
+  MethodInfo agnostic_stream{
+      "mdn-agnostic-stream", "neural",
+      "The learned streaming denoiser for any skeleton: frame t out once frame t + lookahead is in (models/mdn-agnostic-stream.pt, "
+      "or --model; see docs/streaming.md)",
+      {{"lookahead", "2"}}, {}, [](const MethodSpec& s, const MethodContext& c, const ModelStore& store) -> std::unique_ptr<Method> {
+        const int lookahead = s.integer("lookahead", 2);
+        if (lookahead < 0 || lookahead > 120) throw std::invalid_argument("method 'mdn-agnostic-stream': lookahead must be in 0..120 frames");
+        const std::string path = c.model.empty() ? store.models_dir + "/mdn-agnostic-stream.pt" : c.model;
+        return make_agnostic_stream_method("mdn-agnostic-stream:lookahead=" + std::to_string(lookahead), shared_agnostic(path, store), lookahead, path);
+      }};
+  agnostic_stream.shipped_model = "mdn-agnostic-stream.pt";
+  r.add(std::move(agnostic_stream));
   r.add({"neural", "neural", "A model trained by `mdn train-denoiser`, given with --model PATH", {}, {},
          [](const MethodSpec&, const MethodContext& c, const ModelStore& store) {
            if (c.model.empty()) throw std::invalid_argument("method 'neural' needs --model PATH");

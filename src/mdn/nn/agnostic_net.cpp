@@ -24,7 +24,9 @@ torch::Tensor linear(torch::nn::Module& m, const torch::Tensor& x) {
 }  // namespace
 
 nlohmann::json AgnosticNetConfig::to_json() const {
-  return {{"arch", "graph"}, {"hidden", hidden}, {"blocks", blocks}, {"kernel", kernel}, {"window", window}, {"fps", fps}, {"temporal", temporal}, {"base_sigma", base_sigma}};
+  nlohmann::json j = {{"arch", "graph"}, {"hidden", hidden}, {"blocks", blocks}, {"kernel", kernel}, {"window", window}, {"fps", fps}, {"temporal", temporal}, {"base_sigma", base_sigma}};
+  if (stream_lookahead >= 0) j["stream_lookahead"] = stream_lookahead;
+  return j;
 }
 
 AgnosticNetConfig AgnosticNetConfig::from_json(const nlohmann::json& j) {
@@ -36,6 +38,8 @@ AgnosticNetConfig AgnosticNetConfig::from_json(const nlohmann::json& j) {
   c.fps = j.at("fps").get<double>();
   c.temporal = j.value("temporal", "conv");
   c.base_sigma = j.value("base_sigma", 0.0);
+  c.stream_lookahead = j.value("stream_lookahead", -1);
+  if (c.stream_lookahead >= c.window - 1) throw std::invalid_argument("graph denoiser: stream_lookahead must be below the window minus one");
   if (c.temporal != "conv" && c.temporal != "fc") throw std::invalid_argument("graph denoiser: temporal is conv or fc, not '" + c.temporal + "'");
   if (c.hidden < 1 || c.blocks < 1 || c.kernel < 1 || c.kernel % 2 == 0 || c.window < 3 || !(c.fps > 0))
     throw std::invalid_argument("graph denoiser: hidden, blocks > 0, an odd kernel, a window of 3 frames or more and a positive fps");
@@ -129,6 +133,23 @@ torch::Tensor rotations_in(const CanonicalWindows& c, const torch::Tensor& z) {
   const auto r = (c.axes.unsqueeze(1) * z.unsqueeze(-2)).sum(-1);  // [B, T, K, 3]
   const int64_t T = z.size(1);
   return quat_multiply(c.mean.unsqueeze(1).expand({c.mean.size(0), T, c.mean.size(1), 4}), quat_from_axis_angle(r));
+}
+
+std::vector<PoseMatrix> stream_windows(const std::vector<PoseMatrix>& samples, int T) {
+  std::vector<PoseMatrix> out;
+  for (const auto& w : samples)
+    for (int k = 0; k < 3; ++k) out.push_back(w.middleRows(k, T));
+  return out;
+}
+
+torch::Tensor stream_estimates(const torch::Tensor& q, int N) {
+  const int64_t T = q.size(1), K = q.size(2);
+  return q.narrow(1, T - N, N).reshape({-1, 3, N, K, 4}).permute({0, 2, 1, 3, 4}).reshape({-1, 3, K, 4});
+}
+
+torch::Tensor stream_targets(const torch::Tensor& clean_q, int N) {
+  const int64_t T = clean_q.size(1) - 2, K = clean_q.size(2);
+  return clean_q.narrow(1, T - N, N + 2).unfold(1, 3, 1).permute({0, 1, 4, 2, 3}).reshape({-1, 3, K, 4});
 }
 
 torch::Tensor AgnosticNetImpl::denoise(const std::vector<PoseMatrix>& windows, const JointGraph& graph) {

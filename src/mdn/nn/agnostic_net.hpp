@@ -22,7 +22,9 @@
 //    > 0, its input smoothed along time by a Gaussian of that many frames (half-sample
 //    reflection at the window's ends, filters/gaussian_filter.hpp), which it then sees as well:
 //    the network starts as that filter and learns what it gets wrong.
-// Windows of any length work; the model is trained and run on `window` frames at `fps`.
+// Windows of any length work; the model is trained and run on `window` frames at `fps`. A model
+// trained for streams (`stream_lookahead`) is run on the window that ends `l` frames after the
+// frame it estimates.
 #pragma once
 
 #include <torch/torch.h>
@@ -46,6 +48,10 @@ struct AgnosticNetConfig {
   std::string temporal = "conv";
   double base_sigma = 0.0;
   double fps = 30.0;
+  /// -1: an offline model (every position of a window estimated alike). L >= 0: trained for
+  /// streams (learned/agnostic_stream.hpp): the estimate of the frame at position T - 1 - l of a
+  /// window, l = 0..L, is the one a stream of lookahead l hands out.
+  int stream_lookahead = -1;
   nlohmann::json to_json() const;
   static AgnosticNetConfig from_json(const nlohmann::json& j);
 };
@@ -60,6 +66,17 @@ struct CanonicalWindows {
 CanonicalWindows canonical_windows(const std::vector<PoseMatrix>& windows);
 /// The rotations [B, T, K, 4] of coordinates `z` in the frames of `c` (differentiable in z).
 torch::Tensor rotations_in(const CanonicalWindows& c, const torch::Tensor& z);
+
+/// Stream training (stream_lookahead L, N = L + 1 positions). `stream_windows` reads each sample
+/// of T + 2 frames as the three windows of T frames that end at its frames T - 1, T and T + 1, as
+/// a stream reads them on three consecutive pushes. `stream_estimates` takes, from rotations
+/// [3B, T, K, 4] estimated on those windows, each one's last N positions as [B N, 3, K, 4]: per
+/// sample and position T - 1 - l (index N - 1 - l), the three consecutive frames a stream of
+/// lookahead l hands out, whose second difference is the stream's own acceleration.
+/// `stream_targets` arranges the clean rotations [B, T + 2, K, 4] of the samples alike.
+std::vector<PoseMatrix> stream_windows(const std::vector<PoseMatrix>& samples, int T);
+torch::Tensor stream_estimates(const torch::Tensor& q, int N);
+torch::Tensor stream_targets(const torch::Tensor& clean_q, int N);
 
 class AgnosticNetImpl : public torch::nn::Module {
  public:

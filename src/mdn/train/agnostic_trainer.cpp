@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <random>
 
 #include "mdn/io/input_error.hpp"
@@ -79,7 +80,8 @@ ValFigures validate(AgnosticNet& net, const Source& s, const DenoiserTrainOption
   torch::NoGradGuard ng;
   net->eval();
   const auto all = torch::arange(s.graph.size, torch::kLong);
-  const auto q = rotations_in(s.vnoisy, net->forward(s.vnoisy, s.graph));
+  auto q = rotations_in(s.vnoisy, net->forward(s.vnoisy, s.graph));
+  if (const int L = net->config().stream_lookahead; L >= 0) q = stream_estimates(q, L + 1);
   const Losses l = losses(s, q, all, s.vclean_q, s.vpos, o.pos_loss);
   ValFigures v;
   v.mse = l.rot.item<double>();
@@ -91,7 +93,9 @@ ValFigures validate(AgnosticNet& net, const Source& s, const DenoiserTrainOption
 }
 
 // On the heap: the sampler keeps a reference to the source's clips.
-std::unique_ptr<Source> load_source(const std::string& folder, const DenoiserTrainOptions& o, int T, bool quiet) {
+// T: the network's window; `stream_lookahead` >= 0 draws samples of T + 2 frames (nn/agnostic_net.hpp).
+std::unique_ptr<Source> load_source(const std::string& folder, const DenoiserTrainOptions& o, int T, int stream_lookahead, bool quiet) {
+  const int drawn = stream_lookahead >= 0 ? T + 2 : T;
   auto owned = std::make_unique<Source>(folder, PoseCache::open(folder, DatasetOptions{}, nullptr, o.cache.empty() ? default_pose_cache_dir() : o.cache, quiet));
   Source& s = *owned;
   s.validation = s.data.of_split(Split::Validation);
@@ -99,7 +103,7 @@ std::unique_ptr<Source> load_source(const std::string& folder, const DenoiserTra
   s.fk = TorchFk(s.data.skeleton(), s.data.body_joints(), s.data.fixed_rotations());
   s.graph = JointGraph::of(s.data.skeleton(), s.data.body_joints());
   s.mirror = find_mirror(s.data.skeleton(), s.data.body_joints());
-  s.sampler = std::make_unique<WindowSampler>(s.data, T, o.augment ? &s.mirror : nullptr);
+  s.sampler = std::make_unique<WindowSampler>(s.data, drawn, o.augment ? &s.mirror : nullptr);
   {
     std::vector<PoseMatrix> sampled;  // the rows default_noise_space samples, read alone
     for (int c : s.data.of_split(Split::Train)) {
@@ -113,22 +117,27 @@ std::unique_ptr<Source> load_source(const std::string& folder, const DenoiserTra
   s.frames = s.sampler->frames();
   std::vector<int> lengths;
   for (int c : s.validation) lengths.push_back(static_cast<int>(s.data.clips()[c].rows));
-  const auto refs = draw_windows(lengths, T, 100, 12345);
+  const auto refs = draw_windows(lengths, drawn, 100, 12345);
   if (refs.empty()) throw InputError(folder, "no validation clip is as long as the window");
   std::vector<PoseMatrix> clean, noisy;
   for (size_t i = 0; i < refs.size(); ++i) {
-    PoseMatrix w = s.data.read(s.validation[refs[i].clip], refs[i].start, T);
+    PoseMatrix w = s.data.read(s.validation[refs[i].clip], refs[i].start, drawn);
     make_axis_angle_continuous(w);
     clean.push_back(w);
     std::mt19937_64 vr(777 + i);
     NoiseSpec n;
     n.space = s.space;
     add_noise(w, s.data.fps(), n, vr);
+    if (stream_lookahead >= 0 && i % 2 == 1) {  // as in training: every other sample starts a stream
+      const int first = 1 + static_cast<int>((i * 7919) % static_cast<size_t>(T - stream_lookahead - 1));
+      for (int f = 0; f < first; ++f) w.row(f) = w.row(first);
+    }
     noisy.push_back(w);
   }
-  s.vnoisy = canonical_windows(noisy);
+  s.vnoisy = canonical_windows(stream_lookahead >= 0 ? stream_windows(noisy, T) : noisy);
   torch::NoGradGuard ng;
   s.vclean_q = quat_from_axis_angle(windows_tensor(clean));
+  if (stream_lookahead >= 0) s.vclean_q = stream_targets(s.vclean_q, stream_lookahead + 1);
   s.vpos = s.fk.positions_from_rotations(quat_to_matrix(s.vclean_q));
   return owned;
 }
@@ -171,20 +180,34 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
   cfg.window = o.net.window;
   cfg.fps = DatasetOptions{}.fps;
   if (cfg.kernel < 1 || cfg.kernel % 2 == 0) throw InputError("--kernel", "must be odd and positive");
+  std::optional<AgnosticModel> init;
+  if (!o.init.empty()) {
+    if (!AgnosticModel::is_agnostic(o.init)) throw InputError(o.init, "--init: not a skeleton-agnostic model (its sidecar says so)");
+    init = AgnosticModel::load(o.init);
+    cfg = init->config();  // the network's shape is the model's; the flags that would set it are not read
+  }
+  cfg.stream_lookahead = o.stream ? o.net.lookahead : -1;
+  if (o.stream && o.net.lookahead + 3 > cfg.window) throw InputError("--lookahead", "a stream model's lookahead must be at most the window minus 3");
+  const int N = cfg.stream_lookahead + 1;  // stream: the positions trained, from each window's end
   std::vector<std::unique_ptr<Source>> sources;
-  for (const auto& f : o.data) sources.push_back(load_source(f, o, cfg.window, quiet));
+  for (const auto& f : o.data) sources.push_back(load_source(f, o, cfg.window, cfg.stream_lookahead, quiet));
   std::vector<double> pick_weights;
   for (const auto& s : sources) pick_weights.push_back(std::sqrt(static_cast<double>(s->frames)));
 
   AgnosticNet net(cfg);
+  if (init) {
+    torch::NoGradGuard ng;
+    auto params = init->net->named_parameters(), buffers = init->net->named_buffers();
+    for (auto& p : net->named_parameters()) p.value().copy_(params[p.key()]);
+    for (auto& b : net->named_buffers()) b.value().copy_(buffers[b.key()]);
+  }
   torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(o.lr).weight_decay(o.weight_decay));
 
   const std::string ckpt = !o.checkpoints.empty() ? o.checkpoints : std::filesystem::path(o.out).replace_extension(".ckpt").string();
   TrainingRun run;
   run.writes = dp.is_root();
   if (o.resume) run.resume(ckpt, *net, opt, rng, quiet);
-  dp.check_same(run.start_epoch, "the epoch resumed from (every rank must read the same checkpoint folder)");
-  dp.check_same(parameter_checksum(*net), "the initial parameters");
+  dp.check_start(run.start_epoch, *net);
 
   Progress bar("train-denoiser", static_cast<long>(o.epochs) * o.steps, quiet);
   if (!quiet) {
@@ -194,7 +217,9 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
     for (const auto& s : sources)
       what += fmt::format("{}{}: {} joints, {} training clips, noise on {}", what.empty() ? "" : "; ", s->folder, s->graph.size, s->data.of_split(Split::Train).size(),
                           noise_space_name(s->space));
-    bar.log(fmt::format("train-denoiser: graph ({} parameters), windows of {} frames, batch {}, {} steps/epoch; {}", n, cfg.window, o.batch, o.steps, what) +
+    bar.log(fmt::format("train-denoiser: graph ({} parameters{}{}), windows of {} frames, batch {}, {} steps/epoch; {}", n,
+                        N > 0 ? fmt::format(", for streams of lookahead 0..{}", N - 1) : "", init ? ", from " + o.init : "", cfg.window, o.batch,
+                        o.steps, what) +
             (dp.size() > 1 ? fmt::format("; {} ranks of {} windows", dp.size(), end_window - first_window) : ""));
   }
   net->train();
@@ -216,6 +241,12 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
         PoseMatrix w = s.sampler->draw(wr);
         clean.push_back(w);
         corrupt_window(w, s.data.fps(), draw, sigma_hi, wr);
+        // The start of a stream, the frames before its first repeating it: half the samples, as a
+        // stream's first T frames and every window of the streaming evaluation (60 frames) are.
+        if (N > 0 && u(wr) < 0.5) {
+          const int first = 1 + static_cast<int>(u(wr) * (cfg.window - N));
+          for (int f = 0; f < first; ++f) w.row(f) = w.row(first);
+        }
         noisy.push_back(std::move(w));
       }
       // Leaf dropping: the graph of the joints kept.
@@ -235,6 +266,7 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
       {
         torch::NoGradGuard ng;
         clean_q = quat_from_axis_angle(windows_tensor(clean));
+        if (N > 0) clean_q = stream_targets(clean_q, N);
         clean_pos = s.fk.positions_from_rotations(quat_to_matrix(clean_q));
       }
       if (kept.size() != static_cast<size_t>(s.graph.size))
@@ -243,8 +275,9 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
           for (size_t i = 0; i < kept.size(); ++i) sub.middleCols(3 * i, 3) = w.middleCols(3 * kept[i], 3);
           w = std::move(sub);
         }
-      const CanonicalWindows c = canonical_windows(noisy);
-      const auto q_hat = rotations_in(c, net->forward(c, graph));
+      const CanonicalWindows c = canonical_windows(N > 0 ? stream_windows(noisy, cfg.window) : noisy);
+      auto q_hat = rotations_in(c, net->forward(c, graph));
+      if (N > 0) q_hat = stream_estimates(q_hat, N);
       const Losses l = losses(s, q_hat, kept_t, clean_q, clean_pos, o.pos_loss);
       auto loss = l.rot + o.w_pos * l.pos + o.w_acc * l.acc;
       opt.zero_grad();
@@ -260,7 +293,7 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
                  fmt::format("epoch {} loss {:.4g} rot {:.3g} sigma<={:.2f}", epoch + 1, s_loss / (step + 1), s_rot / (step + 1), sigma_hi));
     }
     dp.average({&s_loss, &s_rot, &s_pos, &s_acc});  // the epoch means over every rank's windows
-    dp.check_same(parameter_checksum(*net), fmt::format("the parameters after epoch {}", epoch + 1));
+    dp.check_parameters(*net, epoch);
     double objective = 0;
     nlohmann::json per_folder = nlohmann::json::array();
     std::string line;
@@ -279,7 +312,7 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
     if (improved && dp.is_root()) {
       AgnosticModel m;
       m.net = net;
-      m.tta = o.augment;
+      m.tta = o.augment && N == 0;  // time reversal cannot stream
       m.sidecar = {{"kind", "mdn-denoiser"}, {"format_version", 2}, {"agnostic", true}, {"config", cfg.to_json()}, {"inference", {{"tta", m.tta}}}};
       m.sidecar["command"] = o.command_line;
       m.sidecar["training"] = {{"optimizer", o.optimizer}, {"lr", o.lr}, {"schedule", o.schedule}, {"batch", o.batch}, {"steps", o.steps},
@@ -287,6 +320,7 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
                                {"gaussian_share", o.gaussian_share}, {"mixture_jitter", o.mixture_jitter}, {"mixture_noises", o.mixture_noises},
                                {"sigma_draw", o.sigma_draw}, {"sigma_min", o.sigma_min}, {"sigma_max", o.sigma_max}, {"curriculum", o.curriculum},
                                {"augment", o.augment}, {"pos_loss", o.pos_loss}, {"weights", {{"pos", o.w_pos}, {"acc", o.w_acc}}}};
+      if (init) m.sidecar["training"]["init"] = o.init;
       nlohmann::json data = nlohmann::json::array();
       for (const auto& s : sources)
         data.push_back({{"folder", s->folder}, {"joints", s->graph.size}, {"noise_space", noise_space_name(s->space)}, {"train_clips", s->data.paths_of_split(Split::Train)},

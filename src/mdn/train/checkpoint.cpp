@@ -161,20 +161,6 @@ bool TrainingRun::record(int epoch, double objective) {
   return false;
 }
 
-double parameter_checksum(torch::nn::Module& model) {
-  torch::NoGradGuard ng;
-  double sum = 0;
-  int64_t k = 0;
-  auto add = [&](const torch::Tensor& t) {
-    const auto d = t.detach().to(torch::kFloat64).reshape({-1});
-    const auto w = torch::arange(1, d.numel() + 1, torch::kFloat64).mul_(1e-3).add_(static_cast<double>(++k));
-    sum += (d * w).sum().item<double>() + d.square().sum().item<double>();
-  };
-  for (const auto& p : model.parameters()) add(p);
-  for (const auto& b : model.buffers()) add(b);
-  return sum;
-}
-
 bool TrainingRun::end_epoch(const std::string& folder, int epoch, double seconds, const std::mt19937_64& rng, torch::nn::Module& model,
                             torch::optim::Optimizer& optimizer, int patience, int stop_after, std::string* why) {
   CheckpointRecord rec;

@@ -50,10 +50,6 @@ struct TrainingRun {
                  torch::optim::Optimizer& optimizer, int patience, int stop_after, std::string* why);
 };
 
-/// A sum over the module's parameters and buffers that any change of a value changes (almost
-/// surely): what data-parallel ranks compare to know that they agree.
-double parameter_checksum(torch::nn::Module& model);
-
 /// CRC-32 (IEEE) of a file's bytes; -1 when unreadable.
 long long file_crc32(const std::string& path, long long* size = nullptr);
 

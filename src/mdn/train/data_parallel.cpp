@@ -187,4 +187,27 @@ void DataParallel::check_same(double value, const std::string& what) {
   if (hi != lo) throw std::runtime_error(fmt::format("rank {} of {}: {} differs between the ranks ({} here, from {} to {})", rank_, size_, what, value, lo, hi));
 }
 
+void DataParallel::check_start(int start_epoch, torch::nn::Module& model) {
+  check_same(start_epoch, "the epoch resumed from (every rank must read the same checkpoint folder)");
+  check_same(parameter_checksum(model), "the initial parameters (every rank must read the same data)");
+}
+
+void DataParallel::check_parameters(torch::nn::Module& model, int epoch) {
+  check_same(parameter_checksum(model), fmt::format("the parameters after epoch {}", epoch + 1));
+}
+
+double parameter_checksum(torch::nn::Module& model) {
+  torch::NoGradGuard ng;
+  double sum = 0;
+  int64_t k = 0;
+  auto add = [&](const torch::Tensor& t) {
+    const auto d = t.detach().to(torch::kFloat64).reshape({-1});
+    const auto w = torch::arange(1, d.numel() + 1, torch::kFloat64).mul_(1e-3).add_(static_cast<double>(++k));
+    sum += (d * w).sum().item<double>() + d.square().sum().item<double>();
+  };
+  for (const auto& p : model.parameters()) add(p);
+  for (const auto& b : model.buffers()) add(b);
+  return sum;
+}
+
 }  // namespace mdn

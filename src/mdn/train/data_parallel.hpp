@@ -12,8 +12,10 @@
 // the others throw a std::runtime_error that says so in one line: they stop, they do not hang
 // (a process with several ranks ignores SIGPIPE, so a write to a dead peer is an error, not death).
 // `average_gradients` replaces each parameter's gradient by its mean over the
-// ranks (a trainable parameter without a gradient counts as zeros); `broadcast` copies rank 0's tensors to every rank; `check_same` throws when a value
-// (an epoch to resume from, a parameter checksum) differs between ranks, naming `what`.
+// ranks (a trainable parameter without a gradient counts as zeros); `broadcast` copies rank 0's
+// tensors to every rank; `check_same` throws when a value differs between ranks, naming `what`;
+// `check_start` and `check_parameters` use it on the epoch resumed from and on a checksum of the
+// model's parameters and buffers.
 #pragma once
 
 #include <ATen/core/Tensor.h>
@@ -23,6 +25,10 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+namespace torch::nn {
+class Module;
+}
 
 namespace mdn {
 
@@ -54,11 +60,19 @@ class DataParallel {
   /// Replaces each value by its mean over the ranks (loss figures for the log).
   void average(std::initializer_list<double*> values);
   void check_same(double value, const std::string& what);
+  /// Every rank resumes from the same epoch and starts from the same parameters.
+  void check_start(int start_epoch, torch::nn::Module& model);
+  /// The parameters after `epoch` (0-based) are the same on every rank.
+  void check_parameters(torch::nn::Module& model, int epoch);
 
  private:
   struct Group;
   int rank_ = 0, size_ = 1;
   std::unique_ptr<Group> group_;
 };
+
+/// A sum over the module's parameters and buffers that any change of a value changes (almost
+/// surely): what the ranks compare to know that they agree.
+double parameter_checksum(torch::nn::Module& model);
 
 }  // namespace mdn

@@ -84,6 +84,8 @@ ValFigures validate(DenoiserNet& net, const TorchFk& fk, const torch::Tensor& no
 
 DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
   if (o.net.arch == "graph") return train_agnostic_denoiser(o);
+  if (o.stream) throw InputError("--stream", "trains a graph model for streams (--arch graph); a gru-stream model is one already");
+  if (!o.init.empty()) throw InputError("--init", "fine-tunes a graph model (--arch graph) for now");
   const auto t0 = std::chrono::steady_clock::now();
   set_torch_threads(o.threads);
   torch::manual_seed(o.seed);
@@ -186,8 +188,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
   TrainingRun run;
   run.writes = dp.is_root();
   if (o.resume) run.resume(ckpt, *net, *opt, rng, quiet);
-  dp.check_same(run.start_epoch, "the epoch resumed from (every rank must read the same checkpoint folder)");
-  dp.check_same(parameter_checksum(*net), "the initial parameters (every rank must read the same data)");
+  dp.check_start(run.start_epoch, *net);
 
   Progress bar("train-denoiser", static_cast<long>(o.epochs) * o.steps, quiet);
   if (!quiet)
@@ -238,7 +239,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
                  fmt::format("epoch {} loss {:.4g} rot {:.3g} sigma<={:.2f}", epoch + 1, s_loss / (step + 1), s_rot / (step + 1), sigma_hi));
     }
     dp.average({&s_loss, &s_rot, &s_pos, &s_acc, &s_amp});  // the epoch means over every rank's windows
-    dp.check_same(parameter_checksum(*net), fmt::format("the parameters after epoch {}", epoch + 1));
+    dp.check_parameters(*net, epoch);
     const ValFigures v = validate(net, fk, vnoisy, vclean, vpos, o);
     const bool improved = run.record(epoch, v.objective);
     const double seconds = run.seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

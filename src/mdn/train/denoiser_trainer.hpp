@@ -37,6 +37,8 @@ struct DenoiserTrainOptions {
   std::string cache;  // the pose cache folder (data/pose_cache.hpp); empty: default_pose_cache_dir()
   int kernel = 5;  // graph: temporal convolution width
   std::string temporal = "fc";  // graph: conv | fc (the shipped mdn-agnostic: fc)
+  bool stream = false;  // graph: train for streams of lookahead 0..net.lookahead (nn/agnostic_net.hpp)
+  std::string init;     // graph: start from this trained model's weights and shape (fine-tuning)
   DenoiserNetConfig net;
   int epochs = 60;
   int steps = 200;  // per epoch

@@ -157,8 +157,7 @@ PriorTrainResult train_prior(const PriorTrainOptions& o) {
     }
   }
 
-  dp.check_same(start_epoch, "the epoch resumed from (every rank must read the same checkpoint folder)");
-  dp.check_same(parameter_checksum(*vae), "the initial parameters (every rank must read the same data)");
+  dp.check_start(start_epoch, *vae);
   const int64_t N = X.size(0);
   const int64_t steps = (N + o.batch - 1) / o.batch;
   Progress bar("train-prior", static_cast<long>(o.epochs) * steps, quiet);
@@ -224,7 +223,7 @@ PriorTrainResult train_prior(const PriorTrainOptions& o) {
                              s_pos / (b + 1), s_kl / (b + 1), s_grad / (b + 1)));
     }
     dp.average({&s_loss, &s_kl, &s_rot, &s_pos, &s_grad});  // the epoch means over every rank's windows
-    dp.check_same(parameter_checksum(*vae), fmt::format("the parameters after epoch {}", epoch + 1));
+    dp.check_parameters(*vae, epoch);
     const ValMetrics v = validate(vae, prior.fk, Xv, Pv);
     const double objective = o.w_rot * v.mse + o.w_pos * v.pos_mse;
     const bool improved = objective < best;
