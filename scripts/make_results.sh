@@ -96,6 +96,14 @@ if want streaming; then
   done
 fi
 show() { if [ -f "$out/$1.md" ]; then cat "$out/$1.md"; else echo "(not measured yet: scripts/make_results.sh writes $out/$1.md)"; fi; }
+streaming_tables() {  # PREFIX: the summary over the lookaheads, then each table
+  if ls "$out/$1"*.md > /dev/null 2>&1; then
+    /usr/bin/python3 scripts/streaming_summary.py $(ls "$out/$1"*.md | sort -V)
+    for f in $(ls "$out/$1"*.md | sort -V); do echo; cat "$f"; done
+  else
+    echo "(not measured yet: scripts/make_results.sh --only streaming)"
+  fi
+}
 {
   echo "# Results"
   echo
@@ -194,24 +202,14 @@ show() { if [ -f "$out/$1.md" ]; then cat "$out/$1.md"; else echo "(not measured
   echo "The offline default, for comparison: the mdn-denoiser row of the paper protocol table above. mdn-stream is the learned"
   echo "streaming denoiser (docs/streaming.md): at each lookahead, the shipped model trained for the largest lookahead not above it."
   echo
-  if ls "$out"/streaming_L*.md > /dev/null 2>&1; then
-    /usr/bin/python3 scripts/streaming_summary.py $(ls "$out"/streaming_L*.md | sort -V)
-    for f in $(ls "$out"/streaming_L*.md | sort -V); do echo; cat "$f"; done
-  else
-    echo "(not measured yet: scripts/make_results.sh --only streaming)"
-  fi
+  streaming_tables streaming_L
   echo
   echo "## Streaming on the Bandai skeleton (paper protocol, sigma 0.1)"
   echo
   echo "The same evaluation on Bandai Namco's skeleton (PROTOCOL.md's style split). mdn-agnostic-stream is the learned"
   echo "streaming denoiser for any skeleton (docs/streaming.md): one model for every lookahead from 0 to 8."
   echo
-  if ls "$out"/streaming_bandai_L*.md > /dev/null 2>&1; then
-    /usr/bin/python3 scripts/streaming_summary.py $(ls "$out"/streaming_bandai_L*.md | sort -V)
-    for f in $(ls "$out"/streaming_bandai_L*.md | sort -V); do echo; cat "$f"; done
-  else
-    echo "(not measured yet: scripts/make_results.sh --only streaming)"
-  fi
+  streaming_tables streaming_bandai_L
   if [ -f "$out/latent.md" ]; then
     echo
     echo "## Latent-space methods (paper section 4), shipped prior"
