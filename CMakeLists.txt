@@ -109,7 +109,10 @@ endif()
 add_executable(mdn ${MDN_APP_SOURCES})
 target_link_libraries(mdn PRIVATE ${MDN_LIBS} CLI11::CLI11 ZLIB::ZLIB)
 if(MDN_WITH_TORCH)
-  target_precompile_headers(mdn PRIVATE <torch/torch.h>)
+  # mdn_torch's precompiled <torch/torch.h> (38 s and 570 MB a copy), valid here because this
+  # target compiles with the library's -fPIC too (-Winvalid-pch says so if it ever is not).
+  target_precompile_headers(mdn REUSE_FROM mdn_torch)
+  target_compile_options(mdn PRIVATE -fPIC -Winvalid-pch)
 endif()
 
 # ---- the bindings: the C API (libmdn.so) and the Python module --------------------------------

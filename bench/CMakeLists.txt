@@ -9,6 +9,7 @@ foreach(src ${MDN_BENCH_SOURCES})
   target_link_libraries(${name} PRIVATE ${MDN_LIBS} benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE MDN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   if(name MATCHES "torch")
-    target_precompile_headers(${name} PRIVATE <torch/torch.h>)
+    target_precompile_headers(${name} REUSE_FROM mdn_torch)  # see ../CMakeLists.txt's mdn
+    target_compile_options(${name} PRIVATE -fPIC -Winvalid-pch)
   endif()
 endforeach()
