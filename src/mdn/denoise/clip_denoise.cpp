@@ -206,7 +206,7 @@ std::vector<Quat> denoise_rotation_array(const Method& method, const std::shared
 
 std::vector<int> select_joints(const Method& method, const Motion& clip, const std::vector<std::string>& names, const std::string& clip_name) {
   const std::vector<std::string>& want = names.empty() ? method.requirements().joints : names;
-  if (want.empty() && method.requirements().streams() && candidates_need_motion(clip.skeleton())) {
+  if (method.requirements().streams() && joints_chosen_by_motion(method, clip, names)) {
     // A stream cannot know which joints will move: it takes every candidate and writes each as
     // read until it moves (ClipDenoiseOptions::joints_by_motion); so does the offline run.
     auto j = candidate_body_joints(clip.skeleton(), motion_root(clip));

@@ -142,6 +142,10 @@ std::vector<PoseMatrix> stream_windows(const std::vector<PoseMatrix>& samples, i
   return out;
 }
 
+void start_stream_at(PoseMatrix& sample, int first) {
+  for (int f = 0; f < first; ++f) sample.row(f) = sample.row(first);
+}
+
 torch::Tensor stream_estimates(const torch::Tensor& q, int N) {
   const int64_t T = q.size(1), K = q.size(2);
   return q.narrow(1, T - N, N).reshape({-1, 3, N, K, 4}).permute({0, 2, 1, 3, 4}).reshape({-1, 3, K, 4});

@@ -75,6 +75,9 @@ torch::Tensor rotations_in(const CanonicalWindows& c, const torch::Tensor& z);
 /// lookahead l hands out, whose second difference is the stream's own acceleration.
 /// `stream_targets` arranges the clean rotations [B, T + 2, K, 4] of the samples alike.
 std::vector<PoseMatrix> stream_windows(const std::vector<PoseMatrix>& samples, int T);
+/// A sample that starts a stream at row `first`: the rows before it repeat it, as a stream's
+/// window does before it is full (learned/agnostic_stream.hpp).
+void start_stream_at(PoseMatrix& sample, int first);
 torch::Tensor stream_estimates(const torch::Tensor& q, int N);
 torch::Tensor stream_targets(const torch::Tensor& clean_q, int N);
 

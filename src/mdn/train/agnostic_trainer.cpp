@@ -129,8 +129,7 @@ std::unique_ptr<Source> load_source(const std::string& folder, const DenoiserTra
     n.space = s.space;
     add_noise(w, s.data.fps(), n, vr);
     if (stream_lookahead >= 0 && i % 2 == 1) {  // as in training: every other sample starts a stream
-      const int first = 1 + static_cast<int>((i * 7919) % static_cast<size_t>(T - stream_lookahead - 1));
-      for (int f = 0; f < first; ++f) w.row(f) = w.row(first);
+      start_stream_at(w, 1 + static_cast<int>((i * 7919) % static_cast<size_t>(T - stream_lookahead - 1)));
     }
     noisy.push_back(w);
   }
@@ -244,8 +243,7 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
         // The start of a stream, the frames before its first repeating it: half the samples, as a
         // stream's first T frames and every window of the streaming evaluation (60 frames) are.
         if (N > 0 && u(wr) < 0.5) {
-          const int first = 1 + static_cast<int>(u(wr) * (cfg.window - N));
-          for (int f = 0; f < first; ++f) w.row(f) = w.row(first);
+          start_stream_at(w, 1 + static_cast<int>(u(wr) * (cfg.window - N)));
         }
         noisy.push_back(std::move(w));
       }
