@@ -104,7 +104,7 @@ endif()
 # ---- the mdn command ---------------------------------------------------------------------------
 file(GLOB MDN_APP_SOURCES CONFIGURE_DEPENDS apps/mdn/*.cpp)
 if(NOT MDN_WITH_TORCH)
-  list(FILTER MDN_APP_SOURCES EXCLUDE REGEX "cmd_(train_prior|eval_prior|train_denoiser|ensemble)\\.cpp$")
+  list(FILTER MDN_APP_SOURCES EXCLUDE REGEX "cmd_(train_prior|eval_prior|train_denoiser|train_contacts|ensemble)\\.cpp$")
 endif()
 add_executable(mdn ${MDN_APP_SOURCES})
 target_link_libraries(mdn PRIVATE ${MDN_LIBS} CLI11::CLI11 ZLIB::ZLIB)

@@ -31,6 +31,7 @@ void add_methods(CLI::App& app, Cli& cli);
 void add_train_prior(CLI::App& app, Cli& cli);
 void add_eval_prior(CLI::App& app, Cli& cli);
 void add_train_denoiser(CLI::App& app, Cli& cli);
+void add_train_contacts(CLI::App& app, Cli& cli);
 void add_ensemble(CLI::App& app, Cli& cli);
 void add_render(CLI::App& app, Cli& cli);
 void add_plot(CLI::App& app, Cli& cli);

@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   mdn::cli::add_train_prior(app, cli);
   mdn::cli::add_eval_prior(app, cli);
   mdn::cli::add_train_denoiser(app, cli);
+  mdn::cli::add_train_contacts(app, cli);
   mdn::cli::add_ensemble(app, cli);
 #endif
   try {

@@ -60,6 +60,10 @@ std::string version_text(const MethodRegistry& registry) {
     s += fmt::format("  {:<18} {} format {}, {:.1f} MB, crc32 {:08x} ({})\n", file, kind, format, fs::file_size(path) / 1e6,
                      crc32_of(path.string()), methods.empty() ? std::string("no method's default: give it with --prior or --model") : fmt::format("{}", fmt::join(methods, ", ")));
   }
+  const fs::path detector = fs::path(registry.models_dir()) / "contact-detector.json";
+  if (fs::is_regular_file(detector, ec))
+    s += fmt::format("  {:<18} mdn-contact-net, {:.1f} MB, crc32 {:08x} (foot contacts on noisy clips: --keep-contacts, foot metrics)\n",
+                     detector.filename().string(), fs::file_size(detector) / 1e6, crc32_of(detector.string()));
   s.pop_back();
   return s;
 }

@@ -1,6 +1,7 @@
 // `--keep-contacts` through the command line: on a noisy walk it pins the feet (skating falls,
 // MPJPE holds), changes only the legs' rotation channels, and refuses a figure without legs or an
 // unknown ankle with one line and exit 2, writing nothing. `mdn plot --feet` draws the feet.
+// $MDN_CONTACT_DETECTOR replaces the shipped contact detector.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -51,6 +52,22 @@ TEST(KeepContactsCli, PinsTheFeetOfANoisyWalkAndTouchesOnlyTheLegs) {
   r = run_mdn({"plot", "--feet", clean, d + "/kept.bvh", "--out", d + "/feet.png"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(file_exists(d + "/feet.png"));
+
+  // $MDN_CONTACT_DETECTOR replaces the shipped detector: one that never sees a contact pins
+  // nothing; a file that is not a detector is refused in one line naming it, nothing written.
+  auto never = nlohmann::json::parse(read_text(std::string(MDN_SOURCE_DIR) + "/models/contact-detector.json"));
+  never["out_b"] = -1e6;
+  write_text(d + "/never.json", never.dump());
+  const auto denoise = mdn_command({"denoise", d + "/noisy.bvh", d + "/never.bvh", "--method", "gaussian:sigma=2", "--keep-contacts"});
+  r = run_shell("MDN_CONTACT_DETECTOR='" + d + "/never.json' " + denoise);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_text(d + "/never.bvh"), read_text(d + "/plain.bvh"));
+  write_text(d + "/notes.json", "{\"format\": \"something else\"}");
+  r = run_shell("MDN_CONTACT_DETECTOR='" + d + "/notes.json' " + mdn_command({"denoise", d + "/noisy.bvh", d + "/bad.bvh", "--method", "gaussian", "--keep-contacts"}));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(d + "/notes.json: not a contact detector"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(file_exists(d + "/bad.bvh"));
 }
 
 TEST(KeepContactsCli, AFigureWithoutLegsOrAnUnknownAnkleIsRefused) {

@@ -109,8 +109,12 @@ TEST(Dataset, BandaiSplitsByStyleAndItsRootIsHips) {
   for (const auto& r : refs) {
     ++clips[r.split];
     EXPECT_EQ(r.subject, bandai_style(r.path));
-    if (r.split == Split::Test) EXPECT_TRUE(r.subject == "angry" || r.subject == "old" || r.subject == "proud") << r.path;
-    if (r.split == Split::Validation) EXPECT_TRUE(r.subject == "happy" || r.subject == "tired") << r.path;
+    if (r.split == Split::Test) {
+      EXPECT_TRUE(r.subject == "angry" || r.subject == "old" || r.subject == "proud") << r.path;
+    }
+    if (r.split == Split::Validation) {
+      EXPECT_TRUE(r.subject == "happy" || r.subject == "tired") << r.path;
+    }
   }
   EXPECT_EQ(clips[Split::Test], 33);
   EXPECT_EQ(clips[Split::Validation], 22);

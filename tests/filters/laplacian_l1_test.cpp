@@ -29,7 +29,9 @@ TEST(LaplacianL1, ExactSolverSatisfiesTheOptimalityConditions) {
     for (int i = 0; i < n - 2; ++i) {
       const double d = x(i, c) - 2 * x(i + 1, c) + x(i + 2, c);
       EXPECT_LE(std::abs(s[i]), 1 + 1e-6) << i;
-      if (std::abs(d) > 1e-8) EXPECT_NEAR(s[i], d > 0 ? 1.0 : -1.0, 1e-5) << i;
+      if (std::abs(d) > 1e-8) {
+        EXPECT_NEAR(s[i], d > 0 ? 1.0 : -1.0, 1e-5) << i;
+      }
     }
   }
 }

@@ -61,6 +61,17 @@ void expect_reproducible_training(const std::function<std::vector<std::string>(c
   EXPECT_EQ(training_history(dir + "/again.pt"), *out) << "the same seed on one thread must give the same curve";
 }
 
+void expect_resume_continues(std::vector<std::string> args, const std::string& model_path, size_t epochs, const nlohmann::json& full,
+                             const std::vector<std::string>& keys, size_t from) {
+  args.push_back("--resume");
+  const RunResult r = run_mdn(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto h = training_history(model_path);
+  ASSERT_EQ(h.size(), epochs);
+  for (size_t e = from; e < epochs; ++e)
+    for (const auto& k : keys) EXPECT_EQ(h[e][k], full[e][k]) << k << " of epoch " << e + 1;
+}
+
 std::string small_cmu_data(const std::string& data) {
   const std::string d = temp_dir("cmudata");
   for (const char* c : {"06/06_01.bvh", "06/06_02.bvh", "06/06_03.bvh", "06/06_10.bvh", "06/06_11.bvh", "06/06_12.bvh", "07/07_01.bvh",

@@ -30,6 +30,11 @@ nlohmann::json training_history(const std::string& model_path);
 /// Call through ASSERT_NO_FATAL_FAILURE.
 void expect_reproducible_training(const std::function<std::vector<std::string>(const std::string&)>& args, const std::string& dir,
                                   size_t epochs, nlohmann::json* out);
+/// Runs the training command `args` with --resume on a run stopped before `epochs` epochs, and
+/// asserts that it ends with `epochs` epochs whose `keys` equal those of the uninterrupted
+/// history `full` from epoch `from` on. Call through ASSERT_NO_FATAL_FAILURE.
+void expect_resume_continues(std::vector<std::string> args, const std::string& model_path, size_t epochs, const nlohmann::json& full,
+                             const std::vector<std::string>& keys, size_t from = 1);
 
 struct RunResult {
   int exit_code = -1;

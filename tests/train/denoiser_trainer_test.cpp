@@ -43,16 +43,7 @@ TEST(DenoiserTraining, AStoppedRunResumesToTheUninterruptedCurve) {
   const RunResult s = run_mdn(first);
   ASSERT_EQ(s.exit_code, 0) << s.err;
   ASSERT_EQ(training_history(out + "/stopped.pt").size(), 1u);
-  auto resume = train_args(d, out + "/stopped.pt", 3);
-  resume.push_back("--resume");
-  const RunResult r = run_mdn(resume);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto h = training_history(out + "/stopped.pt");
-  ASSERT_EQ(h.size(), 3u);
-  for (int e = 1; e < 3; ++e) {
-    EXPECT_EQ(h[e]["loss"], h_full[e]["loss"]) << "epoch " << e + 1;
-    EXPECT_EQ(h[e]["val_mse"], h_full[e]["val_mse"]) << "epoch " << e + 1;
-  }
+  ASSERT_NO_FATAL_FAILURE(expect_resume_continues(train_args(d, out + "/stopped.pt", 3), out + "/stopped.pt", 3, h_full, {"loss", "val_mse"}));
 
   const DenoiserModel m = DenoiserModel::load(out + "/stopped.pt");
   EXPECT_TRUE(m.sidecar.at("config").at("gate").get<bool>());

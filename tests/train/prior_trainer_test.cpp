@@ -42,16 +42,7 @@ TEST(PriorTraining, ResumeAfterAKillReproducesTheUninterruptedRun) {
                                 "' ] && break; sleep 0.01; done; kill -9 $pid; wait $pid; exit 0)");
   ASSERT_TRUE(file_exists(seal)) << k.err;
   ASSERT_EQ(training_history(out + "/killed.pt").size(), 1u) << "the kill came after the second epoch; the test needs a slower run";
-  auto resume = train_args(d, out + "/killed.pt", 3);
-  resume.push_back("--resume");
-  const RunResult r = run_mdn(resume);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto h = training_history(out + "/killed.pt");
-  ASSERT_EQ(h.size(), 3u);
-  for (int e = 1; e < 3; ++e) {
-    EXPECT_EQ(h[e]["loss"], h_full[e]["loss"]) << "epoch " << e + 1;
-    EXPECT_EQ(h[e]["val_mse"], h_full[e]["val_mse"]) << "epoch " << e + 1;
-  }
+  ASSERT_NO_FATAL_FAILURE(expect_resume_continues(train_args(d, out + "/killed.pt", 3), out + "/killed.pt", 3, h_full, {"loss", "val_mse"}));
   // The saved model loads and its sidecar records the command and the data.
   const Prior p = Prior::load(out + "/killed.pt");
   EXPECT_NE(p.sidecar.at("command").get<std::string>().find("train-prior"), std::string::npos);

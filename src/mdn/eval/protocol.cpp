@@ -37,10 +37,12 @@ WindowSet build_window_set(const std::vector<DatasetClip>& clips, const std::vec
       w.clean_feet_mm = foot_point_positions_mm(w.clean_motion, set.feet);
       w.clean_contacts = detect_contacts(w.clean_feet_mm, set.fps, find_up_axis(w.clean_motion, set.feet));
       set.clean_feet.add(measure_feet(w.clean_feet_mm, w.clean_contacts, w.clean_feet_mm, set.fps));
-      Motion noisy = w.clean_motion;
-      set_body_pose(noisy, joints, w.noisy);
-      w.noisy_contacts = detect_contacts(noisy, set.feet);
-      set.noisy_vs_clean_contacts.add(compare_contacts(w.noisy_contacts, w.clean_contacts));
+      if (spec.noisy_contacts) {
+        Motion noisy = w.clean_motion;
+        set_body_pose(noisy, joints, w.noisy);
+        w.noisy_contacts = detect_contacts(noisy, set.feet);
+        set.noisy_vs_clean_contacts.add(compare_contacts(w.noisy_contacts, w.clean_contacts));
+      }
     }
     set.windows.push_back(std::move(w));
   }

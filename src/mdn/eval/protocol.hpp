@@ -29,6 +29,7 @@ struct WindowSetSpec {
   int length = 60;
   NoiseSpec noise;
   unsigned long long seed = 0;
+  bool noisy_contacts = true;  // false: no detection on the noisy windows (their contacts stay empty)
 };
 
 struct EvalWindow {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mdn/feet/contact_features.hpp"
 #include "mdn/filters/gaussian_filter.hpp"
 #include "mdn/util/runs.hpp"
 
@@ -35,16 +36,6 @@ void clean_runs(std::vector<std::uint8_t>& v, int n) {
     if (e - b < n) std::fill(v.begin() + b, v.begin() + e, 0);
 }
 
-// Robust white-noise level of the coordinates (mm): median |third difference| / (0.6745 sqrt 20).
-double jitter_mm(const Eigen::MatrixXd& x) {
-  std::vector<double> d;
-  for (Eigen::Index c = 0; c < x.cols(); ++c)
-    for (Eigen::Index f = 0; f + 3 < x.rows(); ++f) d.push_back(std::abs(x(f + 3, c) - 3 * x(f + 2, c) + 3 * x(f + 1, c) - x(f, c)));
-  if (d.empty()) return 0;
-  std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
-  return d[d.size() / 2] / (0.6745 * std::sqrt(20.0));
-}
-
 // Velocities (mm/s) by central differences, one-sided at the ends.
 Eigen::MatrixXd velocities(const Eigen::MatrixXd& x, double fps) {
   const Eigen::Index T = x.rows();
@@ -68,9 +59,37 @@ double quantile(std::vector<double> v, double q) {
   return v[k];
 }
 
+// Positions resampled linearly from `fps` to `to_fps` (the same matrix when the rates agree).
+Eigen::MatrixXd resampled(const Eigen::MatrixXd& x, double fps, double to_fps) {
+  if (std::abs(fps - to_fps) < 1e-9 || x.rows() < 2) return x;
+  const Eigen::Index T = x.rows(), n = std::max<Eigen::Index>(2, std::lround(static_cast<double>(T - 1) * to_fps / fps) + 1);
+  Eigen::MatrixXd y(n, x.cols());
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double at = std::min(static_cast<double>(T - 1), static_cast<double>(i) * fps / to_fps);
+    const Eigen::Index a = std::min<Eigen::Index>(T - 2, static_cast<Eigen::Index>(at));
+    const double w = at - static_cast<double>(a);
+    y.row(i) = (1 - w) * x.row(a) + w * x.row(a + 1);
+  }
+  return y;
+}
+
+// The learned detector's contacts of every point, read back at the clip's own frames.
+std::vector<std::vector<std::uint8_t>> learned_contacts(const ContactNet& net, const Eigen::MatrixXd& positions, double fps, UpAxis up,
+                                                        const std::vector<int>& point_leg) {
+  const Eigen::MatrixXd x = resampled(positions, fps, net.fps);
+  const auto features = contact_features(x, point_leg, up);
+  const Eigen::Index T = positions.rows(), n = x.rows();
+  std::vector<std::vector<std::uint8_t>> on(features.size(), std::vector<std::uint8_t>(T, 0));
+  for (size_t k = 0; k < features.size(); ++k) {
+    const Eigen::VectorXf z = net.logits(features[k]);
+    for (Eigen::Index f = 0; f < T; ++f) on[k][f] = z(std::min<Eigen::Index>(n - 1, std::lround(static_cast<double>(f) * net.fps / fps))) > 0;
+  }
+  return on;
+}
+
 }  // namespace
 
-FootContacts detect_contacts(const Eigen::MatrixXd& positions, double fps, UpAxis up, const ContactOptions& o) {
+FootContacts detect_contacts(const Eigen::MatrixXd& positions, double fps, UpAxis up, const ContactOptions& o, const std::vector<int>& point_leg) {
   if (positions.cols() % 3) throw std::invalid_argument("detect_contacts: positions must have 3 columns per point");
   FootContacts c;
   c.up = up;
@@ -83,13 +102,16 @@ FootContacts detect_contacts(const Eigen::MatrixXd& positions, double fps, UpAxi
   const Eigen::MatrixXd raw_v = velocities(positions, fps);
   const Eigen::MatrixXd s = sigma > 0.05 ? gaussian_filter(positions, sigma) : positions;
   const Eigen::MatrixXd sv = sigma > 0.05 ? gaussian_filter(raw_v, sigma) : raw_v;
-  const bool noisy = jitter_mm(positions) > o.noisy_jitter_mm;
+  const bool noisy = coordinate_jitter_mm(positions) > o.noisy_jitter_mm;
+  const ContactNet* net = o.learned && noisy && static_cast<int>(point_leg.size()) == P ? (o.net ? o.net : shipped_contact_net()) : nullptr;
+  if (net && net->channels != kContactFeatures) throw std::invalid_argument("detect_contacts: the contact detector reads " + std::to_string(net->channels) + " channels, not " + std::to_string(kContactFeatures));
   c.floor_mm.resize(P);
   c.on.assign(P, std::vector<std::uint8_t>(T, 0));
   for (int k = 0; k < P; ++k) {
     std::vector<double> h(T);
     for (int f = 0; f < T; ++f) h[f] = up.sign * s(f, 3 * k + up.axis);
     c.floor_mm[k] = quantile(h, o.floor_quantile);
+    if (net) continue;
     for (int f = 0; f < T; ++f) c.on[k][f] = still(sv, k, f, h[f] - c.floor_mm[k], o);
     clean_runs(c.on[k], std::max(1, static_cast<int>(o.min_run_s * fps + 0.5)));
     // Smoothing shrinks a run by about its width. On a clean clip each edge moves outwards, up to
@@ -103,6 +125,7 @@ FootContacts detect_contacts(const Eigen::MatrixXd& positions, double fps, UpAxi
       for (int f = b; f < std::min(T, b + reach) && !on[f] && grow(f); ++f) on[f] = 1;
     }
   }
+  if (net) c.on = learned_contacts(*net, positions, fps, up, point_leg);
   c.ground_mm = *std::min_element(c.floor_mm.begin(), c.floor_mm.end());
   return c;
 }
@@ -113,7 +136,9 @@ FootContacts detect_contacts(const Motion& m, const FootRig& rig, const ContactO
     c.frames = m.num_frames();
     return c;
   }
-  return detect_contacts(foot_point_positions_mm(m, rig), m.fps(), find_up_axis(m, rig), o);
+  std::vector<int> legs;
+  for (const FootPoint& p : rig.points) legs.push_back(p.leg);
+  return detect_contacts(foot_point_positions_mm(m, rig), m.fps(), find_up_axis(m, rig), o, legs);
 }
 
 std::vector<std::pair<int, int>> contact_runs(const FootContacts& c, int k) { return runs_of(c.on[k]); }

@@ -12,6 +12,10 @@
 // difference / (0.6745 sqrt 20), at most `noisy_jitter_mm`) outwards, up to 3 sigma, while the
 // raw point is low and slow by the same test, which puts an abrupt plant's edges on its frames;
 // on a noisy clip by 2/3 sigma. Defaults were chosen on the validation splits (docs/feet.md).
+// On a noisy clip, where the legs of the points are known and a learned detector is at hand
+// (`net`, else the shipped one: feet/contact_net.hpp), the detector decides each frame instead of
+// the thresholds, on the positions resampled linearly to its rate and read back at the nearest
+// of its frames; `learned = false` keeps the thresholds. The floors are the rule's either way.
 #pragma once
 
 #include <cstdint>
@@ -19,6 +23,7 @@
 
 #include <Eigen/Core>
 
+#include "mdn/feet/contact_net.hpp"
 #include "mdn/feet/foot_rig.hpp"
 
 namespace mdn {
@@ -30,6 +35,8 @@ struct ContactOptions {
   double min_run_s = 0.1;
   double floor_quantile = 0.05;
   double noisy_jitter_mm = 10;  // white-noise level above which a clip counts as noisy
+  bool learned = true;
+  const ContactNet* net = nullptr;  // nullptr: shipped_contact_net()
 };
 
 struct FootContacts {
@@ -42,7 +49,9 @@ struct FootContacts {
   bool any(int f) const;                       // some point in contact on frame f
 };
 
-FootContacts detect_contacts(const Eigen::MatrixXd& positions, double fps, UpAxis up, const ContactOptions& options = {});
+/// `point_leg`: the leg of each point (FootPoint::leg); empty, the thresholds decide.
+FootContacts detect_contacts(const Eigen::MatrixXd& positions, double fps, UpAxis up, const ContactOptions& options = {},
+                             const std::vector<int>& point_leg = {});
 
 /// The contacts of a motion's foot points (an empty result when the rig is empty).
 FootContacts detect_contacts(const Motion& motion, const FootRig& rig, const ContactOptions& options = {});

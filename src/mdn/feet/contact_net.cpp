@@ -1,0 +1,107 @@
+#include "mdn/feet/contact_net.hpp"
+
+#include <cstdlib>
+#include <fstream>
+#include <mutex>
+#include <filesystem>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "mdn/io/input_error.hpp"
+#include "mdn/util/install_paths.hpp"
+
+namespace mdn {
+
+Eigen::VectorXf ContactNet::logits(const Eigen::MatrixXf& x) const {
+  const Eigen::Index T = x.cols();
+  Eigen::MatrixXf h = (in_w * x).colwise() + in_b;
+  const int half = (kernel - 1) / 2;
+  for (size_t l = 0; l < dilations.size(); ++l) {
+    const int d = dilations[l];
+    Eigen::MatrixXf y = layer_b[l].replicate(1, T);
+    for (int j = 0; j < kernel; ++j) {
+      const int shift = (j - half) * d;  // y[t] += w_j h[t + shift]
+      const Eigen::Index from = std::max<Eigen::Index>(0, -shift), to = std::min<Eigen::Index>(T, T - shift);
+      if (to > from) y.middleCols(from, to - from).noalias() += layer_w[l][j] * h.middleCols(from + shift, to - from);
+    }
+    h += y.cwiseMax(0.0f);
+  }
+  return ((out_w * h).array() + out_b).matrix().transpose();
+}
+
+namespace {
+
+Eigen::MatrixXf matrix(const nlohmann::json& j, int rows, int cols, const std::string& what) {
+  if (!j.is_array() || static_cast<int>(j.size()) != rows) throw std::invalid_argument(what + " should have " + std::to_string(rows) + " rows");
+  Eigen::MatrixXf m(rows, cols);
+  for (int r = 0; r < rows; ++r) {
+    if (!j[r].is_array() || static_cast<int>(j[r].size()) != cols) throw std::invalid_argument(what + " should have " + std::to_string(cols) + " columns");
+    for (int c = 0; c < cols; ++c) m(r, c) = j[r][c].get<float>();
+  }
+  return m;
+}
+
+Eigen::VectorXf vector(const nlohmann::json& j, int n, const std::string& what) {
+  return matrix(nlohmann::json::array({j}), 1, n, what).row(0).transpose();
+}
+
+}  // namespace
+
+ContactNet read_contact_net(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "cannot open the contact detector");
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    if (j.value("format", "") != "mdn-contact-net" || j.value("version", 0) != 1) throw std::invalid_argument("not an mdn-contact-net file of version 1");
+    ContactNet n;
+    n.channels = j.at("channels").get<int>();
+    n.hidden = j.at("hidden").get<int>();
+    n.kernel = j.at("kernel").get<int>();
+    n.fps = j.at("fps").get<double>();
+    n.dilations = j.at("dilations").get<std::vector<int>>();
+    if (n.channels <= 0 || n.hidden <= 0 || n.kernel <= 0 || n.kernel % 2 == 0 || n.fps <= 0) throw std::invalid_argument("bad channels, hidden, kernel or fps");
+    n.in_w = matrix(j.at("in_w"), n.hidden, n.channels, "in_w");
+    n.in_b = vector(j.at("in_b"), n.hidden, "in_b");
+    const auto& layers = j.at("layers");
+    if (!layers.is_array() || layers.size() != n.dilations.size()) throw std::invalid_argument("one layer per dilation expected");
+    for (size_t l = 0; l < layers.size(); ++l) {
+      const std::string name = "layer " + std::to_string(l);
+      const auto& w = layers[l].at("w");
+      if (!w.is_array() || static_cast<int>(w.size()) != n.hidden) throw std::invalid_argument(name + " w should have " + std::to_string(n.hidden) + " outputs");
+      std::vector<Eigen::MatrixXf> taps(n.kernel, Eigen::MatrixXf(n.hidden, n.hidden));
+      for (int o = 0; o < n.hidden; ++o) {
+        const Eigen::MatrixXf io = matrix(w[o], n.hidden, n.kernel, name + " w");
+        for (int t = 0; t < n.kernel; ++t) taps[t].row(o) = io.col(t).transpose();
+      }
+      if (n.dilations[l] <= 0) throw std::invalid_argument(name + ": dilation must be positive");
+      n.layer_w.push_back(std::move(taps));
+      n.layer_b.push_back(vector(layers[l].at("b"), n.hidden, name + " b"));
+    }
+    n.out_w = vector(j.at("out_w"), n.hidden, "out_w").transpose();
+    n.out_b = j.at("out_b").get<float>();
+    return n;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(path, std::string("not a contact detector: ") + e.what());
+  }
+}
+
+const ContactNet* shipped_contact_net() {
+  static std::once_flag once;
+  static std::unique_ptr<ContactNet> net;
+  std::call_once(once, [] {
+    const char* own = std::getenv("MDN_CONTACT_DETECTOR");
+    if (own && *own) {
+      net = std::make_unique<ContactNet>(read_contact_net(own));  // the user's: a missing file is an error
+      return;
+    }
+    const std::string path = default_models_dir() + "/contact-detector.json";
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec)) net = std::make_unique<ContactNet>(read_contact_net(path));
+  });
+  return net.get();
+}
+
+}  // namespace mdn

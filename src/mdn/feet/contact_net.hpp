@@ -1,0 +1,44 @@
+// The learned foot-contact detector: a small temporal convolutional network over the channels of
+// feet/contact_features.hpp, one foot point at a time, that says per frame whether the point is
+// in contact. It runs without LibTorch; `mdn train-contacts` (train/contact_trainer.hpp) trains
+// it and writes the file this reads.
+//
+// Contract. The file is JSON: {"format": "mdn-contact-net", "version": 1, "channels", "hidden",
+// "kernel" (odd), "dilations": [...], "fps", and the weights "in_w" (hidden x channels), "in_b",
+// per layer "w" (hidden x hidden x kernel, as torch::nn::Conv1d holds them) and "b", "out_w"
+// (hidden), "out_b"}. The network is x -> in (1x1) -> for each layer h += relu(conv_d(h)), with
+// zero padding (kernel - 1) / 2 * d on both sides -> out (1x1), a logit per frame; a frame is in
+// contact where it is positive. `read_contact_net` throws InputError naming the file on a
+// missing, malformed or inconsistent file.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace mdn {
+
+struct ContactNet {
+  int channels = 0, hidden = 0, kernel = 0;
+  double fps = 30;
+  std::vector<int> dilations;
+  Eigen::MatrixXf in_w;
+  Eigen::VectorXf in_b;
+  std::vector<std::vector<Eigen::MatrixXf>> layer_w;  // per layer, per tap: hidden x hidden
+  std::vector<Eigen::VectorXf> layer_b;
+  Eigen::RowVectorXf out_w;
+  float out_b = 0;
+
+  /// One logit per frame of `features` (channels x frames).
+  Eigen::VectorXf logits(const Eigen::MatrixXf& features) const;
+};
+
+ContactNet read_contact_net(const std::string& path);
+
+/// The detector in use, read once: $MDN_CONTACT_DETECTOR where set (a detector of your own from
+/// `mdn train-contacts`; InputError when it cannot be read), else the shipped one
+/// (contact-detector.json under default_models_dir()); nullptr when there is none.
+const ContactNet* shipped_contact_net();
+
+}  // namespace mdn

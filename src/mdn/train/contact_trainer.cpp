@@ -1,0 +1,215 @@
+#include "mdn/train/contact_trainer.hpp"
+
+#include <fmt/format.h>
+#include <torch/torch.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+#include "mdn/eval/evaluation.hpp"
+#include "mdn/eval/protocol.hpp"
+#include "mdn/feet/contact_features.hpp"
+#include "mdn/io/atomic_file.hpp"
+#include "mdn/io/input_error.hpp"
+#include "mdn/nn/torch_threads.hpp"
+#include "mdn/train/checkpoint.hpp"
+#include "mdn/util/progress.hpp"
+
+namespace mdn {
+
+namespace {
+
+const std::vector<int> kDilations = {1, 2, 4, 8, 1};
+constexpr int kKernel = 5;
+
+// The network of feet/contact_net.hpp in LibTorch.
+struct ContactTcnImpl : torch::nn::Module {
+  torch::nn::Conv1d in{nullptr}, out{nullptr};
+  std::vector<torch::nn::Conv1d> layers;
+  explicit ContactTcnImpl(int hidden) {
+    in = register_module("in", torch::nn::Conv1d(torch::nn::Conv1dOptions(kContactFeatures, hidden, 1)));
+    for (size_t l = 0; l < kDilations.size(); ++l) {
+      const int d = kDilations[l];
+      layers.push_back(register_module("layer" + std::to_string(l),
+                                       torch::nn::Conv1d(torch::nn::Conv1dOptions(hidden, hidden, kKernel).padding((kKernel - 1) / 2 * d).dilation(d))));
+    }
+    out = register_module("out", torch::nn::Conv1d(torch::nn::Conv1dOptions(hidden, 1, 1)));
+  }
+  torch::Tensor forward(torch::Tensor x) {  // B x C x T -> B x T logits
+    auto h = in->forward(x);
+    for (auto& l : layers) h = h + torch::relu(l->forward(h));
+    return out->forward(h).squeeze(1);
+  }
+};
+TORCH_MODULE(ContactTcn);
+
+// Weights rounded to 7 significant digits (the detector runs in float): half the file.
+nlohmann::json to_json(const torch::Tensor& t) {
+  const torch::Tensor c = t.detach().to(torch::kDouble).contiguous();
+  if (c.dim() == 1) {
+    nlohmann::json a = nlohmann::json::array();
+    for (int64_t i = 0; i < c.numel(); ++i) a.push_back(std::stod(fmt::format("{:.7g}", c.data_ptr<double>()[i])));
+    return a;
+  }
+  nlohmann::json a = nlohmann::json::array();
+  for (int64_t i = 0; i < c.size(0); ++i) a.push_back(to_json(c[i]));
+  return a;
+}
+
+nlohmann::json net_json(ContactTcn& net, int hidden) {
+  nlohmann::json layers = nlohmann::json::array();
+  for (auto& l : net->layers) layers.push_back({{"w", to_json(l->weight)}, {"b", to_json(l->bias)}});
+  return {{"format", "mdn-contact-net"}, {"version", 1}, {"channels", kContactFeatures}, {"hidden", hidden}, {"kernel", kKernel},
+          {"dilations", kDilations}, {"fps", kContactNetFps}, {"in_w", to_json(net->in->weight.squeeze(2))}, {"in_b", to_json(net->in->bias)},
+          {"layers", layers}, {"out_w", to_json(net->out->weight.squeeze(2).squeeze(0))}, {"out_b", to_json(net->out->bias)[0]}};
+}
+
+struct Folder {
+  std::string path;
+  SplitClips clips;
+  NoiseSpace space;
+};
+
+// Features (foot points x channels x 60) and clean contacts (points x 60) of the windows drawn.
+struct Batch {
+  std::vector<float> x, y;
+  long rows = 0;
+  void add(const std::vector<Eigen::MatrixXf>& features, const FootContacts& labels) {
+    for (size_t k = 0; k < features.size(); ++k) {
+      x.insert(x.end(), features[k].data(), features[k].data() + features[k].size());  // column-major: frames x channels in memory
+      for (int f = 0; f < labels.frames; ++f) y.push_back(labels.on[k][f]);
+      ++rows;
+    }
+  }
+  int frames() const { return rows ? static_cast<int>(y.size() / rows) : 0; }
+  torch::Tensor inputs() const {  // rows x channels x frames
+    return torch::from_blob(const_cast<float*>(x.data()), {rows, frames(), kContactFeatures}, torch::kFloat).permute({0, 2, 1}).contiguous();
+  }
+  torch::Tensor targets() const { return torch::from_blob(const_cast<float*>(y.data()), {rows, frames()}, torch::kFloat).clone(); }
+};
+
+void add_windows(Batch& b, const Folder& folder, const std::vector<DatasetClip>& clips, int windows, double sigma, unsigned long long seed,
+                 bool with_clean) {
+  WindowSetSpec spec;
+  spec.windows = windows;
+  spec.seed = seed;
+  spec.noise.sigma = sigma;
+  spec.noise.space = folder.space;
+  spec.noisy_contacts = false;  // the detector's own inputs are made here
+  const WindowSet set = build_window_set(clips, folder.clips.joints, spec);
+  if (set.feet.empty()) throw InputError(folder.path, "no legs found in its skeleton: contacts need feet (docs/feet.md)");
+  std::vector<int> legs;
+  for (const FootPoint& p : set.feet.points) legs.push_back(p.leg);
+  for (const EvalWindow& w : set.windows) {
+    const UpAxis up = w.clean_contacts.up;
+    Motion noisy = w.clean_motion;
+    set_body_pose(noisy, set.joints, w.noisy);
+    b.add(contact_features(foot_point_positions_mm(noisy, set.feet), legs, up), w.clean_contacts);
+    if (with_clean) b.add(contact_features(w.clean_feet_mm, legs, up), w.clean_contacts);
+  }
+}
+
+double disagreement(ContactTcn& net, const Batch& b) {
+  torch::NoGradGuard ng;
+  net->eval();
+  const auto pred = net->forward(b.inputs()) > 0;
+  const double d = (pred != (b.targets() > 0.5)).to(torch::kDouble).mean().item<double>();
+  net->train();
+  return d;
+}
+
+}  // namespace
+
+ContactTrainResult train_contact_detector(const ContactTrainOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (o.data.empty()) throw InputError("--data", "give at least one folder of clips");
+  if (o.out.empty()) throw InputError("--out", "give the file to write the detector to");
+  if (o.epochs < 1 || o.windows < 1 || o.batch < 1 || o.hidden < 1) throw InputError("--epochs", "epochs, windows, batch and hidden must be positive");
+  set_torch_threads(o.threads);
+  torch::manual_seed(o.seed);
+  std::vector<Folder> folders;
+  for (const auto& d : o.data) {
+    Folder f;
+    f.path = d;
+    f.clips = load_split_clips(d, true, o.quiet);
+    if (f.clips.train.empty() || f.clips.validation.empty()) throw InputError(d, "needs training and validation clips");
+    f.space = evaluation_noise_space(f.clips, "auto");
+    folders.push_back(std::move(f));
+  }
+  std::vector<Batch> validation(folders.size());
+  for (size_t i = 0; i < folders.size(); ++i)
+    add_windows(validation[i], folders[i], folders[i].clips.validation, o.validation_windows, o.validation_sigma, o.seed * 7919 + 5, false);
+
+  ContactTcn net(o.hidden);
+  torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(o.lr));
+  const std::string ckpt = !o.checkpoints.empty() ? o.checkpoints : std::filesystem::path(o.out).replace_extension(".ckpt").string();
+  std::mt19937_64 rng(o.seed);
+  TrainingRun run;
+  if (o.resume) run.resume(ckpt, *net, opt, rng, o.quiet);
+  constexpr long kTicks = 1000;  // per epoch, for a smooth ETA
+  Progress bar("train-contacts", kTicks * o.epochs, o.quiet);
+  if (!o.quiet) {
+    int64_t n = 0;
+    for (auto& p : net->parameters()) n += p.numel();
+    bar.log(fmt::format("train-contacts: {} parameters, {} folders, {} windows per folder and noise level ({} levels) per epoch, batch {}", n,
+                        folders.size(), o.windows, o.sigmas.size(), o.batch));
+  }
+  for (int epoch = run.start_epoch; epoch < o.epochs; ++epoch) {
+    Batch train;
+    for (size_t i = 0; i < folders.size(); ++i)
+      for (size_t s = 0; s < o.sigmas.size(); ++s)
+        add_windows(train, folders[i], folders[i].clips.train, o.windows, o.sigmas[s], (o.seed * 1000 + epoch) * 1000 + i * 31 + s, true);
+    const torch::Tensor X = train.inputs(), Y = train.targets();
+    const int64_t N = X.size(0), steps = (N + o.batch - 1) / o.batch;
+    const torch::Tensor perm = torch::randperm(N, torch::kLong);
+    double loss_sum = 0;
+    for (int64_t s = 0; s < steps; ++s) {
+      const double progress = (static_cast<double>(epoch) + static_cast<double>(s) / steps) / o.epochs;
+      opt.param_groups()[0].options().set_lr(o.lr * (progress < 0.05 ? progress / 0.05 : 0.5 * (1 + std::cos(M_PI * (progress - 0.05) / 0.95))));
+      const auto idx = perm.slice(0, s * o.batch, std::min(N, (s + 1) * o.batch));
+      const auto loss = torch::binary_cross_entropy_with_logits(net->forward(X.index_select(0, idx)), Y.index_select(0, idx));
+      opt.zero_grad();
+      loss.backward();
+      opt.step();
+      loss_sum += loss.item<double>();
+      if (s % 50 == 0) bar.update(kTicks * epoch + kTicks * s / steps, fmt::format("epoch {} step {}/{} loss {:.4f}", epoch + 1, s + 1, steps, loss_sum / (s + 1)));
+    }
+    double objective = 0;
+    nlohmann::json per_folder = nlohmann::json::array();
+    std::string line;
+    for (size_t i = 0; i < folders.size(); ++i) {
+      const double d = disagreement(net, validation[i]);
+      objective += d / static_cast<double>(folders.size());
+      per_folder.push_back({{"folder", folders[i].path}, {"val_agreement", 1 - d}});
+      line += fmt::format("  {} {:.2f}%", std::filesystem::path(folders[i].path).filename().string(), 100 * (1 - d));
+    }
+    const bool improved = run.record(epoch, objective);
+    const double seconds = run.seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    run.history.push_back({{"epoch", epoch + 1}, {"loss", loss_sum / steps}, {"val_objective", objective}, {"validation", per_folder}});
+    bar.update(kTicks * (epoch + 1));
+    bar.log(fmt::format("epoch {:3d}  loss {:.4f}  | val agreement{}{}", epoch + 1, loss_sum / steps, line, improved ? " *" : ""));
+    if (improved) {
+      nlohmann::json j = net_json(net, o.hidden);
+      j["training"] = {{"command", o.command_line}, {"epochs", o.epochs}, {"best_epoch", run.best_epoch}, {"windows", o.windows}, {"sigmas", o.sigmas},
+                       {"batch", o.batch}, {"lr", o.lr}, {"seed", o.seed}, {"data", o.data}, {"validation", per_folder},
+                       {"validation_sigma", o.validation_sigma}, {"validation_windows", o.validation_windows}, {"training_seconds", seconds}};
+      write_file_atomically(o.out, j.dump() + "\n");
+    }
+    std::string why;
+    const bool stop = run.end_epoch(ckpt, epoch, seconds, rng, *net, opt, o.patience, o.stop_after, &why);
+    if (!why.empty()) bar.log(why);
+    if (stop) break;
+  }
+  bar.finish();
+  ContactTrainResult r;
+  r.epochs_run = run.run_epochs;
+  r.best_epoch = run.best_epoch;
+  r.best_agreement = 1 - run.best;
+  r.history = run.history;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace mdn

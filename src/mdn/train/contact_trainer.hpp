@@ -1,0 +1,47 @@
+// Training the learned foot-contact detector (feet/contact_net.hpp): `mdn train-contacts`.
+//
+// Contract. Each folder of `data` holds clips of one skeleton with legs (feet/foot_rig.hpp) and is
+// split as `mdn eval` splits it (eval/evaluation.hpp: PROTOCOL.md for the shared data, a
+// validation fraction by file for a user's own). Each epoch draws, per folder and per noise level
+// of `sigmas`, `windows` windows of 60 frames from the training clips with the protocol's noise
+// (eval/protocol.hpp, seeds from `seed` and the epoch), and trains on the features of the noisy
+// windows and of the clean ones against the contacts the thresholds detect on the clean windows
+// (feet/contacts.hpp), binary cross-entropy, Adam, a cosine schedule from `lr`, in batches of
+// `batch` foot points. Validation: `validation_windows` windows of each folder's validation
+// clips at `validation_sigma` (fixed seed); the objective is the mean over folders of the share
+// of point-frames where the detector and the clean detection disagree. The best epoch's network
+// is written to `out` (JSON, atomically); checkpoints go to `checkpoints` (default: out with
+// .ckpt), `resume` continues from the newest good one (train/checkpoint.hpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace mdn {
+
+struct ContactTrainOptions {
+  std::vector<std::string> data;
+  std::string out;
+  std::string checkpoints;
+  int epochs = 12, hidden = 48, windows = 2000, batch = 256;
+  std::vector<double> sigmas = {0.03, 0.06, 0.1, 0.15, 0.2};
+  double lr = 3e-3;
+  int validation_windows = 500;
+  double validation_sigma = 0.1;
+  unsigned long long seed = 0;
+  int threads = 1, patience = 0, stop_after = 0;
+  bool resume = false, quiet = false;
+  std::string command_line;
+};
+
+struct ContactTrainResult {
+  int epochs_run = 0, best_epoch = 0;
+  double best_agreement = 0, seconds = 0;
+  nlohmann::json history;
+};
+
+ContactTrainResult train_contact_detector(const ContactTrainOptions& options);
+
+}  // namespace mdn

@@ -1,0 +1,169 @@
+// The learned contact detector's features and network against an independent numpy computation:
+// numpy reads the foot points of a noisy shared clip, computes the ten channels of
+// feet/contact_features.hpp by their definitions and runs the dilated convolutions of
+// feet/contact_net.hpp on a detector file with random weights; detect_contacts with that detector
+// marks exactly the frames whose numpy logit is positive.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iomanip>
+#include <random>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "mdn/feet/contact_features.hpp"
+#include "mdn/feet/contacts.hpp"
+#include "mdn/io/bvh.hpp"
+#include "mdn/io/input_error.hpp"
+#include "mdn/noise/noise_model.hpp"
+#include "support/test_support.hpp"
+
+using namespace mdn;
+using namespace mdn::test;
+
+namespace {
+
+nlohmann::json random_matrix(std::mt19937_64& rng, int rows, int cols, double scale) {
+  std::normal_distribution<double> n(0, scale);
+  nlohmann::json m = nlohmann::json::array();
+  for (int r = 0; r < rows; ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < cols; ++c) row.push_back(n(rng));
+    m.push_back(row);
+  }
+  return m;
+}
+
+// A detector file of random weights (hidden 6, kernel 3, dilations 1 2 3).
+nlohmann::json random_detector(unsigned seed) {
+  std::mt19937_64 rng(seed);
+  const int H = 6, K = 3;
+  nlohmann::json layers = nlohmann::json::array();
+  for (int l = 0; l < 3; ++l) {
+    nlohmann::json w = nlohmann::json::array();
+    for (int o = 0; o < H; ++o) w.push_back(random_matrix(rng, H, K, 0.3));
+    layers.push_back({{"w", w}, {"b", random_matrix(rng, 1, H, 0.3)[0]}});
+  }
+  return {{"format", "mdn-contact-net"}, {"version", 1}, {"channels", kContactFeatures}, {"hidden", H}, {"kernel", K}, {"dilations", {1, 2, 3}},
+          {"fps", 30}, {"in_w", random_matrix(rng, H, kContactFeatures, 1.0)}, {"in_b", random_matrix(rng, 1, H, 0.3)[0]}, {"layers", layers},
+          {"out_w", random_matrix(rng, 1, H, 1.0)[0]}, {"out_b", 0.1}};
+}
+
+}  // namespace
+
+TEST(ContactNet, FeaturesAndNetworkAgreeWithNumpy) {
+  MDN_REQUIRE_DATA(data);
+  if (!python_has("numpy")) GTEST_SKIP() << "/usr/bin/python3 has no numpy";
+  const std::string d = temp_dir("contactnet");
+  const Motion clean = read_bvh(data + "/other/bandai_namco/dataset-1_walk_normal_001.bvh").slice(0, 120);
+  std::vector<int> body;
+  for (int j = 2; j < clean.num_joints(); ++j) body.push_back(j);
+  NoiseSpec noise;
+  noise.sigma = 0.1;
+  noise.space = NoiseSpace::Rotation;
+  const Motion noisy = noisy_motion(clean, body, noise, 5);
+  const FootRig rig = find_foot_rig(noisy.skeleton());
+  ASSERT_EQ(rig.points.size(), 6u);
+  const Eigen::MatrixXd x = foot_point_positions_mm(noisy, rig);
+  std::vector<int> legs;
+  for (const auto& p : rig.points) legs.push_back(p.leg);
+  const UpAxis up = find_up_axis(noisy, rig);
+  ASSERT_EQ(up.axis, 1);
+  write_text(d + "/net.json", random_detector(11).dump());
+  {
+    std::ofstream out(d + "/points.txt");
+    out << std::setprecision(17);
+    for (int f = 0; f < x.rows(); ++f) {
+      for (int c = 0; c < x.cols(); ++c) out << x(f, c) << " ";
+      out << "\n";
+    }
+    std::ofstream l(d + "/legs.txt");
+    for (int v : legs) l << v << "\n";
+  }
+  write_text(d + "/net.py", R"PY(
+import sys, json, numpy as np
+d = sys.argv[1]
+x = np.loadtxt(d + '/points.txt'); legs = np.loadtxt(d + '/legs.txt').astype(int)
+T, P = x.shape[0], x.shape[1] // 3
+p = x.reshape(T, P, 3)
+h = p[:, :, 1]
+v = np.gradient(p, axis=0)                          # central differences, one-sided at the ends
+vh = np.hypot(v[:, :, 0], v[:, :, 2]); vu = v[:, :, 1]; sp = np.linalg.norm(v, axis=2)
+floor = np.quantile(h, 0.05, axis=0)                # linear interpolation
+ground = floor.min()
+d3 = x[3:] - 3 * x[2:-1] + 3 * x[1:-2] - x[:-3]
+jit = np.median(np.abs(d3)) / (0.6745 * np.sqrt(20))
+g = h - ground
+F = np.zeros((P, 10, T))
+for k in range(P):
+    own = legs == legs[k]; other = ~own
+    F[k] = [(h[:, k] - floor[k]) / 100, g[:, k] / 100, vh[:, k] / 30, vu[:, k] / 30, np.full(T, jit / 30), g.min(1) / 100,
+            g[:, own].min(1) / 100, g[:, other].min(1) / 100, sp[:, own].min(1) / 30, sp[:, other].min(1) / 30]
+n = json.load(open(d + '/net.json'))
+def conv(hh, w, b, dil):                            # w: out x in x kernel, zero padding
+    K = w.shape[2]; pad = (K - 1) // 2 * dil
+    z = np.pad(hh, ((0, 0), (pad, pad)))
+    return b[:, None] + sum(w[:, :, j] @ z[:, j * dil: j * dil + hh.shape[1]] for j in range(K))
+for k in range(P):
+    hh = np.array(n['in_w']) @ F[k] + np.array(n['in_b'])[:, None]
+    for layer, dil in zip(n['layers'], n['dilations']):
+        hh = hh + np.maximum(conv(hh, np.array(layer['w']), np.array(layer['b']), dil), 0)
+    z = np.array(n['out_w']) @ hh + n['out_b']
+    print(' '.join('%.9g' % t for t in F[k].ravel()))
+    print(' '.join('%.9g' % t for t in z))
+)PY");
+  const RunResult r = run_shell("/usr/bin/python3 " + d + "/net.py " + d);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ContactNet net = read_contact_net(d + "/net.json");
+  const auto features = contact_features(x, legs, up);
+  ContactOptions o;
+  o.net = &net;
+  const FootContacts c = detect_contacts(x, noisy.fps(), up, o, legs);
+  std::istringstream in(r.out);
+  long positive = 0;
+  for (int k = 0; k < 6; ++k) {
+    for (int i = 0; i < kContactFeatures; ++i)
+      for (int f = 0; f < x.rows(); ++f) {
+        double want;
+        in >> want;
+        ASSERT_NEAR(features[k](i, f), want, 1e-5 * std::max(1.0, std::abs(want))) << "point " << k << " channel " << i << " frame " << f;
+      }
+    const Eigen::VectorXf z = net.logits(features[k]);
+    for (int f = 0; f < x.rows(); ++f) {
+      double want;
+      in >> want;
+      ASSERT_NEAR(z(f), want, 1e-3 * std::max(1.0, std::abs(want))) << "point " << k << " frame " << f;
+      if (std::abs(want) > 1e-3) {
+        EXPECT_EQ(c.on[k][f], want > 0) << "point " << k << " frame " << f;
+      }
+      positive += want > 0;
+    }
+  }
+  EXPECT_GT(positive, 0);
+  EXPECT_LT(positive, 6 * x.rows());
+  // The thresholds decide where the detector is turned off, and on the clean clip.
+  o.learned = false;
+  const FootContacts rule = detect_contacts(x, noisy.fps(), up, o, legs);
+  const FootContacts clean_rule = detect_contacts(foot_point_positions_mm(clean, rig), clean.fps(), up, o, legs);
+  o.learned = true;
+  EXPECT_EQ(detect_contacts(foot_point_positions_mm(clean, rig), clean.fps(), up, o, legs).on, clean_rule.on);
+  EXPECT_NE(rule.on, c.on);
+}
+
+TEST(ContactNet, AMalformedDetectorFileNamesItself) {
+  const std::string d = temp_dir("contactnetbad");
+  nlohmann::json j = random_detector(3);
+  j["layers"][1]["w"][2].erase(0);
+  write_text(d + "/bad.json", j.dump());
+  try {
+    read_contact_net(d + "/bad.json");
+    FAIL() << "a detector with a missing row was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("layer 1"), std::string::npos) << e.what();
+  }
+  write_text(d + "/trunc.json", j.dump().substr(0, 100));
+  EXPECT_THROW(read_contact_net(d + "/trunc.json"), InputError);
+  EXPECT_THROW(read_contact_net(d + "/missing.json"), InputError);
+}

@@ -1,0 +1,74 @@
+// Training the learned foot-contact detector end to end on a few real clips: the same seed gives
+// the same curve; a run stopped after its first epoch and resumed continues exactly as the
+// uninterrupted one; the detector it writes
+// reads back and detects contacts on a noisy clip; bad options and folders exit 2.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "mdn/feet/contacts.hpp"
+#include "mdn/io/bvh.hpp"
+#include "mdn/noise/noise_model.hpp"
+#include "support/test_support.hpp"
+
+using namespace mdn;
+using namespace mdn::test;
+
+namespace {
+
+std::vector<std::string> contact_args(const std::string& data, const std::string& out, int epochs) {
+  return {"-q", "train-contacts", "--data", data, "--out", out, "--epochs", std::to_string(epochs), "--windows", "30", "--sigmas", "0.05,0.15",
+          "--validation-windows", "20", "--hidden", "8", "--batch", "64", "--seed", "4", "--threads", "1"};
+}
+
+}  // namespace
+
+TEST(ContactTraining, AStoppedRunResumesToTheUninterruptedCurveAndItsDetectorDetects) {
+  MDN_REQUIRE_DATA(data);
+  const std::string d = small_cmu_data(data), out = temp_dir("contacts_out");
+  nlohmann::json h_full;
+  ASSERT_NO_FATAL_FAILURE(expect_reproducible_training([&](const std::string& m) { return contact_args(d, m, 3); }, out, 3, &h_full));
+  for (const auto& e : h_full) EXPECT_GT(e["validation"][0]["val_agreement"].get<double>(), 0.5);
+  auto first = contact_args(d, out + "/stopped.json", 3);
+  first.insert(first.end(), {"--stop-after", "1"});
+  const RunResult s = run_mdn(first);
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  ASSERT_EQ(training_history(out + "/stopped.json").size(), 1u);
+  ASSERT_NO_FATAL_FAILURE(expect_resume_continues(contact_args(d, out + "/stopped.json", 3), out + "/stopped.json", 3, h_full, {"loss", "val_objective"}, 0));
+  const nlohmann::json j = nlohmann::json::parse(read_text(out + "/stopped.json"));
+  EXPECT_EQ(j.at("hidden"), 8);
+  EXPECT_GE(j.at("training").at("best_epoch").get<int>(), 1);
+  const ContactNet net = read_contact_net(out + "/stopped.json");
+
+  // Its detection on a noisy clip of the test split is its own, not the thresholds'.
+  const Motion clean = read_bvh(std::filesystem::path(d) / "08_01.bvh");
+  std::vector<int> body;
+  for (int j = 1; j < clean.num_joints(); ++j) body.push_back(j);
+  NoiseSpec noise;
+  noise.sigma = 0.1;
+  const Motion noisy = noisy_motion(clean, body, noise, 1);
+  const FootRig rig = find_foot_rig(noisy.skeleton());
+  ContactOptions o;
+  o.net = &net;
+  const FootContacts learned = detect_contacts(noisy, rig, o);
+  o.learned = false;
+  const FootContacts rule = detect_contacts(noisy, rig, o);
+  ASSERT_EQ(learned.points(), 4);
+  EXPECT_NE(learned.on, rule.on);
+}
+
+TEST(ContactTraining, BadOptionsExitWithCode2) {
+  MDN_REQUIRE_DATA(data);
+  const std::string d = small_cmu_data(data), out = temp_dir("contacts_bad");
+  auto zero = contact_args(d, out + "/a.json", 1);
+  zero[std::find(zero.begin(), zero.end(), "--hidden") - zero.begin() + 1] = "0";
+  const RunResult a = run_mdn(zero);
+  EXPECT_EQ(a.exit_code, 2);
+  const RunResult b = run_mdn(contact_args(out + "/nowhere", out + "/b.json", 1));
+  EXPECT_EQ(b.exit_code, 2);
+  EXPECT_NE(b.err.find("nowhere"), std::string::npos) << b.err;
+  EXPECT_FALSE(std::filesystem::exists(out + "/a.json"));
+  EXPECT_FALSE(std::filesystem::exists(out + "/b.json"));
+}
