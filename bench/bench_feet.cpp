@@ -1,6 +1,8 @@
 // The feet on a minute of motion (1800 frames at 30 fps) of a 9-joint two-legged figure whose legs
 // swing with noise: contact detection (feet/contacts.hpp) and `--keep-contacts`'s pinning (detection
-// included, feet/keep_contacts.hpp), in frames per second.
+// included, feet/keep_contacts.hpp), in frames per second. With 2 degrees of noise per joint the
+// thresholds decide; with 6 (about the protocol's sigma 0.1) the clip is noisy and the learned
+// detector (feet/contact_net.hpp) does.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -14,26 +16,28 @@ using namespace mdn;
 
 namespace {
 
+Motion swinging_minute(double noise_degrees) {
+  std::ostringstream s;
+  s << "HIERARCHY\nROOT Hips\n{\nOFFSET 0 95 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n";
+  for (const char* side : {"Left", "Right"})
+    s << "JOINT " << side << "UpLeg\n{\nOFFSET " << (side[0] == 'L' ? 10 : -10) << " 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n"
+      << "JOINT " << side << "Leg\n{\nOFFSET 0 -45 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n"
+      << "JOINT " << side << "Foot\n{\nOFFSET 0 -45 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 -5 12\n}\n}\n}\n}\n";
+  s << "JOINT Spine\n{\nOFFSET 0 10 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 50 0\n}\n}\n}\n";
+  const int frames = 1800;
+  s << "MOTION\nFrames: " << frames << "\nFrame Time: 0.0333333\n";
+  std::mt19937 rng(2);
+  std::normal_distribution<double> n(0, noise_degrees);
+  for (int f = 0; f < frames; ++f) {
+    const double a = 35 * std::max(0.0, std::sin(M_PI * f / 15.0)), b = 35 * std::max(0.0, -std::sin(M_PI * f / 15.0));
+    s << "0 95 " << 0.02 * f << " 0 0 0  0 " << a + n(rng) << " 0  0 " << 20 + n(rng) << " 0  0 " << n(rng) << " 0  ";
+    s << "0 " << b + n(rng) << " 0  0 " << 20 + n(rng) << " 0  0 " << n(rng) << " 0  0 0 0\n";
+  }
+  return parse_bvh(s.str(), "bench");
+}
+
 const Motion& minute() {
-  static const Motion m = [] {
-    std::ostringstream s;
-    s << "HIERARCHY\nROOT Hips\n{\nOFFSET 0 95 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n";
-    for (const char* side : {"Left", "Right"})
-      s << "JOINT " << side << "UpLeg\n{\nOFFSET " << (side[0] == 'L' ? 10 : -10) << " 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n"
-        << "JOINT " << side << "Leg\n{\nOFFSET 0 -45 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n"
-        << "JOINT " << side << "Foot\n{\nOFFSET 0 -45 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 -5 12\n}\n}\n}\n}\n";
-    s << "JOINT Spine\n{\nOFFSET 0 10 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 50 0\n}\n}\n}\n";
-    const int frames = 1800;
-    s << "MOTION\nFrames: " << frames << "\nFrame Time: 0.0333333\n";
-    std::mt19937 rng(2);
-    std::normal_distribution<double> n(0, 2.0);  // degrees
-    for (int f = 0; f < frames; ++f) {
-      const double a = 35 * std::max(0.0, std::sin(M_PI * f / 15.0)), b = 35 * std::max(0.0, -std::sin(M_PI * f / 15.0));
-      s << "0 95 " << 0.02 * f << " 0 0 0  0 " << a + n(rng) << " 0  0 " << 20 + n(rng) << " 0  0 " << n(rng) << " 0  ";
-      s << "0 " << b + n(rng) << " 0  0 " << 20 + n(rng) << " 0  0 " << n(rng) << " 0  0 0 0\n";
-    }
-    return parse_bvh(s.str(), "bench");
-  }();
+  static const Motion m = swinging_minute(2.0);
   return m;
 }
 
@@ -60,5 +64,20 @@ static void BM_KeepContacts(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * m.num_frames());
 }
 BENCHMARK(BM_KeepContacts)->Unit(benchmark::kMillisecond);
+
+static void BM_DetectContactsLearned(benchmark::State& state) {
+  static const Motion m = swinging_minute(6.0);
+  const FootRig rig = find_foot_rig(m.skeleton());
+  ContactOptions rule;
+  rule.learned = false;
+  const FootContacts learned = detect_contacts(m, rig);
+  if (!shipped_contact_net() || learned.on == detect_contacts(m, rig, rule).on) {
+    state.SkipWithError("the learned detector does not run on this clip (no models/contact-detector.json, or the clip is not noisy)");
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(detect_contacts(m, rig).frames);
+  state.SetItemsProcessed(state.iterations() * m.num_frames());
+}
+BENCHMARK(BM_DetectContactsLearned)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
