@@ -166,4 +166,8 @@ TEST(ContactNet, AMalformedDetectorFileNamesItself) {
   write_text(d + "/trunc.json", j.dump().substr(0, 100));
   EXPECT_THROW(read_contact_net(d + "/trunc.json"), InputError);
   EXPECT_THROW(read_contact_net(d + "/missing.json"), InputError);
+  j = random_detector(3);
+  j["channels"] = kContactFeatures + 1;
+  write_text(d + "/wide.json", j.dump());
+  EXPECT_THROW(read_contact_net(d + "/wide.json"), InputError);
 }

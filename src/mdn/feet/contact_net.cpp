@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mdn/feet/contact_features.hpp"
 #include "mdn/io/input_error.hpp"
 #include "mdn/util/install_paths.hpp"
 
@@ -60,7 +61,8 @@ ContactNet read_contact_net(const std::string& path) {
     n.kernel = j.at("kernel").get<int>();
     n.fps = j.at("fps").get<double>();
     n.dilations = j.at("dilations").get<std::vector<int>>();
-    if (n.channels <= 0 || n.hidden <= 0 || n.kernel <= 0 || n.kernel % 2 == 0 || n.fps <= 0) throw std::invalid_argument("bad channels, hidden, kernel or fps");
+    if (n.channels != kContactFeatures) throw std::invalid_argument("it reads " + std::to_string(n.channels) + " channels, this mdn makes " + std::to_string(kContactFeatures));
+    if (n.hidden <= 0 || n.kernel <= 0 || n.kernel % 2 == 0 || n.fps <= 0) throw std::invalid_argument("bad hidden, kernel or fps");
     n.in_w = matrix(j.at("in_w"), n.hidden, n.channels, "in_w");
     n.in_b = vector(j.at("in_b"), n.hidden, "in_b");
     const auto& layers = j.at("layers");

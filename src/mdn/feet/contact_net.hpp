@@ -9,7 +9,7 @@
 // (hidden), "out_b"}. The network is x -> in (1x1) -> for each layer h += relu(conv_d(h)), with
 // zero padding (kernel - 1) / 2 * d on both sides -> out (1x1), a logit per frame; a frame is in
 // contact where it is positive. `read_contact_net` throws InputError naming the file on a
-// missing, malformed or inconsistent file.
+// missing, malformed or inconsistent file, or one whose channels are not kContactFeatures.
 #pragma once
 
 #include <string>
