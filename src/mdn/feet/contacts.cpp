@@ -97,14 +97,14 @@ FootContacts detect_contacts(const Eigen::MatrixXd& positions, double fps, UpAxi
   const int P = static_cast<int>(positions.cols() / 3), T = c.frames;
   if (T == 0 || P == 0) return c;
   const double sigma = o.smooth_s * fps;
-  // Velocities are smoothed themselves (not differentiated after smoothing), so that the
-  // reflection at a clip's ends does not stop a moving foot there.
-  const Eigen::MatrixXd raw_v = velocities(positions, fps);
-  const Eigen::MatrixXd s = sigma > 0.05 ? gaussian_filter(positions, sigma) : positions;
-  const Eigen::MatrixXd sv = sigma > 0.05 ? gaussian_filter(raw_v, sigma) : raw_v;
   const bool noisy = coordinate_jitter_mm(positions) > o.noisy_jitter_mm;
   const ContactNet* net = o.learned && noisy && static_cast<int>(point_leg.size()) == P ? (o.net ? o.net : shipped_contact_net()) : nullptr;
   if (net && net->channels != kContactFeatures) throw std::invalid_argument("detect_contacts: the contact detector reads " + std::to_string(net->channels) + " channels, not " + std::to_string(kContactFeatures));
+  const Eigen::MatrixXd s = sigma > 0.05 ? gaussian_filter(positions, sigma) : positions;  // the floors read it either way
+  // Velocities are smoothed themselves (not differentiated after smoothing), so that the
+  // reflection at a clip's ends does not stop a moving foot there. The detector needs neither.
+  const Eigen::MatrixXd raw_v = net ? Eigen::MatrixXd() : velocities(positions, fps);
+  const Eigen::MatrixXd sv = net ? Eigen::MatrixXd() : sigma > 0.05 ? gaussian_filter(raw_v, sigma) : raw_v;
   c.floor_mm.resize(P);
   c.on.assign(P, std::vector<std::uint8_t>(T, 0));
   for (int k = 0; k < P; ++k) {
