@@ -38,6 +38,7 @@
 #include "mdn/denoise/method.hpp"
 #include "mdn/denoise/method_spec.hpp"
 #include "mdn/denoise/model_cache.hpp"
+#include "mdn/denoise/outlier_repair.hpp"
 #include "mdn/denoise/registry.hpp"
 #include "mdn/denoise/requirements.hpp"
 #include "mdn/denoise/motion_stream.hpp"

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "mdn/denoise/repaired_method.hpp"
 #include "mdn/io/input_error.hpp"
 
 namespace mdn {
@@ -32,10 +33,19 @@ std::unique_ptr<const Method> MethodRegistry::make(const MethodSpec& spec, const
       for (const auto& k : methods_) known += (known.empty() ? "" : ", ") + k.name;
       throw std::invalid_argument("unknown method '" + spec.name + "' (known: " + known + ")");
     }
-    std::vector<std::string> keys;
+    std::vector<std::string> keys{"repair"};
     for (const auto& [k, v] : m->parameters) keys.push_back(k);
     spec.only(keys);
-    return m->make(spec, ctx, ModelStore{models_dir_, *cache_});
+    if (!spec.has("repair") && !m->repairs_outliers) return m->make(spec, ctx, ModelStore{models_dir_, *cache_});
+    const int repair = spec.integer("repair", m->repairs_outliers ? 1 : 0);
+    if (repair != 0 && repair != 1) throw std::invalid_argument("method '" + spec.name + "': repair must be 0 or 1");
+    MethodSpec inner_spec{spec.name, {}};
+    for (const auto& kv : spec.params)
+      if (kv.first != "repair") inner_spec.params.push_back(kv);
+    auto inner = m->make(inner_spec, ctx, ModelStore{models_dir_, *cache_});
+    std::string name = inner->name();
+    if ((repair == 1) != m->repairs_outliers) name += ":repair=" + std::to_string(repair);
+    return with_outlier_repair(std::move(inner), std::move(name), repair == 1);
   } catch (const std::invalid_argument& e) {
     throw InputError("--method", e.what());
   }

@@ -9,7 +9,10 @@
 // `register_learned_methods` (libmdn_torch), so that a build without LibTorch still has every
 // filter. `make` turns a method string ("gaussian:sigma=2", denoise/method_spec.hpp) into a
 // configured method; an unknown name, an unknown parameter or a bad value is an InputError
-// naming `--method`.
+// naming `--method`. Every method takes one more key, "repair" (0 or 1): its body poses first go
+// through the outlier repair of denoise/outlier_repair.hpp (denoise/repaired_method.hpp); the
+// learned offline denoisers do so by default (`repairs_outliers`), and the key appears in a
+// method's name only where it differs from that default.
 #pragma once
 
 #include <functional>
@@ -47,6 +50,9 @@ struct MethodInfo {
   std::string shipped_model;
   /// Further shipped files it uses for some parameters (mdn-stream's larger lookaheads).
   std::vector<std::string> other_models = {};
+  /// Whether the method's body poses go through the outlier repair (denoise/outlier_repair.hpp)
+  /// unless its string says "repair=0"; any other method takes "repair=1".
+  bool repairs_outliers = false;
 };
 
 class MethodRegistry {

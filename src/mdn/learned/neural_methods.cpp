@@ -84,6 +84,7 @@ void register_neural_methods(MethodRegistry& r) {
                       return trained_method(name, store.models_dir + "/" + name + ".pt", store);
                     }};
     info.shipped_model = name + ".pt";
+    info.repairs_outliers = name != "lstm-sinusoid";
     r.add(std::move(info));
   }
   MethodInfo stream{"mdn-stream", "neural",
