@@ -121,6 +121,9 @@ streaming_tables() {  # PREFIX: the summary over the lookaheads, then each table
   echo "## Extended protocol: other sigmas and noise models"
   echo
   echo "Every classical filter is tuned on validation for each table separately; mdn-denoiser is one model for all."
+  echo "mdn-denoiser and mdn-agnostic first repair outliers (denoise/outlier_repair.hpp): runs of exactly repeated frames (a"
+  echo "tracker's held pose) are bridged by a cubic and single-frame rotation spikes replaced; the classical rows run without"
+  echo "it, as they ship. What the repair alone does for a classical filter (\`repair=1\`): docs/models.md, \"Outlier repair\"."
   echo
   show extended
   echo
