@@ -170,9 +170,12 @@ void add_methods(CLI::App& app, Cli& cli) {
     for (const auto& m : cli.registry.all()) {
       std::string params;
       for (const auto& [k, v] : m.parameters) params += fmt::format(" {}={}", k, v);
+      if (m.repairs_outliers) params += " repair=1";
       fmt::print("{:<20} {:<9} {}\n", m.name, m.family, m.description);
       if (!params.empty()) fmt::print("{:<20} {:<9} parameters:{}\n", "", "", params);
     }
+    fmt::print("\nAny method also takes repair=1 (repair=0 where listed): its body poses first have held frames bridged and\n"
+               "single-frame rotation spikes replaced (docs/models.md, \"Outlier repair\"); a repairing method does not stream.\n");
   });
 }
 

@@ -10,8 +10,11 @@
 // (denoise/clip_denoise.hpp). The One-Euro rows (the one streaming method here) were written anew
 // when the offline run of a streaming method came to follow its stream's rule for the joints it
 // chooses (each written as read until it moves: 1 line differs on each 120 fps clip, 4 on the
-// Bandai one, each the first lines of a joint that starts still; issue 17). Every other row is
-// still the pre-redesign binary's.
+// Bandai one, each the first lines of a joint that starts still; issue 17). The mdn-denoiser row of
+// the three.js pirouette was written anew when mdn-denoiser came to repair outliers first
+// (denoise/outlier_repair.hpp): at 30 fps its rShldr and rHand swing 25 degrees and back within
+// 80 ms around raw frames 20-26, one sample in three of the four phases, which the repair takes
+// for a spike. Every other row is still the pre-redesign binary's.
 // LibTorch's kernels are pinned to AVX2 by the script; on a CPU without AVX2 and FMA the learned
 // rows cannot be reproduced bit for bit, and a build without LibTorch has no learned method: their
 // rows are then left out, saying so.

@@ -151,3 +151,14 @@ TEST(OutlierRepair, IsAKeyOfEveryMethodString) {
   info.kind = TrackKind::RootPosition;  // only body poses are repaired
   EXPECT_TRUE(r.make("gaussian:sigma=2:repair=1")->denoise(spiky, info) == r.make("gaussian:sigma=2")->denoise(spiky, info));
 }
+
+TEST(OutlierRepair, LeavesAFastStopAlone) {
+  // A joint turning 0.8 rad a frame that stops dead: d at the stop is 0.4 rad, over the floor,
+  // but its neighbours' halfway rotations are not pulled back: a kink, not a spike.
+  Track x = Track::Zero(60, 3);
+  for (int t = 0; t < 60; ++t) x(t, 1) = 0.8 * std::min(t, 30);
+  for (int t = 0; t < 60; ++t) x(t, 0) = 0.1 * std::sin(0.05 * t);
+  Track repaired = x;
+  EXPECT_EQ(repair_pose_outliers(repaired, 30.0).spikes, 0);
+  EXPECT_TRUE(repaired == x);
+}

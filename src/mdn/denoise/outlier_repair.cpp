@@ -45,25 +45,31 @@ int repair_joint_spikes(Track& pose, Eigen::Index col) {
   const size_t T = static_cast<size_t>(pose.rows());
   std::vector<Quat> q(T);
   for (size_t t = 0; t < T; ++t) q[t] = axis_angle_to_quat(pose.block<1, 3>(static_cast<Eigen::Index>(t), col).transpose());
-  std::vector<double> d(T, 0.0);  // the ends stay 0: one side cannot tell a spike from a turn
+  // r[t]: how far and which way frame t's rotation is off its neighbours' halfway rotation; d its
+  // angle. The ends stay 0: one side cannot tell a spike from a turn.
+  std::vector<Vec3> r(T, Vec3::Zero());
+  std::vector<double> d(T, 0.0);
   const auto measure = [&] {
-    for (size_t t = 1; t + 1 < T; ++t) d[t] = rotation_angle_between(q[t], expected_rotation(q, t));
+    for (size_t t = 1; t + 1 < T; ++t) {
+      r[t] = quat_to_axis_angle(expected_rotation(q, t).conjugate() * q[t]);
+      d[t] = r[t].norm();
+    }
   };
   measure();
   std::vector<double> sorted(d.begin() + 1, d.end() - 1);
   const size_t mid = sorted.size() / 2;
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(mid), sorted.end());
   const double threshold = std::max(kSpikeRatio * sorted[mid], kSpikeFloor);
+  // A spike pulls both neighbours' halfway rotations its way, so their r point back against its
+  // own by about half its angle; a burst of real acceleration bends its neighbours the same way,
+  // and a kink in the velocity (a stop, a hold that ends) leaves them straight.
+  const auto echoes = [&](size_t t, size_t n) { return -r[n].dot(r[t]) > kSpikeEcho * d[t] * d[t]; };
   int repaired = 0;
   for (int pass = 0; pass < kSpikePasses; ++pass) {
     std::vector<size_t> spikes;
     for (size_t t = 1; t + 1 < T; ++t) {
       if (!(d[t] > threshold) || d[t - 1] > d[t] || d[t + 1] > d[t]) continue;
-      // A spike also lifts both neighbours' d to about half its own; a kink in the velocity
-      // (a stop, a hold that ends) lifts only its own frame. The ends have no d of their own.
-      const bool previous_lifted = t == 1 || d[t - 1] > kSpikeEcho * d[t];
-      const bool next_lifted = t + 2 == T || d[t + 1] > kSpikeEcho * d[t];
-      if (!previous_lifted || !next_lifted) continue;
+      if ((t > 1 && !echoes(t, t - 1)) || (t + 2 < T && !echoes(t, t + 1))) continue;
       if (!spikes.empty() && spikes.back() + 1 == t) continue;
       spikes.push_back(t);
     }

@@ -10,20 +10,22 @@
 //     rebuilt by a cubic Hermite curve from the last good frame to the next one, with the
 //     velocities measured just outside the run. Longer runs and runs that reach the last frame
 //     are kept: the motion may really stop there.
-//  2. Spikes, per joint: d(t), the geodesic angle between the rotation at an inner frame t and
-//     the halfway rotation of its two neighbours, against the joint's own scale m, the median of
-//     d over the track. A frame where d is a local maximum above max(kSpikeRatio * m,
-//     kSpikeFloor), with both neighbours' d above kSpikeEcho times its own (a spike lifts
-//     them to about half; a kink in the velocity, such as a stop, lifts only its own frame; next
-//     to an end frame, which has no d, the other neighbour alone), is replaced by that halfway rotation, as the axis-angle nearest the previous
-//     frame's; passes repeat, at most kSpikePasses, until none is found. The first and last
-//     frames are kept: from one side a spike cannot be told from a turn.
+//  2. Spikes, per joint: r(t), the rotation that takes the halfway rotation of an inner frame's
+//     two neighbours to its own, and d(t) its angle, against the joint's own scale m, the median
+//     of d over the track. A frame where d is a local maximum above max(kSpikeRatio * m,
+//     kSpikeFloor), and where both neighbours' r point back against its own by more than
+//     kSpikeEcho times its angle (a spike pulls their halfway rotations its way, to about half;
+//     a burst of real acceleration bends them the same way; a stop, or a hold that ends, leaves
+//     them straight; next to an end frame, which has no r, the other neighbour alone), is
+//     replaced by that halfway rotation, as the axis-angle nearest the previous frame's; passes
+//     repeat, at most kSpikePasses, until none is found. The first and last frames are kept:
+//     from one side a spike cannot be told from a turn.
 // Gaussian noise has a median d near its own size, so at sigma up to 0.2 rad nothing is found.
-// Clean motion's d is its angular acceleration: on the shared clips at 30 fps it passes the
-// threshold on 1 joint-frame in 3,600 (CMU, fast kicks and the data's own flips) and 1 in 6,000
-// (Bandai, fast hand waves), where the repair rounds a peak off. The floor and ratio were chosen
-// on the validation tables (docs/results.md). Spikes under the floor and two-frame plateaus are
-// left to the method.
+// Clean motion's d is its angular acceleration: on the shared clips at 30 fps all three tests
+// pass on 1 joint-frame in 20,000 (CMU: the data's own one-frame flips, fast kicks) and 1 in
+// 48,000 (Bandai), where the repair rounds a peak off. Floor, ratio and the neighbour test were
+// chosen on the validation tables (docs/models.md, "Outlier repair"). Spikes under the floor and
+// two-frame plateaus are left to the method.
 // Tracks shorter than 4 frames are returned unchanged.
 #pragma once
 
