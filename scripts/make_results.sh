@@ -67,6 +67,13 @@ if want keypoints; then
       echo >> "$out/keypoints.md"
     done
   done
+  rm -f "$out/keypoints_2d.md"
+  for d in "$data" "$bandai"; do
+    for layout in h36m-17 coco-17; do
+      "$mdn" -q eval --data "$d" --keypoints "$layout" --keypoint-dims 2 --methods noisy,gaussian,savgol,butterworth,one-euro,laplacian >> "$out/keypoints_2d.md"
+      echo >> "$out/keypoints_2d.md"
+    done
+  done
 fi
 if want latent; then
   "$mdn" -q eval --data "$data" --protocol paper --tune-windows 20 \
@@ -197,6 +204,13 @@ streaming_tables() {  # PREFIX: the summary over the lookaheads, then each table
   echo "model ships yet. \"affected MPJPE\": the point-frames the noise swapped left for right or missed, alone."
   echo
   show keypoints
+  echo
+  echo "## Keypoint tracks in 2D (pixels: each window seen by a camera, docs/formats.md)"
+  echo
+  echo "The same windows and noise as above, imaged by a Human3.6M-like camera 5 m away at a random azimuth per window"
+  echo "(\`mdn eval --keypoints LAYOUT --keypoint-dims 2\`). Classical filters only."
+  echo
+  show keypoints_2d
   echo
   echo "## Streaming: each frame as it arrives (CMU, paper protocol, sigma 0.1)"
   echo

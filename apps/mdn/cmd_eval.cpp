@@ -31,6 +31,7 @@ void add_eval(CLI::App& app, Cli& cli) {
     ReadFlags flags;
     std::string keypoints, keypoint_noise = "estimator";
     double keypoint_sigma = -1;
+    int keypoint_dims = 3;
     bool seams = false;
   };
   auto opt = std::make_shared<Options>();
@@ -60,6 +61,9 @@ void add_eval(CLI::App& app, Cli& cli) {
   cmd->add_option("--keypoints", opt->keypoints, "Instead of rotations: measure on 3D keypoint tracks of this layout (h36m-17, coco-17) made from the clips");
   cmd->add_option("--keypoint-noise", opt->keypoint_noise, "With --keypoints: gaussian | estimator (mdn noise --help)")->capture_default_str();
   cmd->add_option("--keypoint-sigma", opt->keypoint_sigma, "With --keypoints: jitter sigma, mm (default: the noise model's)");
+  cmd->add_option("--keypoint-dims", opt->keypoint_dims,
+                  "With --keypoints: 3 (world, mm) or 2 (each window seen by a camera, f 1145 px, 5 m away, at a random azimuth; pixels, the noise imaged at 0.229 px/mm)")
+      ->capture_default_str();
   cmd->callback([opt, &cli] {
     if (!opt->clean.empty() && is_keypoint_path(opt->clean)) {
       if (opt->noisy.empty()) throw InputError("--noisy", "needed with --clean");
@@ -135,6 +139,7 @@ void add_eval(CLI::App& app, Cli& cli) {
       }
       k.noise_name = opt->keypoint_noise;
       if (opt->keypoint_sigma >= 0) k.noise.sigma = opt->keypoint_sigma;
+      k.dims = opt->keypoint_dims;
       const std::string md = keypoint_markdown(run_keypoint_evaluation(k));
       fmt::print("{}", md);
       if (!opt->md_out.empty()) write_file_atomically(opt->md_out, md);

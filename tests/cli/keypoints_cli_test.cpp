@@ -4,6 +4,7 @@
 // exit 2 with nothing written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -269,4 +270,17 @@ TEST(KeypointsCli, ReportShowsTheNumbersOfEvalCleanAndEveryPart) {
   for (const char* f : {"report.html", "report.md", "metrics.json", "render.gif", "filmstrip.png", "curves.png", "mpjpe_per_point.png"})
     EXPECT_TRUE(file_exists(d + "/rep/" + f)) << f;
   EXPECT_NE(read_text(d + "/rep/report.html").find("data:image/gif;base64,"), std::string::npos);
+}
+
+TEST(KeypointsCli, TwoDimensionalProtocolIsInPixelsAndRefusesOtherDims) {
+  MDN_REQUIRE_DATA(data);
+  RunResult r = run_mdn({"-q", "eval", "--data", small_cmu_data(data), "--keypoints", "coco-17", "--keypoint-dims", "2", "--methods", "noisy,gaussian:sigma=1",
+                         "--windows", "8"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("(2D, px:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| method | MPJPE px |"), std::string::npos) << r.out;
+  r = run_mdn({"-q", "eval", "--data", small_cmu_data(data), "--keypoints", "coco-17", "--keypoint-dims", "4", "--methods", "noisy"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--keypoint-dims"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }

@@ -53,8 +53,11 @@ TEST(OutlierRepair, HeldFramesAreRebuiltAndOtherFramesKept) {
     }
   EXPECT_GT(worst_held, 0.1);
   EXPECT_LT(worst_repaired, 0.01) << "a cubic through the velocities at the run's ends follows a smooth motion";
-  for (int t = 0; t < 120; ++t)
-    if (t < 40 || t >= 48) EXPECT_TRUE(repaired.row(t) == clean.row(t)) << "frame " << t;
+  for (int t = 0; t < 120; ++t) {
+    if (t < 40 || t >= 48) {
+      EXPECT_TRUE(repaired.row(t) == clean.row(t)) << "frame " << t;
+    }
+  }
 }
 
 TEST(OutlierRepair, KeepsHoldsThatMayBeRealStillness) {
@@ -110,7 +113,7 @@ TEST(OutlierRepair, LeavesGaussianNoiseAndEndsAlone) {
 TEST(OutlierRepair, RestoresSharedClipsFromTheProtocolNoise) {
   MDN_REQUIRE_DATA(data);
   for (const std::string file : {"cmu/02/02_01.bvh", "bandai/dataset-1_walk_angry_001.bvh"}) {
-    const auto clips = load_clips({ClipRef{data + "/" + file}}, DatasetOptions{});
+    const auto clips = load_clips({ClipRef{data + "/" + file, "", Split::Test}}, DatasetOptions{});
     const Motion& clean = clips.at(0).motion;
     const std::vector<int> joints = default_body_joints(clean);
     const PoseMatrix truth = body_pose(clean, joints);

@@ -2,10 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+#include <random>
+
 #include "mdn/data/dataset.hpp"
 #include "mdn/denoise/clip_denoise.hpp"
 #include "mdn/eval/evaluation.hpp"
 #include "mdn/eval/keypoints_from_motion.hpp"
+#include "mdn/feet/foot_rig.hpp"
 #include "mdn/io/input_error.hpp"
 #include "mdn/util/progress.hpp"
 
@@ -20,9 +24,11 @@ struct KeypointWindow {
 
 std::vector<KeypointWindow> windows_of(const std::vector<DatasetClip>& clips, const KeypointEvalOptions& o) {
   std::vector<Keypoints> tracks;
+  std::vector<UpAxis> ups;
   std::vector<int> lengths;
   for (const auto& c : clips) {
     tracks.push_back(keypoints_from_motion(c.motion, o.layout, c.ref.path));
+    if (o.dims == 2) ups.push_back(find_up_axis(c.motion, find_foot_rig(c.motion.skeleton(), {}, c.ref.path)));
     lengths.push_back(c.motion.num_frames());
   }
   std::vector<KeypointWindow> out;
@@ -30,7 +36,15 @@ std::vector<KeypointWindow> windows_of(const std::vector<DatasetClip>& clips, co
   for (size_t i = 0; i < refs.size(); ++i) {
     KeypointWindow w;
     w.clean = tracks[refs[i].clip].slice(refs[i].start, refs[i].start + o.length);
-    w.noisy = noisy_keypoints(w.clean, o.noise, 1.0, o.seed * 1000003ull + 17ull + i, &w.affected);
+    double unit = 1.0;
+    if (o.dims == 2) {
+      std::mt19937_64 rng(o.seed * 1000003ull + 29ull + i);
+      PinholeCamera camera = o.camera;
+      camera.azimuth_rad = std::uniform_real_distribution<double>(0.0, 2 * M_PI)(rng);
+      w.clean = project_to_camera(w.clean, ups[refs[i].clip], camera);
+      unit = 1.0 / camera.pixels_per_mm();
+    }
+    w.noisy = noisy_keypoints(w.clean, o.noise, unit, o.seed * 1000003ull + 17ull + i, &w.affected);
     out.push_back(std::move(w));
   }
   return out;
@@ -63,10 +77,15 @@ KeypointRow measure(const Method& m, const std::vector<KeypointWindow>& set) {
 
 KeypointTable run_keypoint_evaluation(const KeypointEvalOptions& o) {
   if (!o.registry) throw std::logic_error("run_keypoint_evaluation: no registry");
+  if (o.dims != 2 && o.dims != 3) throw InputError("--keypoint-dims", fmt::format("must be 2 or 3, not {}", o.dims));
   const SplitClips clips = load_split_clips(o.data, true, o.quiet);
   const auto val = windows_of(clips.validation, o), test = windows_of(clips.test, o);
   KeypointTable t;
-  t.title = fmt::format("{} keypoints from {} (3D, mm), {}: {} ({} windows of {} frames, seed {})", o.layout, o.data, o.noise_name, describe(o.noise),
+  t.unit = o.dims == 2 ? "px" : "mm";
+  const std::string seen = o.dims == 2 ? fmt::format("2D, px: a {:.0f} px camera {:.0f} m away at a random azimuth, the noise in mm at the subject x {:.3f} px/mm",
+                                                      o.camera.focal_px, o.camera.distance_mm / 1000, o.camera.pixels_per_mm())
+                                       : std::string("3D, mm");
+  t.title = fmt::format("{} keypoints from {} ({}), {}: {} ({} windows of {} frames, seed {})", o.layout, o.data, seen, o.noise_name, describe(o.noise),
                         test.size(), o.length, o.seed);
   Progress bar("eval keypoints", static_cast<long>(o.methods.size()), o.quiet);
   long step = 0;
@@ -100,13 +119,14 @@ KeypointTable run_keypoint_evaluation(const KeypointEvalOptions& o) {
 }
 
 std::string keypoint_markdown(const KeypointTable& t) {
-  std::string s = "### " + t.title + "\n\n| method | MPJPE mm | PA-MPJPE mm | accel mm/f^2 | bone length std mm | affected MPJPE mm |\n|---|---|---|---|---|---|\n";
+  const std::string& u = t.unit;
+  std::string s = "### " + t.title + fmt::format("\n\n| method | MPJPE {0} | PA-MPJPE {0} | accel {0}/f^2 | bone length std {0} | affected MPJPE {0} |\n|---|---|---|---|---|---|\n", u);
   for (const auto& r : t.rows)
     s += fmt::format("| {} | {:.1f} | {:.1f} | {:.2f} | {:.2f} | {:.1f} |\n", r.method, r.metrics.mpjpe, r.metrics.pa_mpjpe, r.metrics.accel, r.metrics.bone_std,
                      r.affected_mpjpe);
   if (!t.rows.empty())
-    s += fmt::format("\nThe clean windows' own bone length std: {:.2f} mm. Affected: the {} point-frames the noise swapped or missed.\n",
-                     t.rows[0].metrics.clean_bone_std, t.rows[0].affected);
+    s += fmt::format("\nThe clean windows' own bone length std: {:.2f} {}{}. Affected: the {} point-frames the noise swapped or missed.\n",
+                     t.rows[0].metrics.clean_bone_std, u, u == "px" ? " (bones foreshorten as the body turns)" : "", t.rows[0].affected);
   std::string chosen;
   for (const auto& r : t.rows)
     if (!r.chosen.empty()) chosen += " `" + r.chosen + "`";

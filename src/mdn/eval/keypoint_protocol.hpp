@@ -8,12 +8,17 @@
 // tuned on the validation windows by the lowest MPJPE; every method is then measured on the test
 // windows (metrics of eval/keypoint_metrics.hpp, averaged over windows), and on the point-frames
 // the noise swapped or missed alone ("affected MPJPE").
+// With `dims` 2, each window's 3D track is first seen by `camera` (eval/camera_projection.hpp)
+// from an azimuth drawn for that window (uniform, seed seed * 1000003 + 29 + i), and the noise,
+// still given in mm at the subject, is imaged at the camera's scale (pixels_per_mm): the tables
+// are in pixels.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "mdn/denoise/registry.hpp"
+#include "mdn/eval/camera_projection.hpp"
 #include "mdn/eval/keypoint_metrics.hpp"
 #include "mdn/noise/keypoint_noise.hpp"
 
@@ -24,6 +29,8 @@ struct KeypointEvalOptions {
   std::vector<std::string> methods;
   KeypointNoiseSpec noise;
   std::string noise_name = "estimator";
+  int dims = 3;
+  PinholeCamera camera;
   unsigned long long seed = 0;
   int windows = 100, length = 60;
   const MethodRegistry* registry = nullptr;
@@ -40,6 +47,7 @@ struct KeypointRow {
 
 struct KeypointTable {
   std::string title;
+  std::string unit = "mm";  // "px" for 2D
   std::vector<KeypointRow> rows;
 };
 
