@@ -263,7 +263,10 @@ void register_classical_methods(MethodRegistry& r) {
   {
     const std::vector<std::pair<std::string, std::string>> p = {{"lambda", "0.5"}};
     r.add({"laplacian", "classical", "min ||x-y||^2 + lambda ||Lap x||_1 solved exactly (interior point + active-set polish)", p,
-           {"lambda=0.03", "lambda=0.1", "lambda=0.2", "lambda=0.3", "lambda=0.5", "lambda=1", "lambda=2", "lambda=4"},
+           // lambda is in the track's unit (radians for rotations, mm or pixels for keypoints): the
+           // grid spans both.
+           {"lambda=0.03", "lambda=0.1", "lambda=0.2", "lambda=0.3", "lambda=0.5", "lambda=1", "lambda=2", "lambda=4", "lambda=8", "lambda=16",
+            "lambda=32", "lambda=64", "lambda=128", "lambda=256"},
            [p](const MethodSpec& s, const MethodContext&, const ModelStore&) {
              const double l = s.number("lambda", 0.5);
              if (l < 0) throw std::invalid_argument("method 'laplacian': lambda must be non-negative");
