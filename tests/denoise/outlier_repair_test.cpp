@@ -112,6 +112,13 @@ TEST(OutlierRepair, LeavesGaussianNoiseAndEndsAlone) {
 
 TEST(OutlierRepair, RestoresSharedClipsFromTheProtocolNoise) {
   MDN_REQUIRE_DATA(data);
+  // The squared geodesic angle summed over joint-frames (the Bandai protocol's MSE, times 3 x count).
+  const auto geodesic_error = [](const Track& a, const Track& b) {
+    double sum = 0;
+    for (int t = 0; t < a.rows(); ++t)
+      for (int col = 0; col + 3 <= a.cols(); col += 3) sum += std::pow(angle_between(a, b, t, col), 2);
+    return sum;
+  };
   for (const std::string file : {"cmu/02/02_01.bvh", "bandai/dataset-1_walk_angry_001.bvh"}) {
     const auto clips = load_clips({ClipRef{data + "/" + file, "", Split::Test}}, DatasetOptions{});
     const Motion& clean = clips.at(0).motion;
@@ -120,16 +127,38 @@ TEST(OutlierRepair, RestoresSharedClipsFromTheProtocolNoise) {
     for (const NoiseKind kind : {NoiseKind::Spikes, NoiseKind::Dropout}) {
       NoiseSpec spec;
       spec.kind = kind;
+      spec.space = default_noise_space({&clean}, joints);  // the protocol's: R exp(e) on Bandai
       PoseMatrix noisy = truth;
       std::mt19937_64 rng(11);
       add_noise(noisy, clean.fps(), spec, rng);
       Track repaired = noisy;
       repair_pose_outliers(repaired, clean.fps());
-      const double before = (noisy - truth).squaredNorm(), after = (repaired - truth).squaredNorm();
-      std::printf("%s %s: squared error %.3f -> %.3f\n", file.c_str(), noise_kind_name(kind).c_str(), before, after);
-      // A spike is one frame between two good ones; a held run of up to 10 frames (a third of
-      // a second) is bridged by a cubic that cannot know what a fast step did inside it.
-      EXPECT_LT(after, (kind == NoiseKind::Spikes ? 0.1 : 0.3) * before) << file << " " << noise_kind_name(kind) << ": error " << before << " -> " << after;
+      const double before = geodesic_error(noisy, truth), after = geodesic_error(repaired, truth);
+      std::printf("%s %s: squared geodesic error %.3f -> %.3f\n", file.c_str(), noise_kind_name(kind).c_str(), before, after);
+      if (kind == NoiseKind::Dropout) {
+        // A held run of up to 10 frames (a third of a second) is bridged by a cubic that cannot
+        // know what a fast step did inside it.
+        EXPECT_LT(after, 0.3 * before) << file << " dropout: error " << before << " -> " << after;
+        continue;
+      }
+      // Spikes (0.5 rad): each one between two clean frames comes back to within 0.1 rad; the clean joint-frames stay as they
+      // were. (End frames and two spikes in a row are left to the method, by the rule.)
+      int isolated = 0, restored = 0, clean_changed = 0;
+      for (int t = 0; t < repaired.rows(); ++t)
+        for (int col = 0; col + 3 <= repaired.cols(); col += 3) {
+          const bool spiked = angle_between(noisy, truth, t, col) > 0.25;
+          if (!spiked) {
+            clean_changed += repaired.block<1, 3>(t, col) != noisy.block<1, 3>(t, col);
+            continue;
+          }
+          if (t == 0 || t + 1 == repaired.rows() || angle_between(noisy, truth, t - 1, col) > 0.25 || angle_between(noisy, truth, t + 1, col) > 0.25) continue;
+          ++isolated;
+          restored += angle_between(repaired, truth, t, col) < 0.1;  // the neighbours' halfway rotation misses a fast motion's curve
+        }
+      EXPECT_GT(isolated, 20) << file;
+      EXPECT_EQ(restored, isolated) << file;
+      EXPECT_EQ(clean_changed, 0) << file;
+      EXPECT_LT(after, 0.2 * before) << file;
     }
   }
 }
