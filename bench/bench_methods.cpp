@@ -2,11 +2,14 @@
 // values): each classical method made from its string and run through Method::denoise, against
 // the bare filter call, so that the interface's cost shows (through caller views, and through the
 // value-returning call); and One-Euro pushed frame by frame
-// as a stream (per-frame latency).
+// as a stream (per-frame latency); and the outlier repair that mdn-denoiser and mdn-agnostic run
+// first (denoise/outlier_repair.hpp), on a 1800-frame track of 20 joints with the protocol's
+// spikes and held frames in it.
 #include <benchmark/benchmark.h>
 
 #include <random>
 
+#include "mdn/denoise/outlier_repair.hpp"
 #include "mdn/denoise/registry.hpp"
 #include "mdn/filters/gaussian_filter.hpp"
 #include "mdn/filters/one_euro.hpp"
@@ -93,5 +96,27 @@ static void BM_OneEuroStreamPush(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_OneEuroStreamPush)->Unit(benchmark::kNanosecond);
+
+static void BM_OutlierRepair(benchmark::State& state) {
+  std::mt19937 rng(9);
+  std::normal_distribution<double> n(0, 0.01);
+  std::uniform_real_distribution<double> u(0, 1);
+  const int T = 1800, D = 60;
+  Track y(T, D);
+  for (int t = 0; t < T; ++t)
+    for (int c = 0; c < D; ++c) y(t, c) = 0.5 * std::sin(0.05 * t * (1 + c % 5) + c) + n(rng);
+  for (int t = 1; t < T; ++t) {
+    if (u(rng) < 0.01) y.row(t) = y.row(t - 1);  // held frames
+    for (int c = 0; c < D; ++c)
+      if (u(rng) < 0.02 / 3) y(t, c) += 0.5;  // spikes
+  }
+  for (auto _ : state) {
+    Track x = y;
+    benchmark::DoNotOptimize(repair_pose_outliers(x, 30.0));
+  }
+  state.SetItemsProcessed(state.iterations() * T);
+  state.SetLabel("20 joints");
+}
+BENCHMARK(BM_OutlierRepair)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
