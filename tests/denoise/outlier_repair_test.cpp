@@ -41,6 +41,7 @@ TEST(OutlierRepair, HeldFramesAreRebuiltAndOtherFramesKept) {
   const Track clean = smooth_track(120);
   Track held = clean;
   for (int t = 40; t < 48; ++t) held.row(t) = clean.row(39);
+  held(44, 3) += 1e-12;  // a file that wrote one of the held rotations another way (a 360-degree wrap) reads back this close
   Track repaired = held;
   const OutlierRepairCount count = repair_pose_outliers(repaired, 30.0);
   EXPECT_EQ(count.held_frames, 8);

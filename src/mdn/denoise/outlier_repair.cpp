@@ -10,18 +10,20 @@ namespace mdn {
 
 namespace {
 
+bool same_pose(const Track& pose, Eigen::Index a, Eigen::Index b) { return (pose.row(a) - pose.row(b)).cwiseAbs().maxCoeff() <= kHeldTolerance; }
+
 int repair_held_frames(Track& pose, double fps) {
   const Eigen::Index T = pose.rows();
   const Eigen::Index longest = std::max<Eigen::Index>(1, std::lround(fps));
   int repaired = 0;
   Eigen::Index r = 1;
   while (r < T) {
-    if (pose.row(r) != pose.row(r - 1)) {
+    if (!same_pose(pose, r, r - 1)) {
       ++r;
       continue;
     }
     const Eigen::Index first = r;
-    while (r < T && pose.row(r) == pose.row(r - 1)) ++r;
+    while (r < T && same_pose(pose, r, r - 1)) ++r;
     const Eigen::Index a = first - 1, b = r;  // the last good frame and the next one
     if (b >= T || b - first > longest) continue;
     const double n = static_cast<double>(b - a);

@@ -4,8 +4,9 @@
 //
 // Contract. The track is a body pose (continuous axis-angle, 3 columns per joint, radians) at
 // `fps`. In order:
-//  1. Held frames: a run of frames each exactly equal to the one before it (every column, bit for
-//     bit; captured motion never repeats a pose exactly) that ends within one second and before
+//  1. Held frames: a run of frames each equal to the one before it (every column within
+//     kHeldTolerance: captured motion never repeats a pose, and a file may write one rotation in
+//     two ways, such as 174.915 and -185.085 degrees) that ends within one second and before
 //     the track's last frame is a tracker that held its last good pose. Each column of the run is
 //     rebuilt by a cubic Hermite curve from the last good frame to the next one, with the
 //     velocities measured just outside the run. Longer runs and runs that reach the last frame
@@ -33,6 +34,7 @@
 
 namespace mdn {
 
+constexpr double kHeldTolerance = 1e-9;  // radians
 constexpr double kSpikeRatio = 8.0;
 constexpr double kSpikeFloor = 0.3;  // radians
 constexpr double kSpikeEcho = 0.25;
