@@ -61,8 +61,11 @@ void add_eval(CLI::App& app, Cli& cli) {
   cmd->add_option("--keypoints", opt->keypoints, "Instead of rotations: measure on 3D keypoint tracks of this layout (h36m-17, coco-17) made from the clips");
   cmd->add_option("--keypoint-noise", opt->keypoint_noise, "With --keypoints: gaussian | estimator (mdn noise --help)")->capture_default_str();
   cmd->add_option("--keypoint-sigma", opt->keypoint_sigma, "With --keypoints: jitter sigma, mm (default: the noise model's)");
+  const PinholeCamera camera;
   cmd->add_option("--keypoint-dims", opt->keypoint_dims,
-                  "With --keypoints: 3 (world, mm) or 2 (each window seen by a camera, f 1145 px, 5 m away, at a random azimuth; pixels, the noise imaged at 0.229 px/mm)")
+                  fmt::format("With --keypoints: 3 (world, mm) or 2 (each window seen by a camera, f {:.0f} px, {:.0f} m away, at a random azimuth; "
+                              "pixels, the noise imaged at {:.3f} px/mm)",
+                              camera.focal_px, camera.distance_mm / 1000, camera.pixels_per_mm()))
       ->capture_default_str();
   cmd->callback([opt, &cli] {
     if (!opt->clean.empty() && is_keypoint_path(opt->clean)) {

@@ -17,21 +17,24 @@ class RepairedMethod : public Method {
 
  protected:
   void run(const TrackView& in, TrackSpan out, const TrackInfo& info) const override {
-    if (!active_ || info.kind != TrackKind::BodyPose) {
-      inner_->denoise(in, out, info);
+    if (repairs(info)) {
+      out = inner_->denoise(repaired(Track(in), info), info);
       return;
     }
-    out = run_track(Track(in), info);
+    inner_->denoise(in, out, info);
   }
   Track run_track(const Track& in, const TrackInfo& info) const override {
-    if (!active_ || info.kind != TrackKind::BodyPose) return inner_->denoise(in, info);
-    Track repaired = in;
-    repair_pose_outliers(repaired, info.fps);
-    return inner_->denoise(repaired, info);
+    return repairs(info) ? inner_->denoise(repaired(in, info), info) : inner_->denoise(in, info);
   }
   std::unique_ptr<Stream> make_stream(const TrackInfo& info, int channels) const override { return inner_->open_stream(info, channels); }
 
  private:
+  bool repairs(const TrackInfo& info) const { return active_ && info.kind == TrackKind::BodyPose; }
+  static Track repaired(Track pose, const TrackInfo& info) {
+    repair_pose_outliers(pose, info.fps);
+    return pose;
+  }
+
   std::unique_ptr<const Method> inner_;
   std::string name_;
   bool active_;
