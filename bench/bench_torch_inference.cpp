@@ -4,12 +4,15 @@
 // sizes, random weights; counter `pytorch_fps`, 0 when /usr/bin/python3 with torch is absent).
 // (2) The shipped default model (models/mdn-denoiser.pt) on a whole 1800-frame track through
 // the windowed, cross-faded, test-time-augmented path users run; frames per second as items/s.
+// (3) The skeleton-agnostic model on a 22-joint skeleton and the keypoint model
+// (models/mdn-keypoints.pt) on a 17-point h36m-17 track, the same way (issue 16: 20,000 frames/s).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <fstream>
 #include <string>
 
+#include "mdn/core/keypoint_layouts.hpp"
 #include "mdn/nn/agnostic_model.hpp"
 #include "mdn/nn/denoiser_model.hpp"
 #include "mdn/nn/torch_threads.hpp"
@@ -136,6 +139,25 @@ void BM_AgnosticModelWholeTrack(benchmark::State& state) {
   state.SetLabel(std::to_string(sk.num_joints()) + " joints, " + (model.tta ? "with" : "without") + " test-time augmentation");
 }
 BENCHMARK(BM_AgnosticModelWholeTrack)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_KeypointModelWholeTrack(benchmark::State& state) {
+  set_torch_threads(1);
+  const std::string path = std::string(MDN_SOURCE_DIR) + "/models/mdn-keypoints.pt";
+  if (!std::ifstream(path)) {
+    state.SkipWithError("models/mdn-keypoints.pt is absent");
+    return;
+  }
+  const auto model = AgnosticModel::load(path);
+  const auto layout = named_layout("h36m-17", 3);
+  const int T = 1800, C = 3 * layout->num_points();
+  Track y(T, C);
+  for (int t = 0; t < T; ++t)
+    for (int d = 0; d < C; ++d) y(t, d) = 400 * std::sin(0.7 * d) + 80 * std::sin(0.05 * t * (1 + d % 5) + d) + 5 * std::cos(1.3 * t + d);
+  for (auto _ : state) benchmark::DoNotOptimize(model.denoise_keypoints(y, *layout));
+  state.SetItemsProcessed(state.iterations() * T);
+  state.SetLabel(std::to_string(layout->num_points()) + " points (h36m-17, 3D), " + (model.tta ? "with" : "without") + " test-time augmentation");
+}
+BENCHMARK(BM_KeypointModelWholeTrack)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -30,7 +30,7 @@ void add_eval(CLI::App& app, Cli& cli) {
     std::vector<std::string> denoised, labels, joints;
     ReadFlags flags;
     std::string keypoints, keypoint_noise = "estimator";
-    double keypoint_sigma = -1;
+    double keypoint_sigma = -1, keypoint_scale = 1;
     int keypoint_dims = 3;
     bool seams = false;
   };
@@ -61,6 +61,8 @@ void add_eval(CLI::App& app, Cli& cli) {
   cmd->add_option("--keypoints", opt->keypoints, "Instead of rotations: measure on 3D keypoint tracks of this layout (h36m-17, coco-17) made from the clips");
   cmd->add_option("--keypoint-noise", opt->keypoint_noise, "With --keypoints: gaussian | estimator (mdn noise --help)")->capture_default_str();
   cmd->add_option("--keypoint-sigma", opt->keypoint_sigma, "With --keypoints: jitter sigma, mm (default: the noise model's)");
+  cmd->add_option("--keypoint-scale", opt->keypoint_scale, "With --keypoints: the noise level, its jitter and drift times this (estimator at 1.5: an input MPJPE near 60 mm)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   const PinholeCamera camera;
   cmd->add_option("--keypoint-dims", opt->keypoint_dims,
                   fmt::format("With --keypoints: 3 (world, mm) or 2 (each window seen by a camera, f {:.0f} px, {:.0f} m away, at a random azimuth; "
@@ -142,6 +144,7 @@ void add_eval(CLI::App& app, Cli& cli) {
       }
       k.noise_name = opt->keypoint_noise;
       if (opt->keypoint_sigma >= 0) k.noise.sigma = opt->keypoint_sigma;
+      k.noise = scaled_keypoint_noise(k.noise, opt->keypoint_scale);
       k.dims = opt->keypoint_dims;
       const std::string md = keypoint_markdown(run_keypoint_evaluation(k));
       fmt::print("{}", md);

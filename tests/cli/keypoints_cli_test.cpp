@@ -14,17 +14,6 @@
 using namespace mdn::test;
 namespace fs = std::filesystem;
 
-namespace {
-
-// Runs python with numpy on `code`; asserts it exits 0 and returns its stdout.
-std::string numpy(const std::string& code) {
-  const RunResult r = run_shell("/usr/bin/python3 -c \"import numpy as np, json, glob, os\n" + code + "\"");
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  return r.out;
-}
-
-}  // namespace
-
 TEST(KeypointsCli, EveryArrayFormatRoundTripsThroughTheIdentityMethod) {
   if (!python_has("numpy")) GTEST_SKIP() << "/usr/bin/python3 has no numpy";
   const std::string d = temp_dir("kp_roundtrip");

@@ -64,7 +64,7 @@ TEST(Requirements, EachRuleNamesWhatIsWrong) {
   r.joints = {"a"};
   EXPECT_EQ(r.check(chain.description()), "");
   const Keypoints k(three_points(3), 30, 4);
-  EXPECT_EQ(r.check(k.description()), "the method does not take keypoints");
+  EXPECT_EQ(r.check(k.description()), "the method does not take keypoints (it takes rotations)");
   r.kinds = {ClipKind::Rotations, ClipKind::Keypoints};
   r.min_fps = 40;
   r.min_fps_reason = "cutoff 20 Hz is not below the Nyquist rate";

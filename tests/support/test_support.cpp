@@ -132,6 +132,12 @@ bool python_has(const std::string& module) {
   return run_shell("/usr/bin/python3 -c 'import " + module + "'").exit_code == 0;
 }
 
+std::string numpy(const std::string& code) {
+  const RunResult r = run_shell("/usr/bin/python3 -c \"import numpy as np, json, glob, os\n" + code + "\"");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return r.out;
+}
+
 void write_text(const std::string& path, const std::string& text) {
   std::ofstream f(path, std::ios::binary);
   f << text;

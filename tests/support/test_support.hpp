@@ -56,6 +56,9 @@ int free_tcp_port();
 
 /// Whether /usr/bin/python3 can import `module`.
 bool python_has(const std::string& module);
+/// Runs /usr/bin/python3 on `code` after `import numpy as np, json, glob, os`; expects (gtest) that
+/// it exits 0 and returns its stdout. `code` must not hold a double quote.
+std::string numpy(const std::string& code);
 
 void write_text(const std::string& path, const std::string& text);
 std::string read_text(const std::string& path);

@@ -5,7 +5,8 @@
 // without jitter); bad options exit 2. The skeleton-agnostic graph denoiser trains on two
 // skeletons in one run (CMU and Bandai folders, each split by its own rule) and serves a third;
 // fine-tuned from a model (--init) for streams, it streams another skeleton as `mdn stream` and
-// gives the same bytes offline.
+// gives the same bytes offline. Trained on keypoint tracks made from the same clips
+// (--keypoints), the graph network denoises a 2D track of another layout, and refuses rotations.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -118,6 +119,44 @@ TEST(DenoiserTraining, TheGraphDenoiserTrainsOnTwoSkeletonsAndServesAnUnseenOne)
   const RunResult den = run_mdn({"denoise", clip, clean, "--method", "neural", "--model", out + "/g.pt"});
   ASSERT_EQ(den.exit_code, 0) << den.err;
   EXPECT_EQ(read_bvh(clean).num_frames(), read_bvh(clip).num_frames());
+}
+
+TEST(DenoiserTraining, TheKeypointDenoiserTrainsOnMocapAndServesAnother2DLayout) {
+  MDN_REQUIRE_DATA(data);
+  if (!python_has("numpy")) GTEST_SKIP() << "/usr/bin/python3 has no numpy";
+  const std::string cmu = small_cmu_data(data), bandai = temp_dir("kp_bandaidata"), out = temp_dir("kp_graph_out");
+  for (const char* c : {"dataset-1_walk_active_001.bvh", "dataset-1_walk_happy_001.bvh", "dataset-1_walk_angry_001.bvh"})
+    fs::create_symlink(fs::absolute(fs::path(data) / "bandai" / c), fs::path(bandai) / c);
+  const RunResult t = run_mdn({"-q", "train-denoiser", "--arch", "graph", "--keypoints", "h36m-17", "--data", cmu, "--data", bandai,
+                               "--out", out + "/k.pt", "--epochs", "1", "--steps", "3", "--batch", "4", "--hidden", "8", "--layers", "1",
+                               "--two-d-share", "0.5", "--threads", "1"});
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  const auto side = nlohmann::json::parse(read_text(out + "/k.json"));
+  EXPECT_EQ(side.at("domain"), "keypoints");
+  EXPECT_EQ(side.at("trained_layout"), "h36m-17");
+  ASSERT_EQ(side.at("metrics").size(), 2u);
+  for (const auto& m : side.at("metrics")) {
+    EXPECT_GT(m.at("val_mpjpe_mm").get<double>(), 0) << m;
+    EXPECT_NEAR(m.at("val_noisy_mpjpe_mm").get<double>(), 60, 15) << "the validation noise: the estimator preset at 1.5x";
+  }
+  // A COCO-17 2D track (pixels, 25 frames, one point missing for a while): same shape, the
+  // missing point missing again, the rest finite and near the input.
+  numpy("t = np.arange(25)[:, None, None]; k = np.arange(17)[None, :, None]; c = np.arange(2)[None, None, :]\n"
+        "x = 300 + 120 * np.sin(1.3 * k + 2 * c) + 10 * np.sin(0.2 * t + k) + np.random.default_rng(1).normal(0, 2, (25, 17, 2))\n"
+        "x[5:9, 3] = np.nan\nnp.save('" + out + "/coco2d.npy', x)");
+  const RunResult den = run_mdn({"denoise", out + "/coco2d.npy", out + "/coco2d_out.npy", "--layout", "coco-17", "--dims", "2", "--method", "neural",
+                                 "--model", out + "/k.pt"});
+  ASSERT_EQ(den.exit_code, 0) << den.err;
+  EXPECT_EQ(numpy("a = np.load('" + out + "/coco2d.npy'); b = np.load('" + out + "/coco2d_out.npy')\n"
+                  "print(b.shape, np.isnan(b[5:9, 3]).all(), np.isfinite(np.delete(b.reshape(25 * 17, 2), [5 * 17 + 3, 6 * 17 + 3, 7 * 17 + 3, 8 * 17 + 3], 0)).all(), "
+                  "np.nanmax(np.abs(a - b)) < 100)"),
+            "(25, 17, 2) True True True\n");
+  const std::string bvh = data + "/other/animated_drawings/fair1_dab.bvh";
+  const RunResult rot = run_mdn({"denoise", bvh, out + "/no.bvh", "--method", "neural", "--model", out + "/k.pt"});
+  EXPECT_EQ(rot.exit_code, 2);
+  EXPECT_NE(rot.err.find(bvh), std::string::npos) << rot.err;
+  EXPECT_NE(rot.err.find("keypoint"), std::string::npos) << rot.err;
+  EXPECT_FALSE(fs::exists(out + "/no.bvh"));
 }
 
 namespace {

@@ -1,4 +1,5 @@
 #include "mdn/denoise/clip_denoise.hpp"
+#include "mdn/denoise/missing_points.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -98,38 +99,6 @@ Motion denoise_at_rate(const Method& d, const Motion& clip, const std::vector<in
     }
   }
   return out;
-}
-
-// Missing points (NaN) are filled per coordinate by linear interpolation between the nearest
-// frames where the point is seen (held at the ends) before the method runs, and are missing again
-// in the result: they shape nothing but their own gap. A point never seen stays NaN (its track
-// reaches the method as zeros). `work` holds the values as doubles with the gaps filled.
-template <typename T>
-void fill_missing_points(const T* in, std::vector<double>& work, int F, int P, int D) {
-  const auto missing = [&](int f, int k) {
-    const T* p = in + (static_cast<size_t>(f) * P + k) * D;
-    return std::any_of(p, p + D, [](T v) { return std::isnan(v); });
-  };
-  work.assign(in, in + static_cast<size_t>(F) * P * D);
-  for (int k = 0; k < P; ++k) {
-    std::vector<int> seen;
-    for (int f = 0; f < F; ++f)
-      if (!missing(f, k)) seen.push_back(f);
-    if (static_cast<int>(seen.size()) == F) continue;
-    for (int f = 0; f < F; ++f) {
-      if (!missing(f, k)) continue;
-      double* p = work.data() + (static_cast<size_t>(f) * P + k) * D;
-      if (seen.empty()) {
-        std::fill(p, p + D, 0.0);
-        continue;
-      }
-      const auto it = std::lower_bound(seen.begin(), seen.end(), f);
-      const int b = it == seen.end() ? seen.back() : *it, a = it == seen.begin() ? seen.front() : *(it - 1);
-      const double t = b == a ? 0.0 : static_cast<double>(f - a) / (b - a);
-      const T *pa = in + (static_cast<size_t>(a) * P + k) * D, *pb = in + (static_cast<size_t>(b) * P + k) * D;
-      for (int c = 0; c < D; ++c) p[c] = (1 - t) * pa[c] + t * pb[c];
-    }
-  }
 }
 
 template <typename T>

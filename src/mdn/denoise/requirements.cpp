@@ -11,7 +11,11 @@ namespace mdn {
 bool MethodRequirements::accepts(ClipKind k) const { return std::find(kinds.begin(), kinds.end(), k) != kinds.end(); }
 
 std::string MethodRequirements::check(const ClipDescription& d) const {
-  if (!accepts(d.kind)) return "the method does not take " + clip_kind_name(d.kind);
+  if (!accepts(d.kind)) {
+    std::string takes;
+    for (const ClipKind k : kinds) takes += (takes.empty() ? "" : " or ") + clip_kind_name(k);
+    return "the method does not take " + clip_kind_name(d.kind) + (takes.empty() ? "" : " (it takes " + takes + ")");
+  }
   if (d.kind == ClipKind::Rotations && d.skeleton)
     for (const auto& name : joints) {
       const int j = d.skeleton->find(name);

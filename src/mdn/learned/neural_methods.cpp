@@ -3,6 +3,8 @@
 // trained by `mdn train-denoiser`, given with --model). Each runs on its model's body joints at
 // its model's rate, in windows of its model's length (nn/denoiser_model.hpp); "mdn-agnostic" and any
 // model file whose sidecar says "agnostic" run on whatever skeleton the clip has (nn/agnostic_model.hpp).
+// "mdn-keypoints" (and any model file whose sidecar's domain is "keypoints") is the same network
+// over keypoint tracks: any layout, 2D or 3D, at the clip's own rate.
 #include "mdn/io/input_error.hpp"
 #include "mdn/learned/agnostic_stream.hpp"
 #include "mdn/learned/neural_stream.hpp"
@@ -61,9 +63,34 @@ class AgnosticMethod : public Method {
   MethodRequirements req_;
 };
 
+// The keypoint model: any layout's coordinates, given by the track's description.
+class KeypointNetMethod : public Method {
+ public:
+  KeypointNetMethod(std::string name, std::shared_ptr<const AgnosticModel> m) : name_(std::move(name)), model_(std::move(m)) {
+    req_.kinds = {ClipKind::Keypoints};
+    req_.window = model_->config().window;
+  }
+  std::string name() const override { return name_; }
+  const MethodRequirements& requirements() const override { return req_; }
+
+ protected:
+  void run(const TrackView& noisy, TrackSpan out, const TrackInfo& info) const override { out = run_track(Track(noisy), info); }
+  Track run_track(const Track& noisy, const TrackInfo& info) const override {
+    if (info.kind != TrackKind::Coordinates || !info.layout)
+      throw InputError(info.name, name_ + " denoises keypoint tracks (coordinates of a layout), not this track");
+    return model_->denoise_keypoints(noisy, *info.layout);
+  }
+
+ private:
+  std::string name_;
+  std::shared_ptr<const AgnosticModel> model_;
+  MethodRequirements req_;
+};
+
 std::unique_ptr<Method> trained_method(const std::string& name, const std::string& path, const ModelStore& store) {
   if (AgnosticModel::is_agnostic(path)) {
     auto model = shared_agnostic(path, store);
+    if (model->keypoints) return std::make_unique<KeypointNetMethod>(name, std::move(model));
     if (const int L = model->config().stream_lookahead; L >= 0) return make_agnostic_stream_method(name, std::move(model), L, path);
     return std::make_unique<AgnosticMethod>(name, std::move(model));
   }
@@ -87,6 +114,14 @@ void register_neural_methods(MethodRegistry& r) {
     info.repairs_outliers = name != "lstm-sinusoid";
     r.add(std::move(info));
   }
+  MethodInfo keypoints{"mdn-keypoints", "neural",
+                       "The learned keypoint denoiser: pose-estimator keypoints of any layout, 2D or 3D, at the clip's rate "
+                       "(models/mdn-keypoints.pt; see docs/models.md)",
+                       {}, {}, [](const MethodSpec&, const MethodContext&, const ModelStore& store) {
+                         return trained_method("mdn-keypoints", store.models_dir + "/mdn-keypoints.pt", store);
+                       }};
+  keypoints.shipped_model = "mdn-keypoints.pt";
+  r.add(std::move(keypoints));
   MethodInfo stream{"mdn-stream", "neural",
                     "The learned streaming denoiser for the CMU skeleton: frame t out once frame t + lookahead is in "
                     "(models/mdn-stream-L<k>.pt, the largest k <= lookahead; see docs/streaming.md)",

@@ -7,6 +7,7 @@
 #include "mdn/io/input_error.hpp"
 #include "mdn/io/skeleton_json.hpp"
 #include "mdn/nn/denoiser_model.hpp"
+#include "mdn/nn/keypoint_windows.hpp"
 #include "mdn/nn/prior.hpp"
 
 namespace mdn {
@@ -44,6 +45,7 @@ AgnosticModel AgnosticModel::load(const std::string& path) {
   try {
     m.net = AgnosticNet(AgnosticNetConfig::from_json(m.sidecar.at("config")));
     m.tta = m.sidecar.value("inference", nlohmann::json::object()).value("tta", false);
+    m.keypoints = m.sidecar.value("domain", "rotations") == "keypoints";
   } catch (const std::exception& e) {
     throw InputError(side, std::string("bad denoiser sidecar: ") + e.what());
   }
@@ -90,6 +92,26 @@ PoseMatrix AgnosticModel::denoise(const PoseMatrix& noisy, const Skeleton& skele
                               res.push_back(std::move(y));
                             }
                             return res;
+                          }));
+}
+
+Track AgnosticModel::denoise_keypoints(const Track& noisy, const KeypointLayout& layout) const {
+  const int T = config().window, D = layout.dims();
+  const JointGraph graph = JointGraph::of(layout);
+  AgnosticNet n = net;
+  return denoise_windowed(noisy, T, T / 3, BatchWindowFunction([&](const std::vector<Track>& ws) {
+                            torch::NoGradGuard ng;
+                            const int64_t W = static_cast<int64_t>(ws.size());
+                            std::vector<Track> batch(ws.begin(), ws.end());
+                            if (tta)
+                              for (const auto& w : ws) batch.push_back(w.colwise().reverse());
+                            const KeypointFrames c = canonical_keypoints(batch, D, graph);
+                            auto z = n->forward(c.windows, graph);
+                            std::vector<Track> est = keypoints_from_canonical(c, z);
+                            if (tta)
+                              for (int64_t i = 0; i < W; ++i) est[i] = 0.5 * (est[i] + est[W + i].colwise().reverse());
+                            est.resize(W);
+                            return est;
                           }));
 }
 

@@ -9,14 +9,19 @@
 // tracks shorter than a window are reflected up to one. With test-time augmentation (`tta`,
 // the sidecar's "inference"), each window also runs time-reversed and the two are averaged.
 // The estimate of each joint and frame is the axis-angle vector nearest the noisy one.
+// A keypoint model (sidecar "domain": "keypoints", `mdn train-denoiser --keypoints LAYOUT`) is the
+// same network over keypoint windows (nn/keypoint_windows.hpp): `denoise_keypoints` runs a
+// track of any layout (frames x points dims, 2D or 3D, no NaN) through the same windows.
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "mdn/core/keypoint_layout.hpp"
 #include "mdn/core/skeleton.hpp"
 #include "mdn/data/pose_vector.hpp"
+#include "mdn/filters/track.hpp"
 #include "mdn/nn/agnostic_net.hpp"
 
 namespace mdn {
@@ -25,6 +30,7 @@ struct AgnosticModel {
   AgnosticNet net{nullptr};
   nlohmann::json sidecar;
   bool tta = false;
+  bool keypoints = false;  // the sidecar's "domain": "keypoints"
 
   const AgnosticNetConfig& config() const { return net->config(); }
   /// Whether the sidecar at `model_path`'s is an agnostic model's.
@@ -32,6 +38,7 @@ struct AgnosticModel {
   static AgnosticModel load(const std::string& model_path);
   void save(const std::string& model_path) const;
   PoseMatrix denoise(const PoseMatrix& noisy, const Skeleton& skeleton, const std::vector<int>& joints) const;
+  Track denoise_keypoints(const Track& noisy, const KeypointLayout& layout) const;
 };
 
 }  // namespace mdn

@@ -174,7 +174,8 @@ torch::Tensor AgnosticNetImpl::forward(const CanonicalWindows& c, const JointGra
   std::vector<torch::Tensor> parts = {z};
   if (config_.base_sigma > 0) parts.push_back(base);
   parts.push_back(spread.unsqueeze(1).expand({B, T, K, 3}));
-  parts.push_back(g.features.unsqueeze(0).unsqueeze(0).expand({B, T, K, JointGraph::kFeatures}));
+  parts.push_back(c.features.defined() ? c.features.unsqueeze(1).expand({B, T, K, JointGraph::kFeatures})
+                                       : g.features.unsqueeze(0).unsqueeze(0).expand({B, T, K, JointGraph::kFeatures}));
   auto feat = torch::cat(parts, -1);
   auto h = linear(*in_proj, feat);                                        // [B, T, K, H]
   const auto zero_row = torch::zeros({B, T, 1, H});

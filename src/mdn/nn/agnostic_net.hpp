@@ -22,7 +22,8 @@
 //    > 0, its input smoothed along time by a Gaussian of that many frames (half-sample
 //    reflection at the window's ends, filters/gaussian_filter.hpp), which it then sees as well:
 //    the network starts as that filter and learns what it gets wrong.
-// Windows of any length work; the model is trained and run on `window` frames at `fps`. A model
+// The same network reads keypoint windows (nn/keypoint_windows.hpp: coordinates in each window's
+// own frame, the layout's bone tree as the graph). Windows of any length work; the model is trained and run on `window` frames at `fps`. A model
 // trained for streams (`stream_lookahead`) is run on the window that ends `l` frames after the
 // frame it estimates.
 #pragma once
@@ -62,6 +63,7 @@ struct CanonicalWindows {
   torch::Tensor axes;    // [B, K, 3, 3] principal axes (columns), right-handed
   torch::Tensor z;       // [B, T, K, 3] coordinates of log(mean^-1 R_t) in those axes
   torch::Tensor spread;  // [B, K, 3] standard deviation along each axis
+  torch::Tensor features;  // [B, K, kFeatures] per window, replacing the graph's; undefined: the graph's
 };
 CanonicalWindows canonical_windows(const std::vector<PoseMatrix>& windows);
 /// The rotations [B, T, K, 4] of coordinates `z` in the frames of `c` (differentiable in z).

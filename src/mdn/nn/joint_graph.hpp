@@ -11,12 +11,17 @@
 // children's offsets over the figure's size, size of its body subtree over K. The figure's size is
 // the longest chain of bone lengths from the first joint that branches to a leaf: unlike the rest
 // pose's extent, it does not change when an exporter turns the joints' frames.
+// `of(layout)` is the same graph over a keypoint layout's bone tree (each bone's first point the
+// parent; points in no bone stand alone): a layout carries no rest offsets, so its two length
+// features are 0 here, and the keypoint windows measure them on each window instead
+// (nn/keypoint_windows.hpp).
 #pragma once
 
 #include <torch/torch.h>
 
 #include <vector>
 
+#include "mdn/core/keypoint_layout.hpp"
 #include "mdn/core/skeleton.hpp"
 
 namespace mdn {
@@ -30,6 +35,7 @@ struct JointGraph {
   std::vector<int> leaves;  // graph indices of the leaf joints
 
   static JointGraph of(const Skeleton& skeleton, const std::vector<int>& body_joints);
+  static JointGraph of(const KeypointLayout& layout);
 };
 
 }  // namespace mdn

@@ -57,6 +57,15 @@ KeypointNoiseSpec keypoint_noise_preset(const std::string& name) {
   throw std::invalid_argument("expected gaussian or estimator for keypoints, found '" + name + "'");
 }
 
+KeypointNoiseSpec scaled_keypoint_noise(KeypointNoiseSpec s, double sigma_scale, double rate_scale) {
+  s.sigma *= sigma_scale;
+  s.drift_sigma *= sigma_scale;
+  s.outlier_probability *= rate_scale;
+  s.swap_probability *= rate_scale;
+  s.missing_probability *= rate_scale;
+  return s;
+}
+
 std::string describe(const KeypointNoiseSpec& s) {
   return fmt::format("keypoint noise: jitter {:g}, drift {:g} over {:g} s, outliers {:g} x {:g}, swaps {:g} (up to {} frames), missing {:g} (up to {} frames)",
                      s.sigma, s.drift_sigma, s.drift_time, s.outlier_probability, s.outlier_magnitude, s.swap_probability, s.swap_max_frames,

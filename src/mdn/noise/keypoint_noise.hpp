@@ -35,6 +35,10 @@ struct KeypointNoiseSpec {
 
 /// "gaussian" (jitter only) or "estimator" (the preset above); std::invalid_argument otherwise.
 KeypointNoiseSpec keypoint_noise_preset(const std::string& name);
+/// `spec` with its jitter and drift sigmas times `sigma_scale` and its outlier, swap and missing
+/// rates times `rate_scale` (a noise level: the estimator preset at 1.5 gives an input MPJPE
+/// near 60 mm on the shared clips).
+KeypointNoiseSpec scaled_keypoint_noise(KeypointNoiseSpec spec, double sigma_scale, double rate_scale = 1.0);
 std::string describe(const KeypointNoiseSpec& spec);
 
 /// Pairs (left, right) of points of the layout that name the two sides of one limb joint.

@@ -15,6 +15,7 @@
 #include "mdn/nn/torch_threads.hpp"
 #include "mdn/noise/noise_model.hpp"
 #include "mdn/train/agnostic_trainer.hpp"
+#include "mdn/train/keypoint_trainer.hpp"
 #include "mdn/train/checkpoint.hpp"
 #include "mdn/train/data_parallel.hpp"
 #include "mdn/train/training_windows.hpp"
@@ -83,7 +84,8 @@ ValFigures validate(DenoiserNet& net, const TorchFk& fk, const torch::Tensor& no
 }  // namespace
 
 DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
-  if (o.net.arch == "graph") return train_agnostic_denoiser(o);
+  if (o.net.arch == "graph") return o.keypoints.empty() ? train_agnostic_denoiser(o) : train_keypoint_denoiser(o);
+  if (!o.keypoints.empty()) throw InputError("--keypoints", "trains a graph model (--arch graph) on keypoints");
   if (o.stream) throw InputError("--stream", "trains a graph model for streams (--arch graph); a gru-stream model is one already");
   if (!o.init.empty()) throw InputError("--init", "fine-tunes a graph model (--arch graph) for now");
   const auto t0 = std::chrono::steady_clock::now();

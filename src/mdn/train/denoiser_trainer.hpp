@@ -39,6 +39,8 @@ struct DenoiserTrainOptions {
   std::string temporal = "fc";  // graph: conv | fc (the shipped mdn-agnostic: fc)
   bool stream = false;  // graph: train for streams of lookahead 0..net.lookahead (nn/agnostic_net.hpp)
   std::string init;     // graph: start from this trained model's weights and shape (fine-tuning)
+  std::string keypoints;  // graph: train on keypoint tracks of this layout made from the clips (train/keypoint_trainer.hpp)
+  double two_d_share = 0.3;  // keypoints: the fraction of steps whose windows are seen by a camera (2D, pixels)
   DenoiserNetConfig net;
   int epochs = 60;
   int steps = 200;  // per epoch
