@@ -60,17 +60,27 @@ if want feet; then
     --markdown "$out/feet_bandai.md" > /dev/null
 fi
 if want keypoints; then
+  # The learned keypoint model's rows, where it ships (trained on h36m-17 alone: coco-17 is a layout it never saw).
+  kp_methods="noisy,gaussian,savgol,butterworth,one-euro,laplacian"
+  [ -f models/mdn-keypoints.pt ] && kp_methods="$kp_methods,mdn-keypoints"
   rm -f "$out/keypoints.md"
   for d in "$data" "$bandai"; do
     for layout in h36m-17 coco-17; do
-      "$mdn" -q eval --data "$d" --keypoints "$layout" --methods noisy,gaussian,savgol,butterworth,one-euro,laplacian >> "$out/keypoints.md"
+      "$mdn" -q eval --data "$d" --keypoints "$layout" --methods "$kp_methods" >> "$out/keypoints.md"
       echo >> "$out/keypoints.md"
+    done
+  done
+  rm -f "$out/keypoints_levels.md"
+  for d in "$data" "$bandai"; do
+    for scale in 0.5 1.5 2.5; do
+      "$mdn" -q eval --data "$d" --keypoints h36m-17 --keypoint-scale "$scale" --methods "$kp_methods" >> "$out/keypoints_levels.md"
+      echo >> "$out/keypoints_levels.md"
     done
   done
   rm -f "$out/keypoints_2d.md"
   for d in "$data" "$bandai"; do
     for layout in h36m-17 coco-17; do
-      "$mdn" -q eval --data "$d" --keypoints "$layout" --keypoint-dims 2 --methods noisy,gaussian,savgol,butterworth,one-euro,laplacian >> "$out/keypoints_2d.md"
+      "$mdn" -q eval --data "$d" --keypoints "$layout" --keypoint-dims 2 --methods "$kp_methods" >> "$out/keypoints_2d.md"
       echo >> "$out/keypoints_2d.md"
     done
   done
@@ -200,15 +210,20 @@ streaming_tables() {  # PREFIX: the summary over the lookaheads, then each table
   echo
   echo "## Keypoint tracks (3D, from the clips' joint positions; estimator-like noise)"
   echo
-  echo "Layouts and noise in docs/formats.md (\`mdn eval --keypoints LAYOUT\`). Classical filters only: no learned keypoint"
-  echo "model ships yet. \"affected MPJPE\": the point-frames the noise swapped left for right or missed, alone."
+  echo "Layouts and noise in docs/formats.md (\`mdn eval --keypoints LAYOUT\`). mdn-keypoints is the learned keypoint model"
+  echo "(docs/models.md), trained on h36m-17 tracks of the CMU and Bandai training clips: the coco-17 tables are a layout it never"
+  echo "saw. \"affected MPJPE\": the point-frames the noise swapped left for right or missed, alone."
   echo
   show keypoints
+  echo
+  echo "Noise levels (h36m-17): the estimator noise's jitter and drift at 0.5x, 1.5x and 2.5x (\`--keypoint-scale\`), inputs of about 20, 60 and 100 mm."
+  echo
+  show keypoints_levels
   echo
   echo "## Keypoint tracks in 2D (pixels: each window seen by a camera, docs/formats.md)"
   echo
   echo "The same windows and noise as above, imaged by a Human3.6M-like camera 5 m away at a random azimuth per window"
-  echo "(\`mdn eval --keypoints LAYOUT --keypoint-dims 2\`). Classical filters only."
+  echo "(\`mdn eval --keypoints LAYOUT --keypoint-dims 2\`). The same mdn-keypoints model as in 3D."
   echo
   show keypoints_2d
   echo

@@ -134,6 +134,7 @@ void add_eval(CLI::App& app, Cli& cli) {
       k.seed = opt->o.seed;
       k.windows = opt->o.windows;
       k.length = opt->o.length;
+      k.split = opt->o.split;
       k.registry = &cli.registry;
       k.context = method_context(opt->models);
       k.quiet = cli.quiet;
@@ -146,9 +147,17 @@ void add_eval(CLI::App& app, Cli& cli) {
       if (opt->keypoint_sigma >= 0) k.noise.sigma = opt->keypoint_sigma;
       k.noise = scaled_keypoint_noise(k.noise, opt->keypoint_scale);
       k.dims = opt->keypoint_dims;
-      const std::string md = keypoint_markdown(run_keypoint_evaluation(k));
+      const KeypointTable table = run_keypoint_evaluation(k);
+      const std::string md = keypoint_markdown(table);
       fmt::print("{}", md);
       if (!opt->md_out.empty()) write_file_atomically(opt->md_out, md);
+      if (!opt->json_out.empty()) {
+        nlohmann::json rows = nlohmann::json::array();
+        for (const auto& r : table.rows)
+          rows.push_back({{"method", r.method}, {"chosen", r.chosen}, {"mpjpe", r.metrics.mpjpe}, {"pa_mpjpe", r.metrics.pa_mpjpe}, {"accel", r.metrics.accel},
+                          {"bone_std", r.metrics.bone_std}, {"affected_mpjpe", r.affected_mpjpe}, {"unit", table.unit}});
+        write_json_file(opt->json_out, {{"protocol", "keypoints"}, {"title", table.title}, {"rows", rows}});
+      }
       return;
     }
     if (opt->o.methods.empty()) throw InputError("--methods", "no method given");

@@ -25,6 +25,7 @@ void add_train_denoiser(CLI::App& app, Cli& cli) {
   cmd->add_option("--init", opt->o.init, "graph: start from this trained model's weights (its shape too: fine-tuning on your data, or for streams)");
   cmd->add_option("--keypoints", opt->o.keypoints, "graph: a keypoint denoiser, trained on tracks of this layout (h36m-17, coco-17) made from the clips; it serves any layout, 2D or 3D");
   cmd->add_option("--two-d-share", opt->o.two_d_share, "graph with --keypoints: the fraction of steps seen by a camera (2D, pixels)")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--layout-share", opt->o.layout_share, "graph with --keypoints: the fraction of steps on a random layout of the skeleton's own joints (so that it learns no one layout)")->check(CLI::Range(0.0, 1.0))->capture_default_str();
   cmd->add_option("--kernel", opt->o.kernel, "graph: width of the temporal convolutions (odd)")->capture_default_str();
   cmd->add_option("--temporal", opt->o.temporal, "graph: temporal layer, conv (dilated depthwise convolution) or fc (a T x T mixing of the window)")->capture_default_str();
   cmd->add_option("--out", opt->o.out, "Model path (NAME.pt; NAME.json beside it)")->required();

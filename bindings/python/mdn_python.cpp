@@ -116,7 +116,7 @@ py::array_t<double> denoise_keypoints(const py::array_t<T, py::array::c_style | 
                                       std::optional<py::array_t<double>> into) {
   const int F = static_cast<int>(a.shape(0)), P = static_cast<int>(a.shape(1)), D = static_cast<int>(a.shape(2));
   const auto l = mdn::resolve_layout(layout.value_or(""), P, D, "array");
-  const std::string spec = method ? *method : mdn::choose_default_method(library().registry, mdn::Clip(mdn::Keypoints(l, fps, 0))).method;
+  const std::string spec = method ? *method : mdn::choose_default_method(library().registry, mdn::Clip(mdn::Keypoints(l, fps, F))).method;  // the frame count decides too
   const auto m = make_method(spec);
   py::array_t<double> out = into ? *into : py::array_t<double>({F, P, D});
   if (into) {

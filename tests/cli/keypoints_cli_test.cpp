@@ -56,7 +56,7 @@ TEST(KeypointsCli, OpenPoseFolderKeepsEveryFileButTheFollowedPersonsPoints) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = run_mdn({"denoise", in, d + "/smooth", "--layout", "body_25b", "--fps", "60"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("gaussian:sigma=3.5"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("gaussian:sigma=3.5"), std::string::npos) << r.err;  // the default: no layout the keypoint model was measured on
   // Identity: the same JSON, key order and numbers. Smoothed: confidences, other people and missing
   // points as read; the followed person (the rule of io/keypoint_files.hpp, again in Python) with
   // a second difference less than half the input's, and close to the input.
@@ -81,6 +81,30 @@ TEST(KeypointsCli, OpenPoseFolderKeepsEveryFileButTheFollowedPersonsPoints) {
       "print(same, keys, other_same, conf_same, bool((a[~ok] == b[~ok]).all()))\n"
       "print(v(b) < 0.5 * v(a), np.nanmedian(np.where(ok[:, :, None], np.abs(a[:, :, :2] - b[:, :, :2]), np.nan)) < 5)");
   EXPECT_EQ(out, "True True True True True\nTrue True\n");
+}
+
+TEST(KeypointsCli, TheDefaultIsTheLearnedModelOnTheLayoutsItWasMeasuredOn) {
+  if (!python_has("numpy")) GTEST_SKIP() << "/usr/bin/python3 has no numpy";
+  if (!file_exists(std::string(MDN_SOURCE_DIR) + "/models/mdn-keypoints.pt")) GTEST_SKIP() << "models/mdn-keypoints.pt is absent";
+  const std::string d = temp_dir("kp_default");
+  numpy("r = np.random.default_rng(2); t = np.arange(40)[:, None, None] / 30.0; k = np.arange(17)[None, :, None]; c = np.arange(3)[None, None, :]\n"
+        "x = 400 * np.sin(1.7 * k + 2.1 * c) + 60 * np.sin(2 * t + k + c) + r.normal(0, 10, (40, 17, 3))\n"
+        "np.save('" + d + "/h36m.npy', x); np.save('" + d + "/short.npy', x[:6]); np.save('" + d + "/coco.npy', x); np.save('" + d + "/smpl.npy', np.concatenate([x, x[:, :7]], 1))");
+  RunResult r = run_mdn({"denoise", d + "/h36m.npy", d + "/h36m_out.npy", "--layout", "h36m-17"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("denoise: mdn-keypoints (default"), std::string::npos) << r.err;
+  r = run_mdn({"denoise", d + "/short.npy", d + "/short_out.npy", "--layout", "h36m-17"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("denoise: gaussian:sigma=1.75 (default: a Gaussian of 0.058 s: 6 frames are too few"), std::string::npos) << r.err;
+  r = run_mdn({"denoise", d + "/coco.npy", d + "/coco_out.npy", "--layout", "coco-17"});  // measured, never trained on
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("denoise: mdn-keypoints (default"), std::string::npos) << r.err;
+  r = run_mdn({"denoise", d + "/smpl.npy", d + "/smpl_out.npy", "--layout", "smpl-24"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("denoise: gaussian:sigma=1.75 (default: a Gaussian of 0.058 s: the keypoint model was not measured on the smpl-24 layout"), std::string::npos) << r.err;
+  // By name, the model serves a layout it was neither trained nor measured on.
+  r = run_mdn({"denoise", d + "/smpl.npy", d + "/smpl_named.npy", "--layout", "smpl-24", "--method", "mdn-keypoints"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
 TEST(KeypointsCli, BadInputGetsOneLineAndWritesNothing) {
@@ -142,7 +166,9 @@ TEST(KeypointsCli, EstimatorNoiseThenDenoiseThenEvalAgreesWithNumpy) {
         "np.save('" + d + "/clean.npy', rest + 0.1 * np.sin(2 * np.pi * 0.7 * t + np.arange(17)[None, :, None]) + np.array([0.5, 0, 0]) * t)");
   RunResult r = run_mdn({"noise", d + "/clean.npy", d + "/noisy.npy", "--model", "estimator", "--seed", "4", "--layout", "h36m-17", "--fps", "30"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = run_mdn({"denoise", d + "/noisy.npy", d + "/den.npy", "--layout", "h36m-17", "--fps", "30"});
+  // The Gaussian by name: these 17 points swing each on its own, not a body (the learned default
+  // for h36m-17 assumes one, and on this track it is worse than its input: docs/models.md).
+  r = run_mdn({"denoise", d + "/noisy.npy", d + "/den.npy", "--layout", "h36m-17", "--fps", "30", "--method", "gaussian:sigma=1.75"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = run_mdn({"-q", "eval", "--clean", d + "/clean.npy", "--noisy", d + "/noisy.npy", "--denoised", d + "/den.npy", "--labels", "gaussian",
                "--layout", "h36m-17", "--json", d + "/eval.json"});

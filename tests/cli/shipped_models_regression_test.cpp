@@ -1,12 +1,14 @@
 // ACL-style regression of the shipped models: each entry of models/regression.json names a model,
 // the command that measures it on the test split (`mdn eval` on the paper protocol of its "data"
 // folder, CMU unless it says otherwise, streaming at "streaming" frames of lookahead where it
-// says so, or `mdn eval-prior`), and the largest figures it may show. A retrained or edited model that measures
+// says so; `mdn eval --keypoints LAYOUT` at the estimator noise times "noise_scale" for a keypoint
+// model; or `mdn eval-prior`), and the largest figures it may show. A retrained or edited model that measures
 // worse fails here. Skipped when the shared data is absent.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <set>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +17,12 @@
 using namespace mdn::test;
 
 namespace {
+
+std::string fmt_number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
 
 const std::string kModels = std::string(MDN_SOURCE_DIR) + "/models";
 
@@ -58,6 +66,9 @@ TEST(ShippedModels, TestSplitFiguresStayWithinTheirThresholds) {
     RunResult r;
     if (entry.at("measure") == "eval-prior") {
       r = run_mdn({"-q", "eval-prior", "--model", path, "--data", data + "/" + entry.value("data", "cmu"), "--json", json});
+    } else if (entry.at("measure") == "eval-keypoints") {  // keypoint tracks of a layout made from the test clips
+      r = run_mdn({"-q", "eval", "--data", data + "/" + entry.value("data", "cmu"), "--keypoints", entry.at("layout").get<std::string>(), "--keypoint-scale",
+                   fmt_number(entry.value("noise_scale", 1.0)), "--methods", entry.at("method").get<std::string>(), "--model", path, "--json", json});
     } else {
       std::vector<std::string> args = {"-q", "eval", "--data", data + "/" + entry.value("data", "cmu"), "--protocol", "paper", "--methods",
                                        entry.at("method").get<std::string>(), "--model", path, "--json", json};

@@ -27,9 +27,19 @@ std::string not_humanoid_reason(const Skeleton& sk, const std::vector<int>& body
 }
 
 DefaultChoice choose_default_method(const MethodRegistry& registry, const Clip& clip) {
-  if (clip.kind() != ClipKind::Rotations)
-    return {fmt::format("gaussian:sigma={:g}", 1.75 * clip.fps() / 30.0),
-            "a Gaussian of 0.058 s, the rotation tables' best on validation at 30 fps: no learned keypoint model ships yet"};
+  if (clip.kind() != ClipKind::Rotations) {
+    const std::string gaussian = fmt::format("gaussian:sigma={:g}", 1.75 * clip.fps() / 30.0);
+    if (!registry.available("mdn-keypoints"))
+      return {gaussian, "a Gaussian of 0.058 s, the rotation tables' best on validation at 30 fps: the keypoint model is not installed"};
+    const std::string layout = clip.keypoints().layout().name();
+    const auto model = registry.make("mdn-keypoints");
+    const auto& measured = model->requirements().default_layouts;
+    if (std::find(measured.begin(), measured.end(), layout) == measured.end())
+      return {gaussian, "a Gaussian of 0.058 s: the keypoint model was not measured on the " + layout + " layout (--method mdn-keypoints runs it)"};
+    if (clip.num_frames() < kMinModelFrames)
+      return {gaussian, fmt::format("a Gaussian of 0.058 s: {} frames are too few for the keypoint model", clip.num_frames())};
+    return {"mdn-keypoints", "the learned keypoint model, measured on the " + layout + " layout"};
+  }
   const Motion& m = clip.motion();
   if (registry.available("mdn-denoiser") && registry.make("mdn-denoiser")->requirements().check(clip.description()).empty())
     return {"mdn-denoiser", "the CMU-skeleton model: the clip has its joints"};

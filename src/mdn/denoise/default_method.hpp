@@ -8,10 +8,14 @@
 //     a human figure (`not_humanoid_reason` is empty) with at least `kMinModelFrames` frames at
 //     the model's rate;
 //  3. otherwise the best classical filter, "laplacian:lambda=0.5";
-//  keypoint clips (until a learned keypoint model ships): the Gaussian the rotation tables chose
-//  on validation, 1.75 frames at 30 fps, scaled to the clip's rate ("gaussian:sigma=3.5" at 60
-//  fps): unlike the Laplacian-L1's lambda it does not depend on the coordinates' unit (pixels,
-//  metres, millimetres).
+//  keypoint clips: "mdn-keypoints", the learned keypoint model (2D or 3D), when its model is
+//  there, the clip's layout is one it was measured on against the classical filters
+//  (`default_layouts`, from its sidecar: h36m-17, which it was trained on, and coco-17, which it
+//  never saw; a layout without ground truth to measure on, such as OpenPose's, is not) and the
+//  clip has at least `kMinModelFrames` frames; otherwise the Gaussian the
+//  rotation tables chose on validation, 1.75 frames at 30 fps, scaled to the clip's rate
+//  ("gaussian:sigma=3.5" at 60 fps): unlike the Laplacian-L1's lambda it does not depend on the
+//  coordinates' unit (pixels, metres, millimetres).
 // `reason` says which rule chose it, in words, for the command's one-line summary.
 #pragma once
 

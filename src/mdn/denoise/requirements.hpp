@@ -34,6 +34,10 @@ struct MethodRequirements {
   int window = 0;
   /// Streaming methods: frames between a pushed frame and its estimate (0: causal); -1: no stream.
   int lookahead = -1;
+  /// Learned keypoint methods: the layouts the default method may choose it for
+  /// (denoise/default_method.hpp), those it was measured on against the classical filters; it
+  /// serves any layout by name. Empty: not such a method.
+  std::vector<std::string> default_layouts;
 
   bool streams() const { return lookahead >= 0; }
   bool accepts(ClipKind k) const;

@@ -31,7 +31,8 @@ Keypoints project_to_camera(const Keypoints& world, const UpAxis& up, const Pinh
   const Eigen::Vector3d forward = -towards_camera;
   const Eigen::Vector3d right = forward.cross(upv);
 
-  Keypoints out(named_layout(world.layout().name(), 2), world.fps(), T, world.has_confidence());
+  const KeypointLayout& l = world.layout();  // the same points and bones, in 2D (any layout, named or not)
+  Keypoints out(std::make_shared<const KeypointLayout>(l.name(), l.point_names(), 2, l.bones()), world.fps(), T, world.has_confidence());
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (int f = 0; f < T; ++f)
     for (int k = 0; k < P; ++k) {

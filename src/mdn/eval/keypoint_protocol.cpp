@@ -79,14 +79,15 @@ KeypointTable run_keypoint_evaluation(const KeypointEvalOptions& o) {
   if (!o.registry) throw std::logic_error("run_keypoint_evaluation: no registry");
   if (o.dims != 2 && o.dims != 3) throw InputError("--keypoint-dims", fmt::format("must be 2 or 3, not {}", o.dims));
   const SplitClips clips = load_split_clips(o.data, true, o.quiet);
-  const auto val = windows_of(clips.validation, o), test = windows_of(clips.test, o);
+  if (o.split != "test" && o.split != "validation") throw InputError("--split", "expected test or validation, found '" + o.split + "'");
+  const auto val = windows_of(clips.validation, o), test = o.split == "validation" ? val : windows_of(clips.test, o);
   KeypointTable t;
   t.unit = o.dims == 2 ? "px" : "mm";
   const std::string seen = o.dims == 2 ? fmt::format("2D, px: a {:.0f} px camera {:.0f} m away at a random azimuth, the noise in mm at the subject x {:.3f} px/mm",
                                                       o.camera.focal_px, o.camera.distance_mm / 1000, o.camera.pixels_per_mm())
                                        : std::string("3D, mm");
-  t.title = fmt::format("{} keypoints from {} ({}), {}: {} ({} windows of {} frames, seed {})", o.layout, o.data, seen, o.noise_name, describe(o.noise),
-                        test.size(), o.length, o.seed);
+  t.title = fmt::format("{} keypoints from {} ({}), {}: {} ({} {}windows of {} frames, seed {})", o.layout, o.data, seen, o.noise_name, describe(o.noise),
+                        test.size(), o.split == "validation" ? "validation " : "", o.length, o.seed);
   Progress bar("eval keypoints", static_cast<long>(o.methods.size()), o.quiet);
   long step = 0;
   for (const auto& name : o.methods) {

@@ -7,7 +7,8 @@
 // seed * 1000003 + 17 + i (noise/keypoint_noise.hpp). Each method given without parameters is
 // tuned on the validation windows by the lowest MPJPE; every method is then measured on the test
 // windows (metrics of eval/keypoint_metrics.hpp, averaged over windows), and on the point-frames
-// the noise swapped or missed alone ("affected MPJPE").
+// the noise swapped or missed alone ("affected MPJPE"). With `split` "validation" the rows are
+// measured on the validation windows instead (the tuned filters on their tuning windows).
 // With `dims` 2, each window's 3D track is first seen by `camera` (eval/camera_projection.hpp)
 // from an azimuth drawn for that window (uniform, seed seed * 1000003 + 29 + i), and the noise,
 // still given in mm at the subject, is imaged at the camera's scale (pixels_per_mm): the tables
@@ -33,6 +34,7 @@ struct KeypointEvalOptions {
   PinholeCamera camera;
   unsigned long long seed = 0;
   int windows = 100, length = 60;
+  std::string split = "test";  // "validation": measured on the tuning windows (to choose among models without test)
   const MethodRegistry* registry = nullptr;
   MethodContext context;
   bool quiet = false;

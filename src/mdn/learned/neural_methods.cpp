@@ -69,6 +69,8 @@ class KeypointNetMethod : public Method {
   KeypointNetMethod(std::string name, std::shared_ptr<const AgnosticModel> m) : name_(std::move(name)), model_(std::move(m)) {
     req_.kinds = {ClipKind::Keypoints};
     req_.window = model_->config().window;
+    const auto& side = model_->sidecar;
+    if (side.contains("default_layouts")) req_.default_layouts = side.at("default_layouts").get<std::vector<std::string>>();
   }
   std::string name() const override { return name_; }
   const MethodRequirements& requirements() const override { return req_; }

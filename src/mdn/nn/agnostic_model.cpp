@@ -99,19 +99,21 @@ Track AgnosticModel::denoise_keypoints(const Track& noisy, const KeypointLayout&
   const int T = config().window, D = layout.dims();
   const JointGraph graph = JointGraph::of(layout);
   AgnosticNet n = net;
+  // Batches of a few windows: their activations stay in cache (a whole clip's do not).
+  constexpr size_t kBatch = 8;
   return denoise_windowed(noisy, T, T / 3, BatchWindowFunction([&](const std::vector<Track>& ws) {
                             torch::NoGradGuard ng;
-                            const int64_t W = static_cast<int64_t>(ws.size());
-                            std::vector<Track> batch(ws.begin(), ws.end());
-                            if (tta)
-                              for (const auto& w : ws) batch.push_back(w.colwise().reverse());
-                            const KeypointFrames c = canonical_keypoints(batch, D, graph);
-                            auto z = n->forward(c.windows, graph);
-                            std::vector<Track> est = keypoints_from_canonical(c, z);
-                            if (tta)
-                              for (int64_t i = 0; i < W; ++i) est[i] = 0.5 * (est[i] + est[W + i].colwise().reverse());
-                            est.resize(W);
-                            return est;
+                            std::vector<Track> out;
+                            for (size_t first = 0; first < ws.size(); first += kBatch) {
+                              const size_t W = std::min(kBatch, ws.size() - first);
+                              std::vector<Track> batch(ws.begin() + first, ws.begin() + first + W);
+                              if (tta)
+                                for (size_t i = 0; i < W; ++i) batch.push_back(ws[first + i].colwise().reverse());
+                              const KeypointFrames c = canonical_keypoints(batch, D, graph);
+                              std::vector<Track> est = keypoints_from_canonical(c, n->forward(c.windows, graph));
+                              for (size_t i = 0; i < W; ++i) out.push_back(tta ? Track(0.5 * (est[i] + est[W + i].colwise().reverse())) : std::move(est[i]));
+                            }
+                            return out;
                           }));
 }
 

@@ -74,7 +74,10 @@ KeypointFrames canonical_keypoints(const std::vector<Track>& windows, int dims, 
     for (int i = 0; i < 2; ++i) {  // signs by the third moment; the third axis makes it right-handed
       double skew = 0;
       for (int64_t t = 0; t < T; ++t)
-        for (int64_t k = 0; k < K; ++k) skew += std::pow((point_of(w, t, k, dims) - centroid[t]).dot(U.col(i)), 3);
+        for (int64_t k = 0; k < K; ++k) {
+          const double a = (point_of(w, t, k, dims) - centroid[t]).dot(U.col(i));
+          skew += a * a * a;
+        }
       if (skew < 0) U.col(i) = -U.col(i);
     }
     U.col(2) = U.col(0).cross(U.col(1));

@@ -16,6 +16,7 @@
 #include "mdn/nn/torch_rotations.hpp"
 #include "mdn/nn/torch_threads.hpp"
 #include "mdn/train/checkpoint.hpp"
+#include "mdn/train/graph_training.hpp"
 #include "mdn/train/data_parallel.hpp"
 #include "mdn/data/pose_cache.hpp"
 #include "mdn/train/training_windows.hpp"
@@ -169,22 +170,8 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
   base.gaussian_share = o.gaussian_share;
   base.others = mixture_kinds(o.mixture_noises);
 
-  AgnosticNetConfig cfg;
-  cfg.hidden = o.net.hidden;
-  cfg.blocks = o.net.layers;
-  cfg.kernel = o.kernel;
-  cfg.temporal = o.temporal;
-  cfg.base_sigma = o.net.base_sigma;
-  if (cfg.temporal != "conv" && cfg.temporal != "fc") throw InputError("--temporal", "expected conv or fc, found '" + cfg.temporal + "'");
-  cfg.window = o.net.window;
-  cfg.fps = DatasetOptions{}.fps;
-  if (cfg.kernel < 1 || cfg.kernel % 2 == 0) throw InputError("--kernel", "must be odd and positive");
   std::optional<AgnosticModel> init;
-  if (!o.init.empty()) {
-    if (!AgnosticModel::is_agnostic(o.init)) throw InputError(o.init, "--init: not a skeleton-agnostic model (its sidecar says so)");
-    init = AgnosticModel::load(o.init);
-    cfg = init->config();  // the network's shape is the model's; the flags that would set it are not read
-  }
+  AgnosticNetConfig cfg = graph_net_config(o, false, init);
   cfg.stream_lookahead = o.stream ? o.net.lookahead : -1;
   if (o.stream && o.net.lookahead + 3 > cfg.window) throw InputError("--lookahead", "a stream model's lookahead must be at most the window minus 3");
   const int N = cfg.stream_lookahead + 1;  // stream: the positions trained, from each window's end
@@ -194,12 +181,7 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
   for (const auto& s : sources) pick_weights.push_back(std::sqrt(static_cast<double>(s->frames)));
 
   AgnosticNet net(cfg);
-  if (init) {
-    torch::NoGradGuard ng;
-    auto params = init->net->named_parameters(), buffers = init->net->named_buffers();
-    for (auto& p : net->named_parameters()) p.value().copy_(params[p.key()]);
-    for (auto& b : net->named_buffers()) b.value().copy_(buffers[b.key()]);
-  }
+  if (init) copy_weights(init->net, net);
   torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(o.lr).weight_decay(o.weight_decay));
 
   const std::string ckpt = !o.checkpoints.empty() ? o.checkpoints : std::filesystem::path(o.out).replace_extension(".ckpt").string();
@@ -334,13 +316,7 @@ DenoiserTrainResult train_agnostic_denoiser(const DenoiserTrainOptions& o) {
     if (stop) break;
   }
   bar.finish();
-  DenoiserTrainResult r;
-  r.epochs_run = run.run_epochs;
-  r.best_epoch = run.best_epoch;
-  r.best_objective = run.best;
-  r.history = run.history;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return r;
+  return training_result(run, t0);
 }
 
 }  // namespace mdn

@@ -15,6 +15,7 @@
 #include "mdn/nn/torch_threads.hpp"
 #include "mdn/noise/noise_model.hpp"
 #include "mdn/train/agnostic_trainer.hpp"
+#include "mdn/train/graph_training.hpp"
 #include "mdn/train/keypoint_trainer.hpp"
 #include "mdn/train/checkpoint.hpp"
 #include "mdn/train/data_parallel.hpp"
@@ -280,13 +281,7 @@ DenoiserTrainResult train_denoiser(const DenoiserTrainOptions& o) {
     if (stop) break;
   }
   bar.finish();
-  DenoiserTrainResult r;
-  r.epochs_run = run.run_epochs;
-  r.best_epoch = run.best_epoch;
-  r.best_objective = run.best;
-  r.history = run.history;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return r;
+  return training_result(run, t0);
 }
 
 }  // namespace mdn

@@ -41,6 +41,7 @@ struct DenoiserTrainOptions {
   std::string init;     // graph: start from this trained model's weights and shape (fine-tuning)
   std::string keypoints;  // graph: train on keypoint tracks of this layout made from the clips (train/keypoint_trainer.hpp)
   double two_d_share = 0.3;  // keypoints: the fraction of steps whose windows are seen by a camera (2D, pixels)
+  double layout_share = 0.5;  // keypoints, with augment: the fraction of steps on a random layout of the skeleton's own joints
   DenoiserNetConfig net;
   int epochs = 60;
   int steps = 200;  // per epoch

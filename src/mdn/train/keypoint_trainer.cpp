@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <random>
 
+#include "mdn/core/forward_kinematics.hpp"
 #include "mdn/core/keypoint_layouts.hpp"
 #include "mdn/denoise/missing_points.hpp"
 #include "mdn/eval/camera_projection.hpp"
@@ -19,6 +20,7 @@
 #include "mdn/nn/torch_threads.hpp"
 #include "mdn/noise/keypoint_noise.hpp"
 #include "mdn/train/checkpoint.hpp"
+#include "mdn/train/graph_training.hpp"
 #include "mdn/train/training_windows.hpp"
 #include "mdn/util/progress.hpp"
 
@@ -31,6 +33,7 @@ constexpr double kValidationNoiseScale = 1.5;
 struct KeypointSource {
   std::string folder;
   std::vector<Keypoints> train;
+  std::vector<Keypoints> joints;  // the same clips as the skeleton's own joints (a layout of its tree)
   std::vector<UpAxis> up;
   std::vector<double> lengths;
   long frames = 0;
@@ -47,6 +50,74 @@ Track track_of(const Keypoints& k) {
 
 KeypointNoiseSpec scaled_estimator(double scale, double rates) { return scaled_keypoint_noise(keypoint_noise_preset("estimator"), scale, rates); }
 
+// The skeleton's joints as a keypoint layout, in mm: every joint but those at their parent's
+// place (zero offsets: the same point twice), each joint's bone from its nearest kept ancestor.
+Keypoints skeleton_keypoints(const Motion& m) {
+  const Skeleton& sk = m.skeleton();
+  const int J = sk.num_joints();
+  std::vector<int> slot(J, -1), kept;
+  std::vector<std::string> names;
+  for (int j = 0; j < J; ++j)
+    if (sk.parent(j) < 0 || sk.joint(j).offset.norm() > 1e-6) {
+      slot[j] = static_cast<int>(kept.size());
+      kept.push_back(j);
+      names.push_back(sk.joint(j).name);
+    }
+  std::vector<std::pair<int, int>> bones;
+  for (int j : kept) {
+    int a = sk.parent(j);
+    while (a >= 0 && slot[a] < 0) a = sk.parent(a);
+    if (a >= 0) bones.push_back({slot[a], slot[j]});
+  }
+  const double unit = sk.unit_mm() > 0 ? sk.unit_mm() : 1.0;
+  Keypoints k(std::make_shared<const KeypointLayout>("skeleton", names, 3, bones), m.fps(), m.num_frames());
+  const Eigen::MatrixX3d p = joint_positions(m);
+  for (int f = 0; f < m.num_frames(); ++f)
+    for (size_t i = 0; i < kept.size(); ++i)
+      for (int c = 0; c < 3; ++c) k.point(f, static_cast<int>(i))[c] = unit * p(static_cast<Eigen::Index>(f) * J + kept[i], c);
+  return k;
+}
+
+// A random layout of a skeleton's joints: each point kept with probability `keep` (at least 8),
+// each kept point's bone from its nearest kept ancestor; `points` receives the kept indices.
+std::shared_ptr<const KeypointLayout> random_sublayout(const KeypointLayout& full, std::mt19937_64& rng, std::vector<int>& points) {
+  std::uniform_real_distribution<double> u(0, 1);
+  const int P = full.num_points();
+  std::vector<int> parent(P, -1);
+  for (const auto& [a, b] : full.bones()) parent[b] = a;
+  const double keep = 0.4 + 0.6 * u(rng);
+  std::vector<int> slot(P, -1);
+  for (int tries = 0; tries < 20; ++tries) {
+    points.clear();
+    for (int k = 0; k < P; ++k)
+      if (u(rng) < keep) points.push_back(k);
+    if (static_cast<int>(points.size()) >= std::min(8, P)) break;
+  }
+  if (static_cast<int>(points.size()) < std::min(8, P)) {
+    points.resize(P);
+    for (int k = 0; k < P; ++k) points[k] = k;
+  }
+  std::vector<std::string> names;
+  for (size_t i = 0; i < points.size(); ++i) {
+    slot[points[i]] = static_cast<int>(i);
+    names.push_back(full.point_names()[points[i]]);
+  }
+  std::vector<std::pair<int, int>> bones;
+  for (int k : points) {
+    int a = parent[k];
+    while (a >= 0 && slot[a] < 0) a = parent[a];
+    if (a >= 0) bones.push_back({slot[a], slot[k]});
+  }
+  return std::make_shared<const KeypointLayout>("skeleton", names, 3, bones);
+}
+
+Keypoints select_points(const Keypoints& k, const std::shared_ptr<const KeypointLayout>& layout, const std::vector<int>& points) {
+  Keypoints out(layout, k.fps(), k.num_frames());
+  for (int f = 0; f < k.num_frames(); ++f)
+    for (size_t i = 0; i < points.size(); ++i) std::copy(k.point(f, points[i]), k.point(f, points[i]) + 3, out.point(f, static_cast<int>(i)));
+  return out;
+}
+
 std::unique_ptr<KeypointSource> load_source(const std::string& folder, const std::string& layout, int T, bool quiet) {
   auto s = std::make_unique<KeypointSource>();
   s->folder = folder;
@@ -54,6 +125,7 @@ std::unique_ptr<KeypointSource> load_source(const std::string& folder, const std
   for (const auto& c : clips.train) {
     if (c.motion.num_frames() < 2) continue;
     s->train.push_back(keypoints_from_motion(c.motion, layout, c.ref.path));
+    s->joints.push_back(skeleton_keypoints(c.motion));
     s->up.push_back(find_up_axis(c.motion, find_foot_rig(c.motion.skeleton(), {}, c.ref.path)));
     s->lengths.push_back(c.motion.num_frames());
     s->frames += c.motion.num_frames();
@@ -158,28 +230,15 @@ DenoiserTrainResult train_keypoint_denoiser(const DenoiserTrainOptions& o) {
   if (o.optimizer != "adam") throw InputError("--optimizer", "the graph denoiser trains with adam");
   if (o.epochs < 1 || o.steps < 1 || o.batch < 1) throw InputError("--epochs/--steps/--batch", "must be positive");
   if (!(o.two_d_share >= 0 && o.two_d_share <= 1)) throw InputError("--two-d-share", "must be in [0, 1]");
+  if (!(o.layout_share >= 0 && o.layout_share <= 1)) throw InputError("--layout-share", "must be in [0, 1]");
   if (resolve_distributed(o.distributed).world_size > 1) throw InputError("--world-size", "keypoint training runs in one process");
   const auto layout3 = named_layout(o.keypoints, 3), layout2 = named_layout(o.keypoints, 2);
   if (!layout3) throw InputError("--keypoints", "unknown layout '" + o.keypoints + "'");
   const JointGraph graph = JointGraph::of(*layout3);
   const bool quiet = o.quiet;
 
-  AgnosticNetConfig cfg;
-  cfg.hidden = o.net.hidden;
-  cfg.blocks = o.net.layers;
-  cfg.kernel = o.kernel;
-  cfg.temporal = o.temporal;
-  cfg.base_sigma = o.net.base_sigma;
-  cfg.window = o.net.window;
-  cfg.fps = DatasetOptions{}.fps;
-  if (cfg.temporal != "conv" && cfg.temporal != "fc") throw InputError("--temporal", "expected conv or fc, found '" + cfg.temporal + "'");
-  if (cfg.kernel < 1 || cfg.kernel % 2 == 0) throw InputError("--kernel", "must be odd and positive");
   std::optional<AgnosticModel> init;
-  if (!o.init.empty()) {
-    init = AgnosticModel::load(o.init);
-    if (!init->keypoints) throw InputError(o.init, "--init: not a keypoint model (its sidecar's domain is rotations)");
-    cfg = init->config();
-  }
+  AgnosticNetConfig cfg = graph_net_config(o, true, init);
   const int T = cfg.window;
   std::vector<std::unique_ptr<KeypointSource>> sources;
   for (const auto& f : o.data) sources.push_back(load_source(f, o.keypoints, T, quiet));
@@ -187,12 +246,7 @@ DenoiserTrainResult train_keypoint_denoiser(const DenoiserTrainOptions& o) {
   for (const auto& s : sources) pick_weights.push_back(std::sqrt(static_cast<double>(s->frames)));
 
   AgnosticNet net(cfg);
-  if (init) {
-    torch::NoGradGuard ng;
-    auto params = init->net->named_parameters(), buffers = init->net->named_buffers();
-    for (auto& p : net->named_parameters()) p.value().copy_(params[p.key()]);
-    for (auto& b : net->named_buffers()) b.value().copy_(buffers[b.key()]);
-  }
+  if (init) copy_weights(init->net, net);
   torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(o.lr).weight_decay(o.weight_decay));
   const std::string ckpt = !o.checkpoints.empty() ? o.checkpoints : std::filesystem::path(o.out).replace_extension(".ckpt").string();
   TrainingRun run;
@@ -221,17 +275,24 @@ DenoiserTrainResult train_keypoint_denoiser(const DenoiserTrainOptions& o) {
       const KeypointSource& s = *sources[std::discrete_distribution<int>(pick_weights.begin(), pick_weights.end())(step_rng)];
       const bool two_d = u(step_rng) < o.two_d_share;
       const int D = two_d ? 2 : 3;
+      // A share of the steps on a random layout of the skeleton's own joints, so that the network
+      // learns no one layout's tree (the layout it is named for, and any other).
+      std::vector<int> points;
+      std::shared_ptr<const KeypointLayout> sub;
+      if (o.augment && u(step_rng) < o.layout_share) sub = random_sublayout(s.joints.front().layout(), step_rng, points);
+      const JointGraph step_graph = sub ? JointGraph::of(*sub) : graph;
       std::vector<Track> clean, noisy;
       std::discrete_distribution<int> pick_clip(s.lengths.begin(), s.lengths.end());
       for (int b = 0; b < o.batch; ++b) {
         std::mt19937_64 wr = window_rng(o.seed, epoch, step, b);
         const int ci = pick_clip(wr);
-        const Keypoints& track = s.train[ci];
+        const Keypoints& track = sub ? s.joints[ci] : s.train[ci];
         double speed = o.augment ? std::exp(std::log(0.5) + u(wr) * std::log(4.0)) : 1.0;
         speed = std::min(speed, (track.num_frames() - 1.0) / (T - 1.0));
         const double span = (T - 1) * speed, start = u(wr) * std::max(0.0, track.num_frames() - 1 - span);
         Keypoints w = resampled_window(track, start, speed, T);
         if (o.augment && u(wr) < 0.5) w = resampled_window(w, T - 1, -1.0, T);
+        if (sub) w = select_points(w, sub, points);
         double unit = 1.0;
         if (two_d) {
           PinholeCamera cam = camera;
@@ -249,13 +310,13 @@ DenoiserTrainResult train_keypoint_denoiser(const DenoiserTrainOptions& o) {
         clean.push_back(track_of(w));
         noisy.push_back(track_of(noisy_keypoints(w, noise, unit, wr())));
       }
-      const KeypointFrames c = canonical_keypoints(noisy, D, graph);
+      const KeypointFrames c = canonical_keypoints(noisy, D, step_graph);
       torch::Tensor zc;
       {
         torch::NoGradGuard ng;
         zc = canonical_coordinates(c, clean);
       }
-      const auto zh = net->forward(c.windows, graph);
+      const auto zh = net->forward(c.windows, step_graph);
       const auto pos = ((zh - zc).pow(2).sum(-1) + 1e-10).sqrt().mean();
       const auto acc = (second_difference(zh) - second_difference(zc)).pow(2).sum(-1).mean();
       auto loss = pos + o.w_acc * acc;
@@ -294,7 +355,7 @@ DenoiserTrainResult train_keypoint_denoiser(const DenoiserTrainOptions& o) {
       m.sidecar["command"] = o.command_line;
       m.sidecar["training"] = {{"optimizer", o.optimizer}, {"lr", o.lr}, {"schedule", o.schedule}, {"batch", o.batch}, {"steps", o.steps},
                                {"epochs", o.epochs}, {"best_epoch", run.best_epoch}, {"seed", o.seed}, {"threads", o.threads},
-                               {"augment", o.augment}, {"two_d_share", o.two_d_share}, {"weights", {{"acc", o.w_acc}}},
+                               {"augment", o.augment}, {"two_d_share", o.two_d_share}, {"layout_share", o.layout_share}, {"weights", {{"acc", o.w_acc}}},
                                {"validation_noise", describe(scaled_estimator(kValidationNoiseScale, 1.0))}};
       if (init) m.sidecar["training"]["init"] = o.init;
       nlohmann::json data = nlohmann::json::array();
@@ -310,13 +371,7 @@ DenoiserTrainResult train_keypoint_denoiser(const DenoiserTrainOptions& o) {
     if (stop) break;
   }
   bar.finish();
-  DenoiserTrainResult r;
-  r.epochs_run = run.run_epochs;
-  r.best_epoch = run.best_epoch;
-  r.best_objective = run.best;
-  r.history = run.history;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return r;
+  return training_result(run, t0);
 }
 
 }  // namespace mdn

@@ -8,7 +8,11 @@
 // from it (clip in proportion to its length), with `augment` played at a random speed (0.5x to 2x,
 // linear interpolation: the frame rates estimators run at) and reversed; a `two_d_share` of the
 // steps see their windows through the evaluation's camera (eval/camera_projection.hpp) from a
-// random azimuth, in pixels. Each window gets the estimator noise (noise/keypoint_noise.hpp) with
+// random azimuth, in pixels. With `augment`, a `layout_share` of the steps (default half) draw their windows from the
+// skeleton's own joints (every joint not at its parent's place) instead, through a random layout
+// of them (each point kept with one probability in [0.4, 1], at least 8, each bone from the
+// nearest kept ancestor): the network must learn no one layout's tree (a model trained on
+// h36m-17 alone moved COCO-17 and BODY_25B points towards where h36m-17's would be). Each window gets the estimator noise (noise/keypoint_noise.hpp) with
 // its jitter and drift scaled by a log-uniform factor in [0.25, 2.5] and its outlier, swap and
 // missing rates by a uniform one in [0, 2], or, one window in five, Gaussian jitter alone (sigma
 // log-uniform in [2, 80] mm); missing points are filled as the clip driver fills them
