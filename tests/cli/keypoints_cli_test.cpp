@@ -85,7 +85,7 @@ TEST(KeypointsCli, OpenPoseFolderKeepsEveryFileButTheFollowedPersonsPoints) {
 
 TEST(KeypointsCli, TheDefaultIsTheLearnedModelOnTheLayoutsItWasMeasuredOn) {
   if (!python_has("numpy")) GTEST_SKIP() << "/usr/bin/python3 has no numpy";
-  if (!file_exists(std::string(MDN_SOURCE_DIR) + "/models/mdn-keypoints.pt")) GTEST_SKIP() << "models/mdn-keypoints.pt is absent";
+  if (run_mdn({"methods"}).out.find("mdn-keypoints") == std::string::npos) GTEST_SKIP() << "this mdn was built without LibTorch";
   const std::string d = temp_dir("kp_default");
   numpy("r = np.random.default_rng(2); t = np.arange(40)[:, None, None] / 30.0; k = np.arange(17)[None, :, None]; c = np.arange(3)[None, None, :]\n"
         "x = 400 * np.sin(1.7 * k + 2.1 * c) + 60 * np.sin(2 * t + k + c) + r.normal(0, 10, (40, 17, 3))\n"

@@ -81,6 +81,8 @@ KeypointTable run_keypoint_evaluation(const KeypointEvalOptions& o) {
   const SplitClips clips = load_split_clips(o.data, true, o.quiet);
   if (o.split != "test" && o.split != "validation") throw InputError("--split", "expected test or validation, found '" + o.split + "'");
   const auto val = windows_of(clips.validation, o), test = o.split == "validation" ? val : windows_of(clips.test, o);
+  if (val.empty() || test.empty())
+    throw InputError(o.data, fmt::format("no {} clip is as long as the windows ({} frames)", val.empty() ? "validation" : "test", o.length));
   KeypointTable t;
   t.unit = o.dims == 2 ? "px" : "mm";
   const std::string seen = o.dims == 2 ? fmt::format("2D, px: a {:.0f} px camera {:.0f} m away at a random azimuth, the noise in mm at the subject x {:.3f} px/mm",

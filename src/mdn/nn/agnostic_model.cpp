@@ -46,6 +46,8 @@ AgnosticModel AgnosticModel::load(const std::string& path) {
     m.net = AgnosticNet(AgnosticNetConfig::from_json(m.sidecar.at("config")));
     m.tta = m.sidecar.value("inference", nlohmann::json::object()).value("tta", false);
     m.keypoints = m.sidecar.value("domain", "rotations") == "keypoints";
+    m.overlap = m.sidecar.value("inference", nlohmann::json::object()).value("overlap", -1);
+    if (m.overlap >= m.config().window) throw std::invalid_argument("the inference overlap must be below the window");
   } catch (const std::exception& e) {
     throw InputError(side, std::string("bad denoiser sidecar: ") + e.what());
   }
@@ -101,7 +103,7 @@ Track AgnosticModel::denoise_keypoints(const Track& noisy, const KeypointLayout&
   AgnosticNet n = net;
   // Batches of a few windows: their activations stay in cache (a whole clip's do not).
   constexpr size_t kBatch = 8;
-  return denoise_windowed(noisy, T, T / 3, BatchWindowFunction([&](const std::vector<Track>& ws) {
+  return denoise_windowed(noisy, T, overlap >= 0 ? overlap : T / 3, BatchWindowFunction([&](const std::vector<Track>& ws) {
                             torch::NoGradGuard ng;
                             std::vector<Track> out;
                             for (size_t first = 0; first < ws.size(); first += kBatch) {

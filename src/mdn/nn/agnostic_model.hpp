@@ -5,7 +5,7 @@
 //
 // Contract. `denoise(noisy, skeleton, joints)` runs a body-pose track of any length (frames x 3K,
 // continuous axis-angle of `joints` of `skeleton`, at the model's fps) through windows of the
-// configured length with a third of overlap, batched and cross-faded (denoise/windowing.hpp);
+// configured length with a third of overlap (or the sidecar's "inference": "overlap"), batched and cross-faded (denoise/windowing.hpp);
 // tracks shorter than a window are reflected up to one. With test-time augmentation (`tta`,
 // the sidecar's "inference"), each window also runs time-reversed and the two are averaged.
 // The estimate of each joint and frame is the axis-angle vector nearest the noisy one.
@@ -31,6 +31,7 @@ struct AgnosticModel {
   nlohmann::json sidecar;
   bool tta = false;
   bool keypoints = false;  // the sidecar's "domain": "keypoints"
+  int overlap = -1;        // frames two windows share (the sidecar's "inference": "overlap"); -1: a third of the window
 
   const AgnosticNetConfig& config() const { return net->config(); }
   /// Whether the sidecar at `model_path`'s is an agnostic model's.
