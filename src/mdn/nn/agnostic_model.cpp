@@ -66,7 +66,7 @@ PoseMatrix AgnosticModel::denoise(const PoseMatrix& noisy, const Skeleton& skele
   const int T = config().window, K = static_cast<int>(joints.size());
   const JointGraph graph = JointGraph::of(skeleton, joints);
   AgnosticNet n = net;
-  return denoise_windowed(noisy, T, T / 3, BatchWindowFunction([&](const std::vector<Track>& ws) {
+  return denoise_windowed(noisy, T, window_overlap(), BatchWindowFunction([&](const std::vector<Track>& ws) {
                             torch::NoGradGuard ng;
                             const int64_t W = static_cast<int64_t>(ws.size());
                             std::vector<PoseMatrix> batch(ws.begin(), ws.end());
@@ -103,7 +103,7 @@ Track AgnosticModel::denoise_keypoints(const Track& noisy, const KeypointLayout&
   AgnosticNet n = net;
   // Batches of a few windows: their activations stay in cache (a whole clip's do not).
   constexpr size_t kBatch = 8;
-  return denoise_windowed(noisy, T, overlap >= 0 ? overlap : T / 3, BatchWindowFunction([&](const std::vector<Track>& ws) {
+  return denoise_windowed(noisy, T, window_overlap(), BatchWindowFunction([&](const std::vector<Track>& ws) {
                             torch::NoGradGuard ng;
                             std::vector<Track> out;
                             for (size_t first = 0; first < ws.size(); first += kBatch) {

@@ -34,6 +34,8 @@ struct AgnosticModel {
   int overlap = -1;        // frames two windows share (the sidecar's "inference": "overlap"); -1: a third of the window
 
   const AgnosticNetConfig& config() const { return net->config(); }
+  /// Frames two consecutive windows share: the sidecar's, else a third of the window.
+  int window_overlap() const { return overlap >= 0 ? overlap : config().window / 3; }
   /// Whether the sidecar at `model_path`'s is an agnostic model's.
   static bool is_agnostic(const std::string& model_path);
   static AgnosticModel load(const std::string& model_path);
