@@ -15,6 +15,7 @@
 #include "mdn/core/keypoint_layouts.hpp"
 #include "mdn/nn/agnostic_model.hpp"
 #include "mdn/nn/denoiser_model.hpp"
+#include "mdn/nn/malloc_policy.hpp"
 #include "mdn/nn/torch_threads.hpp"
 
 using namespace mdn;
@@ -44,6 +45,7 @@ double pytorch_fps(const Sizes& s, int batch) {
 
 void BM_LstmSinusoidInference(benchmark::State& state) {
   set_torch_threads(1);
+  keep_freed_memory_for_reuse();  // as the standard registry sets it for every learned method
   const Sizes& s = kSizes[state.range(0)];
   const int batch = 64;
   DenoiserNetConfig c;
@@ -73,6 +75,7 @@ BENCHMARK(BM_LstmSinusoidInference)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecon
 
 void BM_DefaultModelWholeTrack(benchmark::State& state) {
   set_torch_threads(1);
+  keep_freed_memory_for_reuse();  // as the standard registry sets it for every learned method
   const std::string path = std::string(MDN_SOURCE_DIR) + "/models/mdn-denoiser.pt";
   if (!std::ifstream(path)) {
     state.SkipWithError("models/mdn-denoiser.pt is absent");
@@ -121,6 +124,7 @@ Skeleton bandai_shaped_skeleton() {
 
 void BM_AgnosticModelWholeTrack(benchmark::State& state) {
   set_torch_threads(1);
+  keep_freed_memory_for_reuse();  // as the standard registry sets it for every learned method
   const std::string path = std::string(MDN_SOURCE_DIR) + "/models/mdn-agnostic.pt";
   if (!std::ifstream(path)) {
     state.SkipWithError("models/mdn-agnostic.pt is absent");
@@ -142,6 +146,7 @@ BENCHMARK(BM_AgnosticModelWholeTrack)->Unit(benchmark::kMillisecond)->UseRealTim
 
 void BM_KeypointModelWholeTrack(benchmark::State& state) {
   set_torch_threads(1);
+  keep_freed_memory_for_reuse();  // as the standard registry sets it for every learned method
   const std::string path = std::string(MDN_SOURCE_DIR) + "/models/mdn-keypoints.pt";
   if (!std::ifstream(path)) {
     state.SkipWithError("models/mdn-keypoints.pt is absent");

@@ -58,6 +58,12 @@ if want feet; then
     --markdown "$out/feet_cmu.md" > /dev/null
   "$mdn" -q eval --data "$bandai" --keep-contacts --methods "noisy,gaussian,savgol,butterworth,one-euro,laplacian$agnostic" \
     --markdown "$out/feet_bandai.md" > /dev/null
+  # A stream's pins (feet/foot_pin_stream.hpp): contacts decided as frames arrive, at lookahead 2.
+  cmu_stream="kalman" bandai_stream="kalman"
+  [ -f models/mdn-stream-L2.pt ] && cmu_stream+=",mdn-stream"
+  [ -f models/mdn-agnostic-stream.pt ] && bandai_stream+=",mdn-agnostic-stream"
+  "$mdn" -q eval --data "$data" --protocol paper --streaming 2 --keep-contacts --methods "$cmu_stream" --markdown "$out/feet_stream_cmu.md" > /dev/null
+  "$mdn" -q eval --data "$bandai" --protocol paper --streaming 2 --keep-contacts --methods "$bandai_stream" --markdown "$out/feet_stream_bandai.md" > /dev/null
 fi
 if want keypoints; then
   # The learned keypoint model's rows, where it ships (trained on h36m-17 alone: coco-17 is a layout it never saw).
@@ -207,6 +213,18 @@ streaming_tables() {  # PREFIX: the summary over the lookaheads, then each table
   echo "### Bandai"
   echo
   show feet_bandai
+  echo
+  echo "### In a stream (\`mdn stream --keep-contacts\`, lookahead 2)"
+  echo
+  echo "Each window fed one frame at a time; the pins decide contacts on the input already in (docs/feet.md, \"in a stream\")."
+  echo
+  echo "CMU:"
+  echo
+  show feet_stream_cmu
+  echo
+  echo "Bandai:"
+  echo
+  show feet_stream_bandai
   echo
   echo "## Keypoint tracks (3D, from the clips' joint positions; estimator-like noise)"
   echo

@@ -39,8 +39,8 @@ struct StreamOptions {
   std::string in = "-", method;
   int lookahead = 2;
   double rate = 0;
-  bool keep_root = false, fill = false;
-  std::vector<std::string> joints;
+  bool keep_root = false, fill = false, keep_contacts = false;
+  std::vector<std::string> joints, ankles;
   ReadFlags flags;
   ModelFlags models;
 };
@@ -117,6 +117,7 @@ void stream_bvh(const Cli& cli, const StreamOptions& o, std::istream& in, const 
   const Motion& header = reader.header();
   const auto method = stream_method(cli, o, header.description());
   MotionStream stream(*method, header.shared_skeleton(), header.fps(), o.joints, o.keep_root, name);
+  if (o.keep_contacts) stream.keep_contacts(o.ankles);
   write_out(format_bvh_header(header, reader.declared_frames()));
   BvhLineWriter lines(header.skeleton());
   Pacer pacer(o.rate, header.fps());
@@ -160,6 +161,7 @@ struct KeypointLine {
 };
 
 void stream_keypoints(const Cli& cli, const StreamOptions& o, std::istream& in, const std::string& name, long lines_before) {
+  if (o.keep_contacts) throw InputError(name, "--keep-contacts works on rotations on a skeleton, not on keypoints");
   std::shared_ptr<const KeypointLayout> layout;
   std::unique_ptr<const Method> method;
   std::unique_ptr<Stream> stream;
@@ -285,6 +287,9 @@ void add_stream(CLI::App& app, Cli& cli) {
   cmd->add_option("--rate", opt->rate, "Replay the input at this many times its frame rate (1: real time; 0: as fast as it comes)")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--joints", opt->joints, "Joints to denoise (default: the method's body joints, or every joint with three rotation channels once it moves)")->delimiter(',');
   cmd->add_flag("--keep-root", opt->keep_root, "Leave root translation and orientation as they are");
+  cmd->add_flag("--keep-contacts", opt->keep_contacts,
+                "Pin each foot while it touches the ground, on contacts decided on the input as it arrives (no later frame than the lookahead; docs/feet.md)");
+  cmd->add_option("--ankles", opt->ankles, "With --keep-contacts: the ankle joints, where their names do not say foot/ankle/toe")->delimiter(',');
   cmd->add_flag("--fill", opt->fill, "Keypoints: write the estimate at missing points too (default: null, as they came)");
   add_read_flags(cmd, opt->flags, false);
   add_model_flags(cmd, opt->models);

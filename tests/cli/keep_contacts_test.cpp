@@ -1,6 +1,7 @@
 // `--keep-contacts` through the command line: on a noisy walk it pins the feet (skating falls,
 // MPJPE holds), changes only the legs' rotation channels, and refuses a figure without legs or an
-// unknown ankle with one line and exit 2, writing nothing. `mdn plot --feet` draws the feet.
+// unknown ankle with one line and exit 2, writing nothing; `mdn stream --keep-contacts` pins them
+// as frames arrive. `mdn plot --feet` draws the feet.
 // $MDN_CONTACT_DETECTOR replaces the shipped contact detector.
 #include <gtest/gtest.h>
 
@@ -12,6 +13,35 @@
 
 using namespace mdn;
 using namespace mdn::test;
+
+namespace {
+
+// Checks that the BVH texts `plain` and `kept` of the same clip differ only in the legs' hip, knee
+// and ankle rotation channels of `clean`'s skeleton; returns how many values differ.
+long changed_leg_values(const std::string& clean, const std::string& plain, const std::string& kept) {
+  const Motion m = read_bvh(clean);
+  const FootRig rig = find_foot_rig(m.skeleton());
+  EXPECT_EQ(rig.legs.size(), 2u);
+  std::vector<bool> leg(m.skeleton().num_channels(), false);
+  for (const Leg& l : rig.legs)
+    for (int j : {l.hip, l.knee, l.ankle})
+      for (size_t c = 0; c < m.skeleton().joint(j).channels.size(); ++c)
+        if (is_rotation(m.skeleton().joint(j).channels[c])) leg[m.skeleton().channel_offset(j) + c] = true;
+  const auto a = bvh_motion_tokens(plain), b = bvh_motion_tokens(kept);
+  EXPECT_EQ(a.size(), b.size());
+  long changed = 0;
+  for (size_t f = 0; f < std::min(a.size(), b.size()); ++f)
+    for (size_t c = 0; c < a[f].size(); ++c) {
+      if (!leg[c] && a[f][c] != b[f][c]) {
+        ADD_FAILURE() << "frame " << f << " channel " << c << " changed: " << a[f][c] << " -> " << b[f][c];
+        return changed;
+      }
+      changed += a[f][c] != b[f][c];
+    }
+  return changed;
+}
+
+}  // namespace
 
 TEST(KeepContactsCli, PinsTheFeetOfANoisyWalkAndTouchesOnlyTheLegs) {
   MDN_REQUIRE_DATA(data);
@@ -30,25 +60,7 @@ TEST(KeepContactsCli, PinsTheFeetOfANoisyWalkAndTouchesOnlyTheLegs) {
   EXPECT_LT(skate_kept, 0.5 * skate_plain);
   EXPECT_LT(rows[2]["mpjpe_mm"].get<double>(), 1.03 * rows[1]["mpjpe_mm"].get<double>());
   // Every channel outside the legs' hip, knee and ankle rotations is the plain run's, as written.
-  const Motion m = read_bvh(clean);
-  const FootRig rig = find_foot_rig(m.skeleton());
-  ASSERT_EQ(rig.legs.size(), 2u);
-  std::vector<bool> leg(m.skeleton().num_channels(), false);
-  for (const Leg& l : rig.legs)
-    for (int j : {l.hip, l.knee, l.ankle})
-      for (size_t c = 0; c < m.skeleton().joint(j).channels.size(); ++c)
-        if (is_rotation(m.skeleton().joint(j).channels[c])) leg[m.skeleton().channel_offset(j) + c] = true;
-  const auto a = bvh_motion_tokens(read_text(d + "/plain.bvh")), b = bvh_motion_tokens(read_text(d + "/kept.bvh"));
-  ASSERT_EQ(a.size(), b.size());
-  long changed = 0;
-  for (size_t f = 0; f < a.size(); ++f)
-    for (size_t c = 0; c < a[f].size(); ++c) {
-      if (!leg[c]) {
-        ASSERT_EQ(a[f][c], b[f][c]) << "frame " << f << " channel " << c;
-      }
-      changed += a[f][c] != b[f][c];
-    }
-  EXPECT_GT(changed, 100);
+  EXPECT_GT(changed_leg_values(clean, read_text(d + "/plain.bvh"), read_text(d + "/kept.bvh")), 100);
   r = run_mdn({"plot", "--feet", clean, d + "/kept.bvh", "--out", d + "/feet.png"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(file_exists(d + "/feet.png"));
@@ -68,6 +80,39 @@ TEST(KeepContactsCli, PinsTheFeetOfANoisyWalkAndTouchesOnlyTheLegs) {
   EXPECT_NE(r.err.find(d + "/notes.json: not a contact detector"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_FALSE(file_exists(d + "/bad.bvh"));
+}
+
+// `mdn stream --keep-contacts`: the stream pins the feet on contacts it decides as frames arrive;
+// against the same stream without it, skating falls by more than half, no frame pops, and only the
+// legs' rotation channels change. Keypoint lines are refused in one line, exit 2.
+TEST(KeepContactsCli, TheStreamPinsTheFeetAsFramesArrive) {
+  MDN_REQUIRE_DATA(data);
+  const std::string d = temp_dir("keepcontacts_stream"), clean = data + "/other/bandai_namco/dataset-1_walk_normal_001.bvh";
+  ASSERT_EQ(run_mdn({"noise", clean, d + "/noisy.bvh", "--seed", "5"}).exit_code, 0);
+  RunResult plain = run_mdn({"-q", "stream", d + "/noisy.bvh", "--method", "kalman", "--lookahead", "2"});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  RunResult kept = run_mdn({"-q", "stream", d + "/noisy.bvh", "--method", "kalman", "--lookahead", "2", "--keep-contacts"});
+  ASSERT_EQ(kept.exit_code, 0) << kept.err;
+  write_text(d + "/plain.bvh", plain.out);
+  write_text(d + "/kept.bvh", kept.out);
+  RunResult r = run_mdn({"-q", "eval", "--clean", clean, "--noisy", d + "/noisy.bvh", "--denoised", d + "/plain.bvh", d + "/kept.bvh", "--labels",
+                         "plain,kept", "--json", d + "/eval.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = nlohmann::json::parse(read_text(d + "/eval.json"))["rows"];
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_LT(rows[2]["foot_skate_mm"].get<double>(), 0.5 * rows[1]["foot_skate_mm"].get<double>());
+  // A stream decides a contact's end with two frames of future and holds the foot meanwhile: on
+  // this clip MPJPE 23.1 -> 24.5 mm (+6.4%; the offline --keep-contacts run: -2.6%; the test
+  // splits' figures are in docs/feet.md). What is asserted: no pop (the worst frame stays within
+  // 2 cm of the plain stream's worst).
+  EXPECT_LT(rows[2]["mpjpe_max_mm"].get<double>(), rows[1]["mpjpe_max_mm"].get<double>() + 20);
+  EXPECT_GT(changed_leg_values(clean, plain.out, kept.out), 100);
+  write_text(d + "/points.jsonl", "[[0,0,0],[1,1,1]]\n[[0,0,0],[1,1,1]]\n");
+  r = run_mdn({"stream", d + "/points.jsonl", "--method", "one-euro", "--keep-contacts"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(d + "/points.jsonl: --keep-contacts works on rotations"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
 TEST(KeepContactsCli, AFigureWithoutLegsOrAnUnknownAnkleIsRefused) {

@@ -123,6 +123,35 @@ class Stream(unittest.TestCase):
                     self.assertLessEqual(n, t + lookahead + 2, f"frame {t} came out after input frame {n - 1}")
                 self.assertEqual(("\n".join(lines) + "\n").encode(), offline(BANDAI, method, "--joints", self.JOINTS))
 
+    def test_keep_contacts_keeps_the_stream_in_time_and_changes_only_the_legs(self):
+        # --keep-contacts decides each frame's contacts on the input already written: the frames
+        # come out as early as without it, and only the legs' hip, knee and ankle rotations differ.
+        header, motion = split_bvh(BANDAI)
+        args = ["--method", "kalman:lookahead=2", "--joints", self.JOINTS]
+        rc, plain, _, err = piped(header, motion, args, 2)
+        self.assertEqual(rc, 0, err)
+        rc, kept, seen_at, err = piped(header, motion, args + ["--keep-contacts"], 2)
+        self.assertEqual(rc, 0, err)
+        self.assertEqual(len(seen_at), len(motion))
+        for t, n in enumerate(seen_at[: len(motion) - 2]):
+            self.assertLessEqual(n, t + 4, f"frame {t} came out after input frame {n - 1}")
+        columns, names = [], []
+        for h in header:
+            w = h.split()
+            if w and w[0] in ("ROOT", "JOINT"):
+                names.append(w[1])
+            if w and w[0] == "CHANNELS":
+                columns += [(names[-1], c) for c in w[2:]]
+        legs = {"UpperLeg_L", "LowerLeg_L", "Foot_L", "UpperLeg_R", "LowerLeg_R", "Foot_R"}
+        motion_plain, motion_kept = plain[len(header):], kept[len(header):]
+        changed = 0
+        for a, b in zip(motion_plain, motion_kept):
+            for (joint, channel), x, y in zip(columns, a.split(), b.split()):
+                if joint not in legs or not channel.endswith("rotation"):
+                    self.assertEqual(x, y, f"{joint} {channel}")
+                changed += x != y
+        self.assertGreater(changed, 100)
+
     def test_a_file_on_stdin_equals_the_offline_run(self):
         # The CMU skeleton at 120 fps with its cgspeed reference T-pose frame, the root included.
         for method in ["kalman:model=ca:lookahead=8", "butterworth-online"]:

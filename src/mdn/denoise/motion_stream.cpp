@@ -7,6 +7,7 @@
 #include "mdn/core/rotation.hpp"
 #include "mdn/data/pose_vector.hpp"
 #include "mdn/denoise/clip_denoise.hpp"
+#include "mdn/feet/foot_pin_stream.hpp"
 #include "mdn/io/input_error.hpp"
 #include "mdn/io/reference_pose.hpp"
 
@@ -62,6 +63,14 @@ MotionStream::MotionStream(const Method& method, std::shared_ptr<const Skeleton>
                                 " fps; a stream is not resampled: give one at its rate, or a classical method");
 }
 
+MotionStream::~MotionStream() = default;
+
+void MotionStream::keep_contacts(std::vector<std::string> ankles) {
+  if (started_ || !first_.empty()) throw std::logic_error("MotionStream::keep_contacts after the first push");
+  keep_contacts_ = true;
+  ankles_ = std::move(ankles);
+}
+
 void MotionStream::push(const Motion& frame, std::vector<Motion>& ready) {
   if (started_) return feed(frame, ready);
   first_.push_back(frame);
@@ -89,6 +98,11 @@ void MotionStream::start(std::vector<Motion>& ready) {
     joints_ = candidate_body_joints(sk, root_);
     filter_moving_only_ = candidates_need_motion(sk);
     if (joints_.empty()) throw InputError(name_, "no joint below the root has three rotation channels: nothing to denoise");
+  }
+  if (keep_contacts_) {
+    FootRig rig = find_foot_rig(sk, ankles_, name_);
+    if (rig.empty()) throw InputError(name_, "--keep-contacts: no legs found (no joint named like a foot or ankle); name the ankles with --ankles");
+    pins_ = std::make_unique<FootPinStream>(std::move(rig), fps_);
   }
   moved_.assign(joints_.size(), 0);
   previous_axis_angle_.assign(joints_.size(), Vec3::Zero());
@@ -124,6 +138,7 @@ void MotionStream::feed(const Motion& frame, std::vector<Motion>& ready) {
     if (filter_moving_only_ && !moved_[k]) moved_[k] = joint_moved(frame, 0, reference_, 0, joints_[k]);
   }
   waiting_.push_back(frame);
+  if (pins_) pins_->push_input(frame);
   const bool got = body_->push(row.data(), body.data());
   double position[3], orientation[4];
   if (position_) {
@@ -148,6 +163,7 @@ void MotionStream::emit(const std::vector<double>& body, const double* position,
     const Quat q(orientation[0], orientation[1], orientation[2], orientation[3]);
     if (q.norm() > 1e-12) out.rotation(0, root_) = q.normalized();
   }
+  if (pins_) out = pins_->pin(std::move(out));
   ready.push_back(std::move(out));
 }
 

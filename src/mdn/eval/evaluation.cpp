@@ -1,6 +1,7 @@
 #include "mdn/eval/evaluation.hpp"
 
 #include <algorithm>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -230,6 +231,14 @@ std::string markdown_table(const EvalTable& t) {
         "contacts detected on the noisy windows agree with the clean ones on {:.1f}% of point-frames (recall {:.1f}%, precision {:.1f}%).\n",
         t.clean_feet.skate_mm, 100 * t.clean_feet.skate_ratio, 100 * t.contacts.prevalence(), 100 * t.contacts.agreement(), 100 * t.contacts.recall(),
         100 * t.contacts.precision());
+  std::map<int, ContactAgreement> streamed;  // by lookahead: what the streams decided (the same for every method of that lookahead)
+  for (const auto& r : t.rows)
+    if (r.stream_lookahead >= 0 && !streamed.count(r.stream_lookahead)) streamed[r.stream_lookahead] = r.stream_contacts;
+  for (const auto& [l, a] : streamed)
+    s += fmt::format(
+        "{}With --keep-contacts at lookahead {}, the contacts a stream decides as frames arrive (feet/foot_pin_stream.hpp) agree with the "
+        "clean ones on {:.1f}% of point-frames (recall {:.1f}%, precision {:.1f}%).\n",
+        edges ? "" : "\n", l, 100 * a.agreement(), 100 * a.recall(), 100 * a.precision());
   bool any = false;
   for (const auto& r : t.rows)
     if (!r.chosen_on_validation.empty()) any = true;

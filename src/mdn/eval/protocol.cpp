@@ -8,6 +8,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "mdn/feet/foot_pin_stream.hpp"
 #include "mdn/feet/keep_contacts.hpp"
 
 namespace mdn {
@@ -104,7 +105,17 @@ MethodRow evaluate_method(const Method& method, const WindowSet& set, const Meth
     if (options.keep_contacts && !set.feet.empty()) {
       Motion m = w.clean_motion;
       set_body_pose(m, set.joints, est);
-      est = body_pose(keep_contacts(m, set.feet, w.noisy_contacts), set.joints);
+      if (options.streaming) {
+        Motion noisy = w.clean_motion;
+        set_body_pose(noisy, set.joints, w.noisy);
+        FootContacts decided;
+        const int lookahead = method.requirements().lookahead;
+        est = body_pose(keep_contacts_streaming(m, noisy, set.feet, lookahead, &decided), set.joints);
+        row.stream_contacts.add(compare_contacts(decided, w.clean_contacts));
+        row.stream_lookahead = lookahead;
+      } else {
+        est = body_pose(keep_contacts(m, set.feet, w.noisy_contacts), set.joints);
+      }
     }
     seconds += std::chrono::duration<double>((options.keep_contacts ? std::chrono::steady_clock::now() : t1) - t0).count();
     Eigen::MatrixX3d est_positions;

@@ -67,13 +67,18 @@ struct MethodRow {
   /// `kEdgeRadius` frames of a contact's start or end (the contacts detected on the noisy window,
   /// edges inside the window), and on the other interior frames.
   double accel_contact_edges = 0, accel_away_from_edges = 0;
+  /// Streaming with keep_contacts: the contacts the stream decided as frames arrived
+  /// (feet/foot_pin_stream.hpp) against the clean window's, and the lookahead they had.
+  ContactAgreement stream_contacts;
+  int stream_lookahead = -1;
 };
 
 inline constexpr int kEdgeRadius = 5;
 
 struct MethodRunOptions {
   bool keep_contacts = false;  // pin the feet (feet/keep_contacts.hpp) on the contacts detected on the noisy window
-  bool streaming = false;      // each window fed one frame at a time (denoise/stream_run.hpp)
+  bool streaming = false;      // each window fed one frame at a time (denoise/stream_run.hpp); with keep_contacts,
+                               // the feet pinned as a stream pins them (feet/foot_pin_stream.hpp)
 };
 
 MethodRow evaluate_method(const Method& method, const WindowSet& set, const MethodRunOptions& options = {});

@@ -4,13 +4,10 @@
 // frames as `estimate`), the pin is the mean of the estimate's positions of that point over the
 // run. The point's target is the pin inside the run and, over `blend_s` seconds on either side,
 // a smoothstep blend from its own position to the pin, so that nothing pops at a contact's edges.
-// Per leg and frame: the ankle goes to its target by a two-bone IK of hip and knee that keeps the
-// plane through hip, knee and target (the knee's plane), the reach clamped to the leg's length;
-// the ankle's target is its own pin blended with the toe's (or tip's) correction by the ankle's
-// weight, so that where only the toe is in contact the ankle follows the toe's correction. The
-// foot keeps its world orientation, turned (the smallest rotation) to aim at the toe's or tip's
-// target when that point is in contact. Only the hip, knee and ankle rotations of the legs
-// change: bone lengths, the root and every other joint are the estimate's.
+// Per leg and frame, the two-bone IK of feet/leg_ik.hpp puts the ankle on its target (the
+// ankle's pin blended with the toe's or tip's correction) and aims the foot. Only the hip, knee
+// and ankle rotations of the legs change: bone lengths, the root and every other joint are the
+// estimate's. A stream pins by feet/foot_pin_stream.hpp instead, which needs no later frame.
 #pragma once
 
 #include "mdn/feet/contacts.hpp"

@@ -1,0 +1,74 @@
+// `--keep-contacts` for frames as they arrive (`mdn stream`, denoise/motion_stream.hpp): each foot
+// is pinned while it touches the ground, from contacts decided on the input without a later frame
+// than the caller has.
+//
+// Contract. `push_input` takes the input's frames in order (one-frame motions of the rig's
+// skeleton); `pin` takes the estimate of the oldest input frame not yet pinned, which must have
+// been pushed, and returns it with its feet pinned. Contacts: for each frame pinned, detect_contacts
+// (feet/contacts.hpp: the learned detector on a noisy input, else the thresholds) over the last
+// `window_s` seconds of input up to the newest frame pushed (longer where the frame to pin lies
+// further back), read at that frame: a frame's contact is decided with the later frames pushed by
+// then (a stream's lookahead) and never changes. No contact is decided while the window holds less
+// than `min_window_s` seconds (a stream's first frames: a floor read on a few frames finds every
+// foot on it). Per foot point, a level rises by 1 / (blend + 1) per frame in contact and falls by
+// as much otherwise, and already while a frame decided after it is out of contact (blend =
+// `blend_s` x fps frames; the level within [0, 1]); the point's weight is its smoothstep, so the
+// foot eases onto its pin inside a contact and off it around its end, with no jump. The pin is
+// where the point is shown when the contact starts (the estimate, or its pinned position while a
+// release still eases), then the mean of that and the estimate's positions while the level rises,
+// then fixed. A point whose estimate lies more than `lock_radius_mm` from its pin is let go
+// (eased off as at a contact's end) until its contact ends: a foot that far from where the method
+// puts it moves, whatever the detection says. The legs are then pinned as keep_contacts pins them (feet/leg_ik.hpp). The up axis is
+// the first input frame's (feet/foot_rig.hpp). State is bounded by the window.
+// `keep_contacts_streaming` runs a whole motion through it as a stream of that lookahead would
+// (the streaming evaluation). Choices measured on the validation splits: docs/feet.md.
+#pragma once
+
+#include <deque>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "mdn/feet/contacts.hpp"
+
+namespace mdn {
+
+class FootPinStream {
+ public:
+  FootPinStream(FootRig rig, double fps, ContactOptions options = {}, double window_s = 2.0, double blend_s = 0.15,
+                double min_window_s = 0.5, double lock_radius_mm = 120);
+  void push_input(const Motion& frame);
+  Motion pin(Motion estimate);
+  /// Per foot point: decided in contact on the frame last pinned (held or let go by the radius).
+  const std::vector<std::uint8_t>& last_contacts() const { return decided_; }
+
+ private:
+  struct Point {
+    double level = 0;
+    Vec3 pin = Vec3::Zero();  // file units
+    Vec3 sum = Vec3::Zero();  // of the positions the pin is the mean of
+    int n = 0;
+    bool released = false;  // let go before the contact's decided end
+  };
+  FootRig rig_;
+  double fps_;
+  ContactOptions options_;
+  int window_, blend_;
+  long min_window_;
+  double lock_radius_mm_;
+  std::vector<int> point_leg_;
+  UpAxis up_;
+  std::deque<Eigen::RowVectorXd> inputs_;  // foot point positions (mm) of the window's frames
+  long pushed_ = 0, pinned_ = 0, detected_at_ = -1, window_begin_ = 0;
+  FootContacts window_contacts_;
+  std::vector<Point> points_;
+  std::vector<std::uint8_t> on_;       // held (decided and not let go)
+  std::vector<std::uint8_t> decided_;
+};
+
+/// `estimate` pinned frame by frame by a FootPinStream that has been pushed `input`'s frames up to
+/// f + lookahead when frame f is pinned; with `contacts`, the contacts it decided.
+Motion keep_contacts_streaming(const Motion& estimate, const Motion& input, const FootRig& rig, int lookahead,
+                               FootContacts* contacts = nullptr);
+
+}  // namespace mdn
