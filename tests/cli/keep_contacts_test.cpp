@@ -129,6 +129,14 @@ TEST(KeepContactsCli, AFigureWithoutLegsOrAnUnknownAnkleIsRefused) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(walk + ": has no joint 'Nope'"), std::string::npos) << r.err;
   EXPECT_FALSE(file_exists(d + "/o.bvh"));
+  // A stream refuses them before it writes anything.
+  for (const auto& args : std::vector<std::vector<std::string>>{{"stream", legless, "--method", "one-euro", "--keep-contacts"},
+                                                               {"stream", walk, "--method", "one-euro", "--keep-contacts", "--ankles", "Foot_L,Nope"}}) {
+    r = run_mdn(args);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out.substr(0, 200);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
   r = run_mdn({"plot", walk, "--out", d + "/p.png"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--joints NAMES or --feet"), std::string::npos) << r.err;
