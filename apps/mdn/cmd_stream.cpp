@@ -4,7 +4,8 @@
 // out as a BVH, through the clip driver for streams (denoise/motion_stream.hpp); keypoints come as
 // JSON lines, one frame per line: an array of points, each [x, y] or [x, y, z] with an optional
 // confidence after, or null for a missing point (or an object holding that array as "keypoints"
-// or "points"), and go out the same way. The input is never held whole.
+// or "points"), and go out the same way. The input is never held whole. With --keep-contacts a
+// BVH stream's feet are pinned on contacts decided as frames arrive (feet/foot_pin_stream.hpp).
 #include <fmt/format.h>
 
 #include <cctype>
