@@ -22,6 +22,12 @@ using namespace mdn;
 
 namespace {
 
+// One intra-op thread and freed memory kept for reuse: what the standard registry sets for every learned method.
+void as_the_registry_runs_models() {
+  set_torch_threads(1);
+  keep_freed_memory_for_reuse();
+}
+
 struct Sizes {
   int hidden, layers, fc, harmonics;
   double f0;
@@ -44,8 +50,7 @@ double pytorch_fps(const Sizes& s, int batch) {
 }
 
 void BM_LstmSinusoidInference(benchmark::State& state) {
-  set_torch_threads(1);
-  keep_freed_memory_for_reuse();  // as the standard registry sets it for every learned method
+  as_the_registry_runs_models();
   const Sizes& s = kSizes[state.range(0)];
   const int batch = 64;
   DenoiserNetConfig c;
@@ -74,8 +79,7 @@ void BM_LstmSinusoidInference(benchmark::State& state) {
 BENCHMARK(BM_LstmSinusoidInference)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_DefaultModelWholeTrack(benchmark::State& state) {
-  set_torch_threads(1);
-  keep_freed_memory_for_reuse();  // as the standard registry sets it for every learned method
+  as_the_registry_runs_models();
   const std::string path = std::string(MDN_SOURCE_DIR) + "/models/mdn-denoiser.pt";
   if (!std::ifstream(path)) {
     state.SkipWithError("models/mdn-denoiser.pt is absent");
@@ -123,8 +127,7 @@ Skeleton bandai_shaped_skeleton() {
 }
 
 void BM_AgnosticModelWholeTrack(benchmark::State& state) {
-  set_torch_threads(1);
-  keep_freed_memory_for_reuse();  // as the standard registry sets it for every learned method
+  as_the_registry_runs_models();
   const std::string path = std::string(MDN_SOURCE_DIR) + "/models/mdn-agnostic.pt";
   if (!std::ifstream(path)) {
     state.SkipWithError("models/mdn-agnostic.pt is absent");
@@ -145,8 +148,7 @@ void BM_AgnosticModelWholeTrack(benchmark::State& state) {
 BENCHMARK(BM_AgnosticModelWholeTrack)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_KeypointModelWholeTrack(benchmark::State& state) {
-  set_torch_threads(1);
-  keep_freed_memory_for_reuse();  // as the standard registry sets it for every learned method
+  as_the_registry_runs_models();
   const std::string path = std::string(MDN_SOURCE_DIR) + "/models/mdn-keypoints.pt";
   if (!std::ifstream(path)) {
     state.SkipWithError("models/mdn-keypoints.pt is absent");

@@ -25,7 +25,6 @@
 #include "mdn/denoise/default_method.hpp"
 #include "mdn/denoise/motion_stream.hpp"
 #include "mdn/denoise/registry.hpp"
-#include "mdn/feet/foot_rig.hpp"
 #include "mdn/io/bvh.hpp"
 #include "mdn/io/input_error.hpp"
 #include "mdn/io/keypoint_files.hpp"
@@ -119,12 +118,7 @@ void stream_bvh(const Cli& cli, const StreamOptions& o, std::istream& in, const 
   const Motion& header = reader.header();
   const auto method = stream_method(cli, o, header.description());
   MotionStream stream(*method, header.shared_skeleton(), header.fps(), o.joints, o.keep_root, name);
-  if (o.keep_contacts) {
-    // Refused before the header goes out: the legs are the skeleton's, known from the header.
-    if (find_foot_rig(header.skeleton(), o.ankles, name).empty())
-      throw InputError(name, "--keep-contacts: no legs found (no joint named like a foot or ankle); name the ankles with --ankles");
-    stream.keep_contacts(o.ankles);
-  }
+  if (o.keep_contacts) stream.keep_contacts(o.ankles);  // refuses a figure without legs before the header goes out
   write_out(format_bvh_header(header, reader.declared_frames()));
   BvhLineWriter lines(header.skeleton());
   Pacer pacer(o.rate, header.fps());

@@ -123,11 +123,8 @@ TEST(FootPinStream, ASkeletonWithoutLegsIsAnInputErrorNamingTheStream) {
   const MethodRegistry reg = test::classical_registry();
   const auto method = reg.make("one-euro");
   MotionStream s(*method, m.shared_skeleton(), 30, {}, false, "arm.bvh");
-  s.keep_contacts();
-  std::vector<Motion> ready;
-  s.push(m.slice(0, 1), ready);
   try {
-    s.push(m.slice(1, 2), ready);
+    s.keep_contacts();  // refused at once: the skeleton is known before any frame
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("arm.bvh"), std::string::npos) << e.what();

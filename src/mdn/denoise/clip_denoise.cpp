@@ -237,8 +237,7 @@ Motion denoise_take(const Method& method, const Motion& take, const std::vector<
   Motion out = denoise_at_rate(method, take, joints, options, clip_name);
   if (options.joints_by_motion && method.requirements().streams()) hold_until_moved(out, take, joints, method.requirements().lookahead);
   if (!options.keep_contacts) return out;
-  const FootRig rig = find_foot_rig(take.skeleton(), options.feet, clip_name);
-  if (rig.empty()) throw InputError(clip_name, "--keep-contacts: no legs found (no joint named like a foot or ankle); name the ankles with --ankles");
+  const FootRig rig = legs_to_pin(take.skeleton(), options.feet, clip_name);
   return keep_contacts(out, rig, detect_contacts(take, rig));
 }
 

@@ -65,10 +65,9 @@ MotionStream::MotionStream(const Method& method, std::shared_ptr<const Skeleton>
 
 MotionStream::~MotionStream() = default;
 
-void MotionStream::keep_contacts(std::vector<std::string> ankles) {
+void MotionStream::keep_contacts(const std::vector<std::string>& ankles) {
   if (started_ || !first_.empty()) throw std::logic_error("MotionStream::keep_contacts after the first push");
-  keep_contacts_ = true;
-  ankles_ = std::move(ankles);
+  pins_ = std::make_unique<FootPinStream>(legs_to_pin(*skeleton_, ankles, name_), fps_);
 }
 
 void MotionStream::push(const Motion& frame, std::vector<Motion>& ready) {
@@ -98,11 +97,6 @@ void MotionStream::start(std::vector<Motion>& ready) {
     joints_ = candidate_body_joints(sk, root_);
     filter_moving_only_ = candidates_need_motion(sk);
     if (joints_.empty()) throw InputError(name_, "no joint below the root has three rotation channels: nothing to denoise");
-  }
-  if (keep_contacts_) {
-    FootRig rig = find_foot_rig(sk, ankles_, name_);
-    if (rig.empty()) throw InputError(name_, "--keep-contacts: no legs found (no joint named like a foot or ankle); name the ankles with --ankles");
-    pins_ = std::make_unique<FootPinStream>(std::move(rig), fps_);
   }
   moved_.assign(joints_.size(), 0);
   previous_axis_angle_.assign(joints_.size(), Vec3::Zero());

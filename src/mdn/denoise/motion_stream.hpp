@@ -19,7 +19,8 @@
 // With `keep_contacts` (before the first push), each frame handed out has its feet pinned by
 // feet/foot_pin_stream.hpp on contacts decided on the input frames pushed by then (the method's
 // lookahead), where `mdn denoise --keep-contacts` pins on the whole clip's contacts: the two
-// differ there. A skeleton without legs is then an InputError naming the stream.
+// differ there. `keep_contacts` on a skeleton without legs (or with an unknown ankle) is an
+// InputError naming the stream.
 // So the stream holds a frame at most `lookahead()` pushes: the method's lookahead plus one. A
 // method that does not stream, runs at another rate, or cannot serve the skeleton is an
 // InputError naming the stream. State is bounded by the lookahead.
@@ -45,7 +46,7 @@ class MotionStream {
   int lookahead() const { return method_.requirements().lookahead + 1; }
   void push(const Motion& frame, std::vector<Motion>& ready);
   /// Pin the feet of every frame handed out; `ankles` as --ankles (feet/foot_rig.hpp). Before the first push.
-  void keep_contacts(std::vector<std::string> ankles = {});
+  void keep_contacts(const std::vector<std::string>& ankles = {});
   /// After the last push: every frame still held.
   void flush(std::vector<Motion>& ready);
   /// The joints denoised (empty before the first two frames).
@@ -72,9 +73,7 @@ class MotionStream {
   Quat previous_orientation_;
   long fed_ = 0;
   std::deque<Motion> waiting_;  // frames in the streams, oldest first
-  bool keep_contacts_ = false;
-  std::vector<std::string> ankles_;
-  std::unique_ptr<FootPinStream> pins_;
+  std::unique_ptr<FootPinStream> pins_;  // with keep_contacts
 
   void start(std::vector<Motion>& ready);
   void feed(const Motion& frame, std::vector<Motion>& ready);

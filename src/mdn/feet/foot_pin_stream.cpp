@@ -46,12 +46,13 @@ Motion FootPinStream::pin(Motion est) {
   const Skeleton& s = est.skeleton();
   const double unit = s.unit_mm() > 0 ? s.unit_mm() : 1.0;
   const Eigen::MatrixXd pos = foot_point_positions_mm(est, rig_) / unit;
+  const bool window_long_enough = pushed_ - window_begin_ >= min_window_;
   std::vector<double> w(points_.size());
   for (size_t k = 0; k < points_.size(); ++k) {
     Point& p = points_[k];
     const auto& decided = window_contacts_.on[k];
     const Vec3 now = pos.block<1, 3>(0, 3 * k).transpose();
-    const bool decided_on = decided[at] && static_cast<long>(decided.size()) >= min_window_;
+    const bool decided_on = decided[at] && window_long_enough;
     if (!decided_on) p.released = false;
     else if (on_[k] && (now - p.pin).norm() * unit > lock_radius_mm_) p.released = true;  // dragged: it moves
     const bool on = decided_on && !p.released;
@@ -70,16 +71,9 @@ Motion FootPinStream::pin(Motion est) {
     p.level = std::clamp(p.level + (on && !ending ? 1.0 : -1.0) / (blend_ + 1), 0.0, 1.0);
     w[k] = smoothstep(p.level);
   }
-  for (int li = 0; li < static_cast<int>(rig_.legs.size()); ++li) {
-    int ka, kd;
-    leg_points(rig_, li, &ka, &kd);
-    LegPin lp;
-    lp.has_ankle = ka >= 0;
-    lp.has_aim = kd >= 0;
-    if (lp.has_ankle) lp.ankle_weight = w[ka], lp.ankle_pin = points_[ka].pin;
-    if (lp.has_aim) lp.aim_weight = w[kd], lp.aim_pin = points_[kd].pin, lp.aim_now = pos.block<1, 3>(0, 3 * kd).transpose();
-    pin_leg(est, 0, rig_.legs[li], lp);
-  }
+  std::vector<Vec3> pins(points_.size());
+  for (size_t k = 0; k < points_.size(); ++k) pins[k] = points_[k].pin;
+  pin_legs(est, 0, rig_, w, pins, pos.row(0));
   ++pinned_;
   return est;
 }

@@ -94,6 +94,12 @@ FootRig find_foot_rig(const Skeleton& s, const std::vector<std::string>& names, 
   return rig;
 }
 
+FootRig legs_to_pin(const Skeleton& s, const std::vector<std::string>& ankles, const std::string& file) {
+  FootRig rig = find_foot_rig(s, ankles, file);
+  if (rig.empty()) throw InputError(file, "--keep-contacts: no legs found (no joint named like a foot or ankle); name the ankles with --ankles");
+  return rig;
+}
+
 UpAxis find_up_axis(const Motion& m, const FootRig& rig) {
   UpAxis up;
   if (rig.empty() || m.num_frames() == 0) return up;

@@ -44,6 +44,9 @@ struct FootRig {
 
 FootRig find_foot_rig(const Skeleton& skeleton, const std::vector<std::string>& ankles = {}, const std::string& file = "clip");
 
+/// The rig `--keep-contacts` pins: find_foot_rig's, and an InputError naming `file` where it finds no legs.
+FootRig legs_to_pin(const Skeleton& skeleton, const std::vector<std::string>& ankles, const std::string& file);
+
 struct UpAxis {
   int axis = 1;
   double sign = 1;

@@ -48,19 +48,13 @@ Motion keep_contacts(const Motion& est, const FootRig& rig, const FootContacts& 
   for (int k = 0; k < c.points(); ++k) pins.push_back(pin_track(c, k, pos, unit, blend));
   Motion out = est;
   KeepContactsReport rep;
-  for (int li = 0; li < static_cast<int>(rig.legs.size()); ++li) {
-    int ka, kd;
-    leg_points(rig, li, &ka, &kd);
-    for (int f = 0; f < T; ++f) {
-      LegPin p;
-      p.has_ankle = ka >= 0;
-      p.has_aim = kd >= 0;
-      if (p.has_ankle) p.ankle_weight = pins[ka].weight[f], p.ankle_pin = pins[ka].pin[f];
-      if (p.has_aim) p.aim_weight = pins[kd].weight[f], p.aim_pin = pins[kd].pin[f], p.aim_now = pos.block<1, 3>(f, 3 * kd).transpose() / unit;
-      const LegPinResult r = pin_leg(out, f, rig.legs[li], p);
-      rep.unreachable += r == LegPinResult::Clamped;
-      rep.frames_pinned += r != LegPinResult::Untouched;
-    }
+  std::vector<double> weight(c.points());
+  std::vector<Vec3> pin(c.points());
+  for (int f = 0; f < T; ++f) {
+    for (int k = 0; k < c.points(); ++k) weight[k] = pins[k].weight[f], pin[k] = pins[k].pin[f];
+    const LegsPinned r = pin_legs(out, f, rig, weight, pin, pos.row(f) / unit);
+    rep.frames_pinned += r.pinned;
+    rep.unreachable += r.clamped;
   }
   if (report) *report = rep;
   return out;

@@ -14,8 +14,7 @@ Quat between(const Vec3& from, const Vec3& to) {
   return Quat::FromTwoVectors(from, to).normalized();
 }
 
-}  // namespace
-
+// Leg `li`'s ankle point and aimed point (-1 where absent).
 void leg_points(const FootRig& rig, int li, int* ka, int* kd) {
   *ka = *kd = -1;
   const Leg& leg = rig.legs[li];
@@ -26,47 +25,61 @@ void leg_points(const FootRig& rig, int li, int* ka, int* kd) {
   }
 }
 
-LegPinResult pin_leg(Motion& m, int f, const Leg& leg, const LegPin& p) {
-  const double wa = p.has_ankle ? p.ankle_weight : 0, wd = p.has_aim ? p.aim_weight : 0;
-  if (wa <= 0 && wd <= 0) return LegPinResult::Untouched;
+}  // namespace
+
+LegsPinned pin_legs(Motion& m, int f, const FootRig& rig, const std::vector<double>& weight, const std::vector<Vec3>& pin,
+                    const Eigen::Ref<const Eigen::RowVectorXd>& now) {
+  LegsPinned result;
   const Skeleton& s = m.skeleton();
-  std::vector<Vec3> wp(s.num_joints());
-  std::vector<Quat> wr(s.num_joints());
-  forward_kinematics(s, m.rotations_of(f), m.translations_of(f), wp.data(), nullptr, wr.data());
-  const Vec3 A = wp[leg.ankle], H = wp[leg.hip], K = wp[leg.knee];
-  const Vec3 own = wa > 0 ? Vec3(p.ankle_pin - A) : Vec3::Zero();
-  const Vec3 toe = wd > 0 ? Vec3(p.aim_pin - p.aim_now) : Vec3::Zero();
-  const Vec3 target = A + wa * own + (1 - wa) * wd * toe;
-  const double l1 = (K - H).norm(), l2 = (A - K).norm();
-  Vec3 ht = target - H;
-  double d = ht.norm();
-  const double lo = std::abs(l1 - l2) + 1e-9 * (l1 + l2), hi = (l1 + l2) * (1 - 1e-6);
-  const bool clamped = d > hi;
-  if (d < 1e-12) return LegPinResult::Untouched;
-  const Vec3 u = ht / d;
-  d = std::clamp(d, lo, hi);
-  Vec3 v = (K - H) - (K - H).dot(u) * u;
-  if (v.norm() < 1e-9 * l1) v = u.unitOrthogonal();
-  v.normalize();
-  const double cos_a = std::clamp((l1 * l1 + d * d - l2 * l2) / (2 * l1 * d), -1.0, 1.0);
-  const Vec3 K2 = H + l1 * (cos_a * u + std::sqrt(1 - cos_a * cos_a) * v);
-  const Vec3 A2 = H + d * u;
-  const Quat R1 = between(K - H, K2 - H);
-  const Quat R2 = between(R1 * (A - K), A2 - K2);
-  const int hp = s.parent(leg.hip);
-  const Quat Wp = hp >= 0 ? wr[hp] : Quat::Identity();
-  const Quat Wh = (R1 * wr[leg.hip]).normalized();
-  const Quat Wk = (R2 * R1 * wr[leg.knee]).normalized();
-  Quat Wa = wr[leg.ankle];
-  if (p.has_aim && wd > 0) {
-    const Vec3 rel = p.aim_now - A;  // the foot's world vector, kept unless aimed
-    const Vec3 aim = A2 + rel + wd * (p.aim_pin - (A2 + rel));
-    Wa = (between(rel, aim - A2) * Wa).normalized();
+  std::vector<Vec3> wp;
+  std::vector<Quat> wr;
+  for (int li = 0; li < static_cast<int>(rig.legs.size()); ++li) {
+    const Leg& leg = rig.legs[li];
+    int ka, kd;
+    leg_points(rig, li, &ka, &kd);
+    const double wa = ka >= 0 ? weight[ka] : 0, wd = kd >= 0 ? weight[kd] : 0;
+    if (wa <= 0 && wd <= 0) continue;
+    wp.resize(s.num_joints());
+    wr.resize(s.num_joints());
+    forward_kinematics(s, m.rotations_of(f), m.translations_of(f), wp.data(), nullptr, wr.data());
+    const Vec3 A = wp[leg.ankle], H = wp[leg.hip], K = wp[leg.knee];
+    const Vec3 aim_now = kd >= 0 ? Vec3(now.segment<3>(3 * kd).transpose()) : Vec3::Zero();
+    const Vec3 own = wa > 0 ? Vec3(pin[ka] - A) : Vec3::Zero();
+    const Vec3 toe = wd > 0 ? Vec3(pin[kd] - aim_now) : Vec3::Zero();
+    const Vec3 target = A + wa * own + (1 - wa) * wd * toe;
+    const double l1 = (K - H).norm(), l2 = (A - K).norm();
+    Vec3 ht = target - H;
+    double d = ht.norm();
+    const double lo = std::abs(l1 - l2) + 1e-9 * (l1 + l2), hi = (l1 + l2) * (1 - 1e-6);
+    const bool clamped = d > hi;
+    if (d < 1e-12) continue;
+    const Vec3 u = ht / d;
+    d = std::clamp(d, lo, hi);
+    Vec3 v = (K - H) - (K - H).dot(u) * u;
+    if (v.norm() < 1e-9 * l1) v = u.unitOrthogonal();
+    v.normalize();
+    const double cos_a = std::clamp((l1 * l1 + d * d - l2 * l2) / (2 * l1 * d), -1.0, 1.0);
+    const Vec3 K2 = H + l1 * (cos_a * u + std::sqrt(1 - cos_a * cos_a) * v);
+    const Vec3 A2 = H + d * u;
+    const Quat R1 = between(K - H, K2 - H);
+    const Quat R2 = between(R1 * (A - K), A2 - K2);
+    const int hp = s.parent(leg.hip);
+    const Quat Wp = hp >= 0 ? wr[hp] : Quat::Identity();
+    const Quat Wh = (R1 * wr[leg.hip]).normalized();
+    const Quat Wk = (R2 * R1 * wr[leg.knee]).normalized();
+    Quat Wa = wr[leg.ankle];
+    if (kd >= 0 && wd > 0) {
+      const Vec3 rel = aim_now - A;  // the foot's world vector, kept unless aimed
+      const Vec3 aim = A2 + rel + wd * (pin[kd] - (A2 + rel));
+      Wa = (between(rel, aim - A2) * Wa).normalized();
+    }
+    m.rotation(f, leg.hip) = (Wp.conjugate() * Wh).normalized();
+    m.rotation(f, leg.knee) = (Wh.conjugate() * Wk).normalized();
+    m.rotation(f, leg.ankle) = (Wk.conjugate() * Wa).normalized();
+    ++result.pinned;
+    result.clamped += clamped;
   }
-  m.rotation(f, leg.hip) = (Wp.conjugate() * Wh).normalized();
-  m.rotation(f, leg.knee) = (Wh.conjugate() * Wk).normalized();
-  m.rotation(f, leg.ankle) = (Wk.conjugate() * Wa).normalized();
-  return clamped ? LegPinResult::Clamped : LegPinResult::Pinned;
+  return result;
 }
 
 }  // namespace mdn
