@@ -27,6 +27,7 @@ WindowSet build_window_set(const std::vector<DatasetClip>& clips, const std::vec
     EvalWindow w;
     w.clip = refs[i].clip;
     w.start = refs[i].start;
+    w.source = clips[w.clip].ref.path;
     w.clean_motion = clips[w.clip].motion.slice(w.start, w.start + spec.length);
     w.clean = body_pose(w.clean_motion, joints);
     w.noisy = w.clean;

@@ -40,6 +40,7 @@ struct EvalWindow {
   FootContacts clean_contacts;
   FootContacts noisy_contacts;    // detected on the noisy window: what --keep-contacts pins
   int clip = 0, start = 0;
+  std::string source;  // the clip's file
 };
 
 struct WindowSet {

@@ -28,20 +28,21 @@ WindowSampler::WindowSampler(const PoseCache& poses, int T, const Mirror* mirror
   for (int c : train_) {
     const int64_t rows = poses.clips()[c].rows;
     frames_ += rows;
-    if (rows >= 2 * T) {
+    if (rows > T) {
       eligible_.push_back(c);
       weights_.push_back(static_cast<double>(rows - T + 1));
+      fastest_.push_back(std::min(kFastest, static_cast<double>(rows - 2) / std::max(1, T - 1)));
     }
   }
-  if (eligible_.empty()) throw InputError("--data", "no training clip is twice as long as the window (" + std::to_string(T) + " frames)");
+  if (eligible_.empty()) throw InputError("--data", "no training clip is longer than the window (" + std::to_string(T) + " frames)");
 }
 
 PoseMatrix WindowSampler::draw(std::mt19937_64& rng) const {
   std::discrete_distribution<int> pick(weights_.begin(), weights_.end());
   std::uniform_real_distribution<double> u(0, 1);
-  const int clip = eligible_[pick(rng)];
+  const int k = pick(rng), clip = eligible_[k];
   const int64_t rows = poses_.clips()[clip].rows;
-  const double speed = mirror_ ? 0.8 * std::pow(1.25 / 0.8, u(rng)) : 1.0;
+  const double speed = mirror_ ? kSlowest * std::pow(fastest_[k] / kSlowest, u(rng)) : 1.0;
   const double span = (T_ - 1) * speed;
   const double start = u(rng) * (rows - 1 - span);
   auto at = [&](int t) { return std::min(static_cast<int64_t>(start + t * speed), rows - 2); };

@@ -3,8 +3,8 @@
 //
 // Contract. `WindowSampler::draw` picks a training clip of a pose cache (data/pose_cache.hpp) in
 // proportion to its length and a start uniformly, and reads the frames it spans;
-// with augmentation the window is played at a speed uniform in [0.8, 1.25] (linear resampling of
-// the continuous axis-angle tracks), reversed in time half of the time, and mirrored left/right
+// with augmentation the window is played at a speed log-uniform in [0.8, 1.25] (linear resampling of
+// the continuous axis-angle tracks; on a clip too short for 1.25, up to the fastest it holds), reversed in time half of the time, and mirrored left/right
 // half of the time where the selection has a mirror. `corrupt_window` draws one noise model:
 // i.i.d. Gaussian with sigma from `sigma_draw` ("uniform" in [sigma_min, sigma_hi] or "log"
 // log-uniform), and for a mixture, in the share 1 - gaussian_share, one of `others` with random
@@ -30,7 +30,8 @@ namespace mdn {
 class WindowSampler {
  public:
   /// Draws from the training clips of `poses` (read window by window; it must outlive the
-  /// sampler). InputError when no clip is twice as long as the window. `mirror` null: no augmentation.
+  /// sampler). Every clip longer than the window is drawn (Bandai's dashes and runs are 67-119
+  /// frames). InputError when none is. `mirror` null: no augmentation.
   WindowSampler(const PoseCache& poses, int T, const Mirror* mirror);
   PoseMatrix draw(std::mt19937_64& rng) const;
   /// Frames of the training clips.
@@ -44,6 +45,8 @@ class WindowSampler {
   const Mirror* mirror_;
   std::vector<int> eligible_;
   std::vector<double> weights_;
+  std::vector<double> fastest_;  // per eligible clip: the fastest speed whose window it holds
+  static constexpr double kSlowest = 0.8, kFastest = 1.25;
 };
 
 struct NoiseDraw {
