@@ -1,7 +1,7 @@
 // The training windows (train/training_windows.hpp) on real Bandai clips: every clip longer than
 // the window is drawn, a 70-frame dash beside a 195-frame walk included (Bandai's dashes and most
-// of its runs are shorter than two windows), each draw without augmentation is a slice of
-// a training clip as the pose cache reads it (at a fractional start), and with augmentation a clip too short for the
+// of its runs are shorter than two windows), each draw without augmentation is a slice (from a whole frame) of
+// a training clip as the pose cache reads it, and with augmentation a clip too short for the
 // fastest speed is still drawn without reading beyond its frames.
 #include "mdn/train/training_windows.hpp"
 
@@ -26,24 +26,21 @@ std::string copied_bandai(const std::string& data, const std::vector<std::string
   return d;
 }
 
-// The clip and first frame of which `w` is a slice at speed 1: frames s .. s + 59 blended with
-// s + 1 .. s + 60 by one fraction (the start is drawn continuously), or {-1, -1}.
+// The clip and first frame of which `w` is a slice (to rounding: the draw passes through
+// make_axis_angle_continuous), or {-1, -1}.
 std::pair<int, int> slice_of(const PoseCache& c, const PoseMatrix& w) {
   for (int k = 0; k < static_cast<int>(c.clips().size()); ++k) {
     const int rows = static_cast<int>(c.clips()[k].rows);
     const PoseMatrix all = c.read(k, 0, rows);
-    for (int s = 0; s + kWindow < rows; ++s) {
-      const PoseMatrix a = all.middleRows(s, kWindow), d = all.middleRows(s + 1, kWindow) - a;
-      const double dd = d.squaredNorm(), f = dd > 0 ? (d.array() * (w - a).array()).sum() / dd : 0;
-      if (f >= -1e-9 && f <= 1 + 1e-9 && (a + f * d - w).cwiseAbs().maxCoeff() < 1e-9) return {k, s};
-    }
+    for (int s = 0; s + kWindow <= rows; ++s)
+      if ((all.middleRows(s, kWindow) - w).cwiseAbs().maxCoeff() < 1e-12) return {k, s};
   }
   return {-1, -1};
 }
 
 }  // namespace
 
-TEST(TrainingWindows, DrawsEveryClipLongerThanTheWindowAsSlicesOfIt) {
+TEST(TrainingWindows, DrawsEveryClipLongerThanTheWindowAsSlicesFromWholeFrames) {
   MDN_REQUIRE_DATA(data);
   const std::string folder = copied_bandai(data, {"dataset-1_dash_masculinity_001.bvh", "dataset-1_walk_normal_001.bvh"});
   const PoseCache c = PoseCache::open(folder, DatasetOptions{}, nullptr, temp_dir("windows_cache"), true);

@@ -1,5 +1,7 @@
 #include "mdn/train/training_windows.hpp"
 
+#include <algorithm>
+
 #include <ATen/CPUGeneratorImpl.h>
 
 #include <cmath>
@@ -44,16 +46,21 @@ PoseMatrix WindowSampler::draw(std::mt19937_64& rng) const {
   const int64_t rows = poses_.clips()[clip].rows;
   const double speed = mirror_ ? kSlowest * std::pow(fastest_[k] / kSlowest, u(rng)) : 1.0;
   const double span = (T_ - 1) * speed;
-  const double start = u(rng) * (rows - 1 - span);
+  const double start = mirror_ ? u(rng) * (rows - 1 - span) : std::floor(u(rng) * static_cast<double>(rows - T_ + 1));
   auto at = [&](int t) { return std::min(static_cast<int64_t>(start + t * speed), rows - 2); };
-  const int64_t first = at(0), last = at(T_ - 1) + 1;
+  const int64_t first = std::max<int64_t>(0, at(0) - 1), last = std::min(rows - 1, at(T_ - 1) + 2);
   const PoseMatrix c = poses_.read(clip, first, last - first + 1);
+  auto row = [&](int64_t i) { return c.row(std::clamp(i, first, last) - first); };
   PoseMatrix w(T_, c.cols());
   for (int t = 0; t < T_; ++t) {
     const double x = start + t * speed;
     const int64_t i = at(t);
-    const double a = x - i;
-    w.row(t) = (1 - a) * c.row(i - first) + a * c.row(i - first + 1);
+    const double a = x - i, a2 = a * a, a3 = a2 * a;
+    // Catmull-Rom through frames i - 1 .. i + 2: linear interpolation at a random fractional
+    // offset takes 15-17% of real motion's acceleration away (Bandai walk and dash at speed 1,
+    // numpy), this 6-8%, so the clean targets stay as sharp as the motion a user brings.
+    w.row(t) = 0.5 * (2 * row(i) + (row(i + 1) - row(i - 1)) * a + (2 * row(i - 1) - 5 * row(i) + 4 * row(i + 1) - row(i + 2)) * a2 +
+                      (3 * row(i) - row(i - 1) - 3 * row(i + 1) + row(i + 2)) * a3);
   }
   if (mirror_) {
     if (u(rng) < 0.5) w = w.colwise().reverse().eval();

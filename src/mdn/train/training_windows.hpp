@@ -2,9 +2,11 @@
 // put on them.
 //
 // Contract. `WindowSampler::draw` picks a training clip of a pose cache (data/pose_cache.hpp) in
-// proportion to its length and a start uniformly, and reads the frames it spans;
-// with augmentation the window is played at a speed log-uniform in [0.8, 1.25] (linear resampling of
-// the continuous axis-angle tracks; on a clip too short for 1.25, up to the fastest it holds), reversed in time half of the time, and mirrored left/right
+// proportion to its length and a start uniformly, and reads the frames it spans (without
+// augmentation: an exact slice, from a whole frame);
+// with augmentation the window is played at a speed log-uniform in [0.8, 1.25] from a start drawn
+// continuously (Catmull-Rom resampling of the continuous axis-angle tracks; on a clip too short
+// for 1.25, up to the fastest it holds), reversed in time half of the time, and mirrored left/right
 // half of the time where the selection has a mirror. `corrupt_window` draws one noise model:
 // i.i.d. Gaussian with sigma from `sigma_draw` ("uniform" in [sigma_min, sigma_hi] or "log"
 // log-uniform), and for a mixture, in the share 1 - gaussian_share, one of `others` with random
