@@ -115,7 +115,6 @@ std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
     table.has_feet = !tset.feet.empty();
     table.clean_feet = tset.clean_feet;
     table.contacts = tset.noisy_vs_clean_contacts;
-    for (const auto& w : tset.windows) table.window_places.emplace_back(w.source, w.start);
     long steps = 0;
     for (const auto& m : o.methods) {
       const MethodSpec ms = MethodSpec::parse(m);
@@ -275,8 +274,8 @@ nlohmann::json tables_json(const std::vector<EvalTable>& tables, const EvalOptio
                       {"penetration_mm", r.feet.penetration_mm}, {"leg_accel_contact_edges", r.accel_contact_edges},
                       {"leg_accel_away_from_edges", r.accel_away_from_edges}});
     for (size_t i = 0; i < t.rows.size(); ++i)
-      if (const int w = t.rows[i].worst_window; w >= 0 && w < static_cast<int>(t.window_places.size()))
-        rows[i]["worst_window"] = {{"index", w}, {"clip", t.window_places[w].first}, {"start_frame", t.window_places[w].second}};
+      if (const MethodRow& r = t.rows[i]; r.worst_window >= 0)
+        rows[i]["worst_window"] = {{"index", r.worst_window}, {"clip", r.worst_window_clip}, {"start_frame", r.worst_window_start}};
     nlohmann::json tj = {{"title", t.title}, {"noise", describe(t.spec.noise)}, {"windows", t.spec.windows}, {"length", t.spec.length}, {"rows", rows}};
     if (t.has_feet)
       tj["feet"] = {{"clean_foot_skate_mm", t.clean_feet.skate_mm}, {"clean_foot_skating_ratio", t.clean_feet.skate_ratio},

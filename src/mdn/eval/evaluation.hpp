@@ -30,7 +30,6 @@ struct EvalTable {
   bool has_feet = false;    // the skeleton has legs: foot columns (docs/feet.md)
   FootMetrics clean_feet;   // the clean windows' own
   ContactAgreement contacts;  // detected on the noisy windows vs on the clean ones
-  std::vector<std::pair<std::string, int>> window_places;  // per measured window: its clip and first frame (30 fps)
 };
 
 struct EvalOptions {

@@ -132,6 +132,8 @@ MethodRow evaluate_method(const Method& method, const WindowSet& set, const Meth
     if (m.mpjpe_mm > row.worst_window_mpjpe || row.worst_window < 0) {
       row.worst_window_mpjpe = m.mpjpe_mm;
       row.worst_window = static_cast<int>(&w - set.windows.data());
+      row.worst_window_clip = w.source;
+      row.worst_window_start = w.start;
     }
     row.mse += m.mse;
     row.grad += m.grad;

@@ -63,6 +63,8 @@ struct MethodRow {
   double mpjpe_p95 = 0, mpjpe_max = 0;  // over frames
   double worst_window_mpjpe = 0;          // the largest window MPJPE (do-no-harm: compare with noisy's)
   int worst_window = -1;                  // its index in the window set
+  std::string worst_window_clip;          // its clip's file
+  int worst_window_start = -1;            // and first frame (30 fps)
   FootMetrics feet;                       // feet/foot_metrics.hpp
   /// Accel error (mm/frame^2) of the legs' knee, ankle and toe joints on frames within
   /// `kEdgeRadius` frames of a contact's start or end (the contacts detected on the noisy window,
