@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <Eigen/Sparse>
+
 #include "mdn/feet/leg_ik.hpp"
 
 namespace mdn {
@@ -33,9 +35,38 @@ PinTrack pin_track(const FootContacts& c, int k, const Eigen::MatrixXd& pos, dou
   return t;
 }
 
+// Knee angle changes (frames x legs), smoothed over time: the least squares of
+// sum_f u_f (x_f - change_f)^2 + mu sum_f (x_{f-1} - 2 x_f + x_{f+1})^2, where u is 1e4 on frames
+// where a point of the leg is fully held (so that a held foot stays on its pin) and 1 elsewhere.
+Eigen::MatrixXd smooth_knee_changes(const Eigen::MatrixXd& change, const std::vector<std::vector<std::uint8_t>>& held, double mu) {
+  const int T = static_cast<int>(change.rows());
+  Eigen::MatrixXd out = change;
+  if (T < 3 || mu <= 0) return out;
+  for (int l = 0; l < change.cols(); ++l) {
+    if (change.col(l).cwiseAbs().maxCoeff() == 0) continue;
+    std::vector<Eigen::Triplet<double>> terms;
+    Eigen::VectorXd rhs(T);
+    for (int f = 0; f < T; ++f) {
+      const double u = held[l][f] ? 1e4 : 1.0;
+      terms.emplace_back(f, f, u);
+      rhs(f) = u * change(f, l);
+    }
+    const double second[3] = {1, -2, 1};
+    for (int f = 1; f + 1 < T; ++f)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) terms.emplace_back(f - 1 + i, f - 1 + j, mu * second[i] * second[j]);
+    Eigen::SparseMatrix<double> a(T, T);
+    a.setFromTriplets(terms.begin(), terms.end());
+    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(a);
+    out.col(l) = solver.solve(rhs);
+  }
+  return out;
+}
+
 }  // namespace
 
-Motion keep_contacts(const Motion& est, const FootRig& rig, const FootContacts& c, double blend_s, KeepContactsReport* report) {
+Motion keep_contacts(const Motion& est, const FootRig& rig, const FootContacts& c, double blend_s, KeepContactsReport* report,
+                     double knee_smooth_s) {
   if (rig.empty()) return est;
   if (c.frames != est.num_frames() || c.points() != static_cast<int>(rig.points.size()))
     throw std::invalid_argument("keep_contacts: contacts do not match the motion's frames or foot points");
@@ -46,13 +77,38 @@ Motion keep_contacts(const Motion& est, const FootRig& rig, const FootContacts& 
   const Eigen::MatrixXd pos = foot_point_positions_mm(est, rig);
   std::vector<PinTrack> pins;
   for (int k = 0; k < c.points(); ++k) pins.push_back(pin_track(c, k, pos, unit, blend));
-  Motion out = est;
-  KeepContactsReport rep;
   std::vector<double> weight(c.points());
   std::vector<Vec3> pin(c.points());
-  for (int f = 0; f < T; ++f) {
+  const auto pins_of = [&](int f) {
     for (int k = 0; k < c.points(); ++k) weight[k] = pins[k].weight[f], pin[k] = pins[k].pin[f];
-    const LegsPinned r = pin_legs(out, f, rig, weight, pin, pos.row(f) / unit);
+  };
+  // The knee's angle changes fastest where the leg is nearly straight, as at a heel strike: the
+  // change each frame's IK asks for is smoothed over time, except where a foot is fully held.
+  const int L = static_cast<int>(rig.legs.size());
+  std::vector<std::vector<LegReach>> asked(T);
+  Motion probe = est;
+  for (int f = 0; f < T; ++f) {
+    pins_of(f);
+    pin_legs(probe, f, rig, weight, pin, pos.row(f) / unit, nullptr, &asked[f]);
+  }
+  Eigen::MatrixXd change(T, L);
+  std::vector<std::vector<std::uint8_t>> held(L, std::vector<std::uint8_t>(T, 0));
+  for (int f = 0; f < T; ++f)
+    for (int l = 0; l < L; ++l) change(f, l) = knee_angle(asked[f][l], asked[f][l].asked) - knee_angle(asked[f][l], asked[f][l].now);
+  for (int k = 0; k < c.points(); ++k)
+    for (int f = 0; f < T; ++f) held[rig.points[k].leg][f] |= pins[k].weight[f] >= 1;
+  const double mu = std::pow(knee_smooth_s * est.fps(), 4);
+  const Eigen::MatrixXd smooth = smooth_knee_changes(change, held, mu);
+  Motion out = est;
+  KeepContactsReport rep;
+  std::vector<double> reach(L);
+  for (int f = 0; f < T; ++f) {
+    pins_of(f);
+    for (int l = 0; l < L; ++l) {
+      const LegReach& r = asked[f][l];
+      reach[l] = std::abs(smooth(f, l)) < 1e-9 ? r.now : leg_reach(r, std::clamp(knee_angle(r, r.now) + smooth(f, l), 0.0, M_PI));
+    }
+    const LegsPinned r = pin_legs(out, f, rig, weight, pin, pos.row(f) / unit, &reach);
     rep.frames_pinned += r.pinned;
     rep.unreachable += r.clamped;
   }

@@ -7,7 +7,12 @@
 // Per leg and frame, the two-bone IK of feet/leg_ik.hpp puts the ankle on its target (the
 // ankle's pin blended with the toe's or tip's correction) and aims the foot. Only the hip, knee
 // and ankle rotations of the legs change: bone lengths, the root and every other joint are the
-// estimate's. A stream pins by feet/foot_pin_stream.hpp instead, which needs no later frame.
+// estimate's. The knee angle each frame's IK asks for changes fastest where the leg is nearly
+// straight (a heel strike), and would pop there: its change from the estimate's is smoothed over
+// time (a second-difference penalty of time scale `knee_smooth_s`, no smoothing at 0) except on
+// frames where a point of the leg is fully held, so that a held foot stays on its pin; frames
+// just outside a blend may then bend the knee slightly, aimed at the estimate's own ankle.
+// A stream pins by feet/foot_pin_stream.hpp instead, which needs no later frame.
 #pragma once
 
 #include "mdn/feet/contacts.hpp"
@@ -20,6 +25,6 @@ struct KeepContactsReport {
 };
 
 Motion keep_contacts(const Motion& estimate, const FootRig& rig, const FootContacts& contacts, double blend_s = 0.15,
-                     KeepContactsReport* report = nullptr);
+                     KeepContactsReport* report = nullptr, double knee_smooth_s = 0.06);
 
 }  // namespace mdn

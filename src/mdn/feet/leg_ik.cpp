@@ -27,34 +27,51 @@ void leg_points(const FootRig& rig, int li, int* ka, int* kd) {
 
 }  // namespace
 
+double knee_angle(const LegReach& l, double d) {
+  return std::acos(std::clamp((l.thigh * l.thigh + l.shin * l.shin - d * d) / (2 * l.thigh * l.shin), -1.0, 1.0));
+}
+
+double leg_reach(const LegReach& l, double a) {
+  return std::sqrt(std::max(0.0, l.thigh * l.thigh + l.shin * l.shin - 2 * l.thigh * l.shin * std::cos(a)));
+}
+
 LegsPinned pin_legs(Motion& m, int f, const FootRig& rig, const std::vector<double>& weight, const std::vector<Vec3>& pin,
-                    const Eigen::Ref<const Eigen::RowVectorXd>& now) {
+                    const Eigen::Ref<const Eigen::RowVectorXd>& now, const std::vector<double>* reach, std::vector<LegReach>* asked) {
   LegsPinned result;
   const Skeleton& s = m.skeleton();
   std::vector<Vec3> wp;
   std::vector<Quat> wr;
+  if (asked) asked->assign(rig.legs.size(), LegReach());
   for (int li = 0; li < static_cast<int>(rig.legs.size()); ++li) {
     const Leg& leg = rig.legs[li];
     int ka, kd;
     leg_points(rig, li, &ka, &kd);
     const double wa = ka >= 0 ? weight[ka] : 0, wd = kd >= 0 ? weight[kd] : 0;
-    if (wa <= 0 && wd <= 0) continue;
-    wp.resize(s.num_joints());
-    wr.resize(s.num_joints());
-    forward_kinematics(s, m.rotations_of(f), m.translations_of(f), wp.data(), nullptr, wr.data());
+    const bool held = wa > 0 || wd > 0;
+    if (!held && !reach && !asked) continue;
+    if (wp.empty()) {
+      wp.resize(s.num_joints());
+      wr.resize(s.num_joints());
+      forward_kinematics(s, m.rotations_of(f), m.translations_of(f), wp.data(), nullptr, wr.data());
+    }
     const Vec3 A = wp[leg.ankle], H = wp[leg.hip], K = wp[leg.knee];
+    const double l1 = (K - H).norm(), l2 = (A - K).norm();
+    const double lo = std::abs(l1 - l2) + 1e-9 * (l1 + l2), hi = (l1 + l2) * (1 - 1e-6);
+    const double d_now = (A - H).norm();
+    if (asked) (*asked)[li] = {l1, l2, d_now, d_now};
+    if (!held && (!reach || std::abs((*reach)[li] - d_now) <= 1e-9 * (l1 + l2))) continue;
     const Vec3 aim_now = kd >= 0 ? Vec3(now.segment<3>(3 * kd).transpose()) : Vec3::Zero();
     const Vec3 own = wa > 0 ? Vec3(pin[ka] - A) : Vec3::Zero();
     const Vec3 toe = wd > 0 ? Vec3(pin[kd] - aim_now) : Vec3::Zero();
     const Vec3 target = A + wa * own + (1 - wa) * wd * toe;
-    const double l1 = (K - H).norm(), l2 = (A - K).norm();
     Vec3 ht = target - H;
     double d = ht.norm();
-    const double lo = std::abs(l1 - l2) + 1e-9 * (l1 + l2), hi = (l1 + l2) * (1 - 1e-6);
     const bool clamped = d > hi;
     if (d < 1e-12) continue;
     const Vec3 u = ht / d;
     d = std::clamp(d, lo, hi);
+    if (asked) (*asked)[li].asked = d;
+    if (reach) d = std::clamp((*reach)[li], lo, hi);
     Vec3 v = (K - H) - (K - H).dot(u) * u;
     if (v.norm() < 1e-9 * l1) v = u.unitOrthogonal();
     v.normalize();
@@ -77,7 +94,7 @@ LegsPinned pin_legs(Motion& m, int f, const FootRig& rig, const std::vector<doub
     m.rotation(f, leg.knee) = (Wh.conjugate() * Wk).normalized();
     m.rotation(f, leg.ankle) = (Wk.conjugate() * Wa).normalized();
     ++result.pinned;
-    result.clamped += clamped;
+    result.clamped += held && clamped;
   }
   return result;
 }
