@@ -28,6 +28,7 @@ void leg_points(const FootRig& rig, int li, int* ka, int* kd) {
 }  // namespace
 
 double knee_angle(const LegReach& l, double d) {
+  if (!(l.thigh > 0 && l.shin > 0)) return M_PI;  // a leg without a knee to bend
   return std::acos(std::clamp((l.thigh * l.thigh + l.shin * l.shin - d * d) / (2 * l.thigh * l.shin), -1.0, 1.0));
 }
 
