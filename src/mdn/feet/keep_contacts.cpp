@@ -4,9 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <Eigen/Sparse>
 
 #include "mdn/feet/leg_ik.hpp"
+#include "mdn/util/pentadiagonal.hpp"
 
 namespace mdn {
 
@@ -42,23 +42,23 @@ Eigen::MatrixXd smooth_knee_changes(const Eigen::MatrixXd& change, const std::ve
   const int T = static_cast<int>(change.rows());
   Eigen::MatrixXd out = change;
   if (T < 3 || mu <= 0) return out;
+  PentadiagonalWork work;
   for (int l = 0; l < change.cols(); ++l) {
     if (change.col(l).cwiseAbs().maxCoeff() == 0) continue;
-    std::vector<Eigen::Triplet<double>> terms;
-    Eigen::VectorXd rhs(T);
-    for (int f = 0; f < T; ++f) {
-      const double u = held[l][f] ? 1e4 : 1.0;
-      terms.emplace_back(f, f, u);
-      rhs(f) = u * change(f, l);
+    // mu D^T D, D the second difference (rows 1..T-2), plus diag(u).
+    std::vector<double> d(T, 0.0), e(T - 1, 0.0), f(T - 2, 0.0), rhs(T);
+    for (int r = 1; r + 1 < T; ++r) {
+      d[r - 1] += mu, d[r] += 4 * mu, d[r + 1] += mu;
+      e[r - 1] -= 2 * mu, e[r] -= 2 * mu;
+      f[r - 1] += mu;
     }
-    const double second[3] = {1, -2, 1};
-    for (int f = 1; f + 1 < T; ++f)
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) terms.emplace_back(f - 1 + i, f - 1 + j, mu * second[i] * second[j]);
-    Eigen::SparseMatrix<double> a(T, T);
-    a.setFromTriplets(terms.begin(), terms.end());
-    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(a);
-    out.col(l) = solver.solve(rhs);
+    for (int t = 0; t < T; ++t) {
+      const double u = held[l][t] ? 1e4 : 1.0;
+      d[t] += u;
+      rhs[t] = u * change(t, l);
+    }
+    solve_pentadiagonal(d, e, f, rhs, work);
+    for (int t = 0; t < T; ++t) out(t, l) = rhs[t];
   }
   return out;
 }
@@ -85,30 +85,32 @@ Motion keep_contacts(const Motion& est, const FootRig& rig, const FootContacts& 
   // The knee's angle changes fastest where the leg is nearly straight, as at a heel strike: the
   // change each frame's IK asks for is smoothed over time, except where a foot is fully held.
   const int L = static_cast<int>(rig.legs.size());
-  std::vector<std::vector<LegReach>> asked(T);
-  Motion probe = est;
-  for (int f = 0; f < T; ++f) {
-    pins_of(f);
-    pin_legs(probe, f, rig, weight, pin, pos.row(f) / unit, nullptr, &asked[f]);
-  }
-  Eigen::MatrixXd change(T, L);
+  const auto any_weight = [&](int f) {
+    for (const PinTrack& p : pins)
+      if (p.weight[f] > 0) return true;
+    return false;
+  };
+  Eigen::MatrixXd change = Eigen::MatrixXd::Zero(T, L);
   std::vector<std::vector<std::uint8_t>> held(L, std::vector<std::uint8_t>(T, 0));
-  for (int f = 0; f < T; ++f)
-    for (int l = 0; l < L; ++l) change(f, l) = knee_angle(asked[f][l], asked[f][l].asked) - knee_angle(asked[f][l], asked[f][l].now);
+  Motion out = est;  // pass 1 bends its frames to read what they ask; pass 2 starts each from est again
+  std::vector<double> asked(L);
+  for (int f = 0; f < T; ++f) {
+    if (!any_weight(f)) continue;
+    pins_of(f);
+    pin_legs(out, f, rig, weight, pin, pos.row(f) / unit, nullptr, &asked);
+    for (int l = 0; l < L; ++l) change(f, l) = asked[l];
+  }
   for (int k = 0; k < c.points(); ++k)
     for (int f = 0; f < T; ++f) held[rig.points[k].leg][f] |= pins[k].weight[f] >= 1;
-  const double mu = std::pow(knee_smooth_s * est.fps(), 4);
-  const Eigen::MatrixXd smooth = smooth_knee_changes(change, held, mu);
-  Motion out = est;
+  const Eigen::MatrixXd smooth = smooth_knee_changes(change, held, std::pow(knee_smooth_s * est.fps(), 4));
   KeepContactsReport rep;
-  std::vector<double> reach(L);
+  std::vector<double> knee(L);
   for (int f = 0; f < T; ++f) {
+    if (!any_weight(f) && smooth.row(f).cwiseAbs().maxCoeff() <= 1e-9) continue;
     pins_of(f);
-    for (int l = 0; l < L; ++l) {
-      const LegReach& r = asked[f][l];
-      reach[l] = std::abs(smooth(f, l)) < 1e-9 ? r.now : leg_reach(r, std::clamp(knee_angle(r, r.now) + smooth(f, l), 0.0, M_PI));
-    }
-    const LegsPinned r = pin_legs(out, f, rig, weight, pin, pos.row(f) / unit, &reach);
+    for (int j = 0; j < est.num_joints(); ++j) out.rotation(f, j) = est.rotation(f, j);
+    for (int l = 0; l < L; ++l) knee[l] = smooth(f, l);
+    const LegsPinned r = pin_legs(out, f, rig, weight, pin, pos.row(f) / unit, &knee);
     rep.frames_pinned += r.pinned;
     rep.unreachable += r.clamped;
   }

@@ -25,31 +25,31 @@ void leg_points(const FootRig& rig, int li, int* ka, int* kd) {
   }
 }
 
+// The knee's interior angle (pi: straight) at which a leg of bones l1, l2 reaches d from hip to
+// ankle, and back.
+double knee_angle(double l1, double l2, double d) {
+  if (!(l1 > 0 && l2 > 0)) return M_PI;  // a leg without a knee to bend
+  return std::acos(std::clamp((l1 * l1 + l2 * l2 - d * d) / (2 * l1 * l2), -1.0, 1.0));
+}
+
+double leg_reach(double l1, double l2, double a) { return std::sqrt(std::max(0.0, l1 * l1 + l2 * l2 - 2 * l1 * l2 * std::cos(a))); }
+
 }  // namespace
 
-double knee_angle(const LegReach& l, double d) {
-  if (!(l.thigh > 0 && l.shin > 0)) return M_PI;  // a leg without a knee to bend
-  return std::acos(std::clamp((l.thigh * l.thigh + l.shin * l.shin - d * d) / (2 * l.thigh * l.shin), -1.0, 1.0));
-}
-
-double leg_reach(const LegReach& l, double a) {
-  return std::sqrt(std::max(0.0, l.thigh * l.thigh + l.shin * l.shin - 2 * l.thigh * l.shin * std::cos(a)));
-}
-
 LegsPinned pin_legs(Motion& m, int f, const FootRig& rig, const std::vector<double>& weight, const std::vector<Vec3>& pin,
-                    const Eigen::Ref<const Eigen::RowVectorXd>& now, const std::vector<double>* reach, std::vector<LegReach>* asked) {
+                    const Eigen::Ref<const Eigen::RowVectorXd>& now, const std::vector<double>* knee_change, std::vector<double>* asked) {
   LegsPinned result;
   const Skeleton& s = m.skeleton();
   std::vector<Vec3> wp;
   std::vector<Quat> wr;
-  if (asked) asked->assign(rig.legs.size(), LegReach());
+  if (asked) asked->assign(rig.legs.size(), 0.0);
   for (int li = 0; li < static_cast<int>(rig.legs.size()); ++li) {
     const Leg& leg = rig.legs[li];
     int ka, kd;
     leg_points(rig, li, &ka, &kd);
     const double wa = ka >= 0 ? weight[ka] : 0, wd = kd >= 0 ? weight[kd] : 0;
-    const bool held = wa > 0 || wd > 0;
-    if (!held && !reach && !asked) continue;
+    const bool held = wa > 0 || wd > 0, bent = knee_change && std::abs((*knee_change)[li]) > 1e-9;
+    if (!held && !bent) continue;
     if (wp.empty()) {
       wp.resize(s.num_joints());
       wr.resize(s.num_joints());
@@ -59,8 +59,6 @@ LegsPinned pin_legs(Motion& m, int f, const FootRig& rig, const std::vector<doub
     const double l1 = (K - H).norm(), l2 = (A - K).norm();
     const double lo = std::abs(l1 - l2) + 1e-9 * (l1 + l2), hi = (l1 + l2) * (1 - 1e-6);
     const double d_now = (A - H).norm();
-    if (asked) (*asked)[li] = {l1, l2, d_now, d_now};
-    if (!held && (!reach || std::abs((*reach)[li] - d_now) <= 1e-9 * (l1 + l2))) continue;
     const Vec3 aim_now = kd >= 0 ? Vec3(now.segment<3>(3 * kd).transpose()) : Vec3::Zero();
     const Vec3 own = wa > 0 ? Vec3(pin[ka] - A) : Vec3::Zero();
     const Vec3 toe = wd > 0 ? Vec3(pin[kd] - aim_now) : Vec3::Zero();
@@ -71,8 +69,8 @@ LegsPinned pin_legs(Motion& m, int f, const FootRig& rig, const std::vector<doub
     if (d < 1e-12) continue;
     const Vec3 u = ht / d;
     d = std::clamp(d, lo, hi);
-    if (asked) (*asked)[li].asked = d;
-    if (reach) d = std::clamp((*reach)[li], lo, hi);
+    if (asked) (*asked)[li] = knee_angle(l1, l2, d) - knee_angle(l1, l2, d_now);
+    if (knee_change) d = std::clamp(leg_reach(l1, l2, std::clamp(knee_angle(l1, l2, d_now) + (*knee_change)[li], 0.0, M_PI)), lo, hi);
     Vec3 v = (K - H) - (K - H).dot(u) * u;
     if (v.norm() < 1e-9 * l1) v = u.unitOrthogonal();
     v.normalize();

@@ -29,23 +29,13 @@ struct LegsPinned {
   int pinned = 0, clamped = 0;
 };
 
-/// One leg on one frame: its bone lengths, the hip-to-ankle distance it has, and the one its
-/// target asks for (clamped to what the leg reaches; the distance it has where nothing holds it).
-struct LegReach {
-  double thigh = 0, shin = 0, now = 0, asked = 0;
-};
-
-/// The knee's interior angle (radians, pi straight) at which the leg's hip-to-ankle distance is d.
-double knee_angle(const LegReach& leg, double d);
-/// The hip-to-ankle distance at knee angle a.
-double leg_reach(const LegReach& leg, double a);
-
-/// `reach`, where given (one per leg): the hip-to-ankle distance to put the ankle at, on the line
-/// from the hip to its target, instead of the target's own; a leg that no point holds but whose
-/// reach differs from its own is bent to it, aimed at its own ankle. `asked`, where given,
-/// receives every leg's LegReach.
+/// `knee_change`, where given (radians, one per leg): each leg's knee angle is the estimate's
+/// plus this, instead of the one its target asks for; the hip still aims the ankle at the target,
+/// and a leg that no point holds but whose change is not 0 is bent by it, aimed at its own ankle.
+/// `asked`, where given, receives per leg the change of knee angle its target asks for (0 where
+/// no point holds the leg).
 LegsPinned pin_legs(Motion& m, int f, const FootRig& rig, const std::vector<double>& weight, const std::vector<Vec3>& pin,
-                    const Eigen::Ref<const Eigen::RowVectorXd>& points_now, const std::vector<double>* reach = nullptr,
-                    std::vector<LegReach>* asked = nullptr);
+                    const Eigen::Ref<const Eigen::RowVectorXd>& points_now, const std::vector<double>* knee_change = nullptr,
+                    std::vector<double>* asked = nullptr);
 
 }  // namespace mdn

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <vector>
 
+#include "mdn/util/pentadiagonal.hpp"
+
 namespace mdn {
 
 namespace {
@@ -19,29 +21,6 @@ void apply_dt(const double* v, int n, double* out) {
     out[i + 1] -= 2 * v[i];
     out[i + 2] += v[i];
   }
-}
-
-// Solves S z = r in place for a symmetric positive-definite pentadiagonal S given by its
-// diagonal d and first and second off-diagonals e, f (banded LDL^T; D, l1, l2 are workspace).
-struct PentaWork {
-  std::vector<double> D, l1, l2;
-};
-void solve_penta(const std::vector<double>& d, const std::vector<double>& e, const std::vector<double>& f, std::vector<double>& r, PentaWork& w) {
-  const int m = static_cast<int>(d.size());
-  w.D.resize(m);
-  w.l1.assign(m, 0.0);
-  w.l2.assign(m, 0.0);
-  auto& D = w.D;
-  auto& l1 = w.l1;
-  auto& l2 = w.l2;
-  for (int i = 0; i < m; ++i) {
-    if (i >= 2) l2[i] = f[i - 2] / D[i - 2];
-    if (i >= 1) l1[i] = (e[i - 1] - (i >= 2 ? l2[i] * D[i - 2] * l1[i - 1] : 0.0)) / D[i - 1];
-    D[i] = d[i] - (i >= 1 ? l1[i] * l1[i] * D[i - 1] : 0.0) - (i >= 2 ? l2[i] * l2[i] * D[i - 2] : 0.0);
-  }
-  for (int i = 0; i < m; ++i) r[i] -= (i >= 1 ? l1[i] * r[i - 1] : 0.0) + (i >= 2 ? l2[i] * r[i - 2] : 0.0);
-  for (int i = 0; i < m; ++i) r[i] /= D[i];
-  for (int i = m - 1; i >= 0; --i) r[i] -= (i + 1 < m ? l1[i + 1] * r[i + 1] : 0.0) + (i + 2 < m ? l2[i + 2] * r[i + 2] : 0.0);
 }
 
 // D D^T applied to z (length m = n - 2): pentadiagonal with 6, -4, 1.
@@ -82,7 +61,7 @@ void trend_filter_channel(const double* y, int n, double c, double* x) {
   // The interior-point phase stops at a relative duality gap of 1e-5; the polish below then
   // solves the identified face exactly.
   const double ALPHA = 0.01, BETA = 0.5, MU = 2, TOL = 1e-5;
-  PentaWork work;
+  PentadiagonalWork work;
   std::vector<double> dz(m);
   double t = 1e-10, step = 1e300;
   std::vector<double> dd(m), de(m > 1 ? m - 1 : 1, -4.0), df(m > 2 ? m - 2 : 1, 1.0), r(m), dmu1(m), dmu2(m);
@@ -118,7 +97,7 @@ void trend_filter_channel(const double* y, int n, double c, double* x) {
       r[i] = -DDTz[i] + Dy[i] + (1 / t) / f1[i] - (1 / t) / f2[i];
     }
     dz = r;
-    solve_penta(dd, de, df, dz, work);
+    solve_pentadiagonal(dd, de, df, dz, work);
     for (int i = 0; i < m; ++i) {
       dmu1[i] = -(mu1[i] + ((1 / t) + dz[i] * mu1[i]) / f1[i]);
       dmu2[i] = -(mu2[i] + ((1 / t) - dz[i] * mu2[i]) / f2[i]);
@@ -179,7 +158,7 @@ void trend_filter_channel(const double* y, int n, double c, double* x) {
         if (i + 1 < k) e2[i] = ddt_entry(free_idx[i], free_idx[i + 1]);
         if (i + 2 < k) f2b[i] = ddt_entry(free_idx[i], free_idx[i + 2]);
       }
-      solve_penta(d2, e2, f2b, rhs, work);
+      solve_pentadiagonal(d2, e2, f2b, rhs, work);
       for (int i = 0; i < k; ++i) zp[free_idx[i]] = rhs[i];
     }
     apply_dt(zp.data(), n, dtp.data());
