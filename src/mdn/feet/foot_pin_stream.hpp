@@ -18,8 +18,10 @@
 // release still eases), then the mean of that and the estimate's positions while the level rises,
 // then fixed. A point whose estimate lies more than `lock_radius_mm` from its pin is let go
 // (eased off as at a contact's end) until its contact ends: a foot that far from where the method
-// puts it moves, whatever the detection says. The legs are then pinned as keep_contacts pins them (feet/leg_ik.hpp). The up axis is
-// the first input frame's (feet/foot_rig.hpp). State is bounded by the window.
+// puts it moves, whatever the detection says. The legs are then pinned by the IK of
+// feet/leg_ik.hpp with its KneeEase (the knee angle blended by the weight, a soft IK near full
+// extension), since a stream cannot smooth the knee over later frames as keep_contacts does. The
+// up axis is the first input frame's (feet/foot_rig.hpp). State is bounded by the window.
 // `keep_contacts_streaming` runs a whole motion through it as a stream of that lookahead would
 // (the streaming evaluation). Choices measured on the validation splits: docs/feet.md.
 #pragma once

@@ -37,7 +37,8 @@ double leg_reach(double l1, double l2, double a) { return std::sqrt(std::max(0.0
 }  // namespace
 
 LegsPinned pin_legs(Motion& m, int f, const FootRig& rig, const std::vector<double>& weight, const std::vector<Vec3>& pin,
-                    const Eigen::Ref<const Eigen::RowVectorXd>& now, const std::vector<double>* knee_change, std::vector<double>* asked) {
+                    const Eigen::Ref<const Eigen::RowVectorXd>& now, const std::vector<double>* knee_change, std::vector<double>* asked,
+                    const KneeEase* ease) {
   LegsPinned result;
   const Skeleton& s = m.skeleton();
   std::vector<Vec3> wp;
@@ -70,6 +71,14 @@ LegsPinned pin_legs(Motion& m, int f, const FootRig& rig, const std::vector<doub
     const Vec3 u = ht / d;
     d = std::clamp(d, lo, hi);
     if (asked) (*asked)[li] = knee_angle(l1, l2, d) - knee_angle(l1, l2, d_now);
+    if (ease && !knee_change) {
+      // The knee angle that holds the points fully, eased towards full extension, blended from
+      // the estimate's by the leg's weight (not by the reach, which bends a straight knee at once).
+      const double W = wa + (1 - wa) * wd, soft = ease->soft * (l1 + l2), knee_at = l1 + l2 - soft;
+      double full = std::clamp((A + (wa * own + (1 - wa) * wd * toe) / W - H).norm(), lo, hi);
+      if (soft > 0 && full > knee_at) full = knee_at + soft * (1 - std::exp(-(full - knee_at) / soft));
+      d = std::clamp(leg_reach(l1, l2, (1 - W) * knee_angle(l1, l2, std::clamp(d_now, lo, hi)) + W * knee_angle(l1, l2, full)), lo, hi);
+    }
     if (knee_change) d = std::clamp(leg_reach(l1, l2, std::clamp(knee_angle(l1, l2, d_now) + (*knee_change)[li], 0.0, M_PI)), lo, hi);
     Vec3 v = (K - H) - (K - H).dot(u) * u;
     if (v.norm() < 1e-9 * l1) v = u.unitOrthogonal();

@@ -29,6 +29,15 @@ struct LegsPinned {
   int pinned = 0, clamped = 0;
 };
 
+/// How a stream eases the knee, with no later frame to smooth its angle by (keep_contacts does):
+/// the knee angle is blended from the estimate's to the one that holds the leg's points fully by
+/// the leg's weight, not by the reach (which bends a nearly straight knee within a frame or two),
+/// and that reach eases towards full extension over the last `soft` of the leg's length (a soft
+/// IK: the foot falls short of a pin it could only reach with a locked knee).
+struct KneeEase {
+  double soft = 0.03;
+};
+
 /// `knee_change`, where given (radians, one per leg): each leg's knee angle is the estimate's
 /// plus this, instead of the one its target asks for; the hip still aims the ankle at the target,
 /// and a leg that no point holds but whose change is not 0 is bent by it, aimed at its own ankle.
@@ -36,6 +45,6 @@ struct LegsPinned {
 /// no point holds the leg).
 LegsPinned pin_legs(Motion& m, int f, const FootRig& rig, const std::vector<double>& weight, const std::vector<Vec3>& pin,
                     const Eigen::Ref<const Eigen::RowVectorXd>& points_now, const std::vector<double>* knee_change = nullptr,
-                    std::vector<double>* asked = nullptr);
+                    std::vector<double>* asked = nullptr, const KneeEase* ease = nullptr);
 
 }  // namespace mdn
