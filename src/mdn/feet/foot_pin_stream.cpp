@@ -74,7 +74,7 @@ Motion FootPinStream::pin(Motion est) {
   std::vector<Vec3> pins(points_.size());
   for (size_t k = 0; k < points_.size(); ++k) pins[k] = points_[k].pin;
   const KneeEase ease;
-  pin_legs(est, 0, rig_, w, pins, pos.row(0), nullptr, nullptr, &ease);
+  pin_legs(est, 0, rig_, w, pins, pos.row(0), nullptr, &ease);
   ++pinned_;
   return est;
 }

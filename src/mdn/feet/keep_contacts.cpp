@@ -4,7 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-
 #include "mdn/feet/leg_ik.hpp"
 #include "mdn/util/pentadiagonal.hpp"
 
@@ -92,23 +91,21 @@ Motion keep_contacts(const Motion& est, const FootRig& rig, const FootContacts& 
   };
   Eigen::MatrixXd change = Eigen::MatrixXd::Zero(T, L);
   std::vector<std::vector<std::uint8_t>> held(L, std::vector<std::uint8_t>(T, 0));
-  Motion out = est;  // pass 1 bends its frames to read what they ask; pass 2 starts each from est again
-  std::vector<double> asked(L);
   for (int f = 0; f < T; ++f) {
     if (!any_weight(f)) continue;
     pins_of(f);
-    pin_legs(out, f, rig, weight, pin, pos.row(f) / unit, nullptr, &asked);
+    const std::vector<double> asked = asked_knee_changes(est, f, rig, weight, pin, pos.row(f) / unit);
     for (int l = 0; l < L; ++l) change(f, l) = asked[l];
   }
   for (int k = 0; k < c.points(); ++k)
     for (int f = 0; f < T; ++f) held[rig.points[k].leg][f] |= pins[k].weight[f] >= 1;
   const Eigen::MatrixXd smooth = smooth_knee_changes(change, held, std::pow(knee_smooth_s * est.fps(), 4));
+  Motion out = est;
   KeepContactsReport rep;
   std::vector<double> knee(L);
   for (int f = 0; f < T; ++f) {
     if (!any_weight(f) && smooth.row(f).cwiseAbs().maxCoeff() <= 1e-9) continue;
     pins_of(f);
-    for (int j = 0; j < est.num_joints(); ++j) out.rotation(f, j) = est.rotation(f, j);
     for (int l = 0; l < L; ++l) knee[l] = smooth(f, l);
     const LegsPinned r = pin_legs(out, f, rig, weight, pin, pos.row(f) / unit, &knee);
     rep.frames_pinned += r.pinned;

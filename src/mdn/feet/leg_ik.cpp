@@ -34,52 +34,101 @@ double knee_angle(double l1, double l2, double d) {
 
 double leg_reach(double l1, double l2, double a) { return std::sqrt(std::max(0.0, l1 * l1 + l2 * l2 - 2 * l1 * l2 * std::cos(a))); }
 
+// How strongly leg li is held: the larger weight of its ankle's point and its aimed point.
+double weight_of(const FootRig& rig, int li, const std::vector<double>& weight) {
+  int ka, kd;
+  leg_points(rig, li, &ka, &kd);
+  return std::max(ka >= 0 ? weight[ka] : 0.0, kd >= 0 ? weight[kd] : 0.0);
+}
+
+// One leg on one frame, with the world positions and rotations of the frame's joints: its
+// geometry and the target its held points set (held false where no point holds it).
+struct LegAim {
+  int ka = -1, kd = -1;
+  double wa = 0, wd = 0;
+  bool held = false;
+  Vec3 A, H, K, aim_now, correction, target;
+  double l1 = 0, l2 = 0, lo = 0, hi = 0, d_now = 0, d = 0;
+};
+
+LegAim aim_leg(const FootRig& rig, int li, const std::vector<Vec3>& wp, const std::vector<double>& weight, const std::vector<Vec3>& pin,
+               const Eigen::Ref<const Eigen::RowVectorXd>& now) {
+  const Leg& leg = rig.legs[li];
+  LegAim g;
+  leg_points(rig, li, &g.ka, &g.kd);
+  g.wa = g.ka >= 0 ? weight[g.ka] : 0, g.wd = g.kd >= 0 ? weight[g.kd] : 0;
+  g.held = g.wa > 0 || g.wd > 0;
+  g.A = wp[leg.ankle], g.H = wp[leg.hip], g.K = wp[leg.knee];
+  g.l1 = (g.K - g.H).norm(), g.l2 = (g.A - g.K).norm();
+  g.lo = std::abs(g.l1 - g.l2) + 1e-9 * (g.l1 + g.l2), g.hi = (g.l1 + g.l2) * (1 - 1e-6);
+  g.d_now = (g.A - g.H).norm();
+  g.aim_now = g.kd >= 0 ? Vec3(now.segment<3>(3 * g.kd).transpose()) : Vec3::Zero();
+  const Vec3 own = g.wa > 0 ? Vec3(pin[g.ka] - g.A) : Vec3::Zero();
+  const Vec3 toe = g.wd > 0 ? Vec3(pin[g.kd] - g.aim_now) : Vec3::Zero();
+  g.correction = g.wa * own + (1 - g.wa) * g.wd * toe;
+  g.target = g.A + g.correction;
+  g.d = (g.target - g.H).norm();
+  return g;
+}
+
+void pose(const Motion& m, int f, std::vector<Vec3>& wp, std::vector<Quat>& wr) {
+  wp.resize(m.num_joints());
+  wr.resize(m.num_joints());
+  forward_kinematics(m.skeleton(), m.rotations_of(f), m.translations_of(f), wp.data(), nullptr, wr.data());
+}
+
 }  // namespace
 
+std::vector<double> asked_knee_changes(const Motion& m, int f, const FootRig& rig, const std::vector<double>& weight, const std::vector<Vec3>& pin,
+                                       const Eigen::Ref<const Eigen::RowVectorXd>& now) {
+  std::vector<double> asked(rig.legs.size(), 0.0);
+  std::vector<Vec3> wp;
+  std::vector<Quat> wr;
+  for (int li = 0; li < static_cast<int>(rig.legs.size()); ++li) {
+    if (weight_of(rig, li, weight) <= 0) continue;
+    if (wp.empty()) pose(m, f, wp, wr);
+    const LegAim g = aim_leg(rig, li, wp, weight, pin, now);
+    if (g.d < 1e-12) continue;
+    asked[li] = knee_angle(g.l1, g.l2, std::clamp(g.d, g.lo, g.hi)) - knee_angle(g.l1, g.l2, g.d_now);
+  }
+  return asked;
+}
+
 LegsPinned pin_legs(Motion& m, int f, const FootRig& rig, const std::vector<double>& weight, const std::vector<Vec3>& pin,
-                    const Eigen::Ref<const Eigen::RowVectorXd>& now, const std::vector<double>* knee_change, std::vector<double>* asked,
-                    const KneeEase* ease) {
+                    const Eigen::Ref<const Eigen::RowVectorXd>& now, const std::vector<double>* knee_change, const KneeEase* ease) {
   LegsPinned result;
   const Skeleton& s = m.skeleton();
   std::vector<Vec3> wp;
   std::vector<Quat> wr;
-  if (asked) asked->assign(rig.legs.size(), 0.0);
   for (int li = 0; li < static_cast<int>(rig.legs.size()); ++li) {
     const Leg& leg = rig.legs[li];
-    int ka, kd;
-    leg_points(rig, li, &ka, &kd);
-    const double wa = ka >= 0 ? weight[ka] : 0, wd = kd >= 0 ? weight[kd] : 0;
-    const bool held = wa > 0 || wd > 0, bent = knee_change && std::abs((*knee_change)[li]) > 1e-9;
-    if (!held && !bent) continue;
-    if (wp.empty()) {
-      wp.resize(s.num_joints());
-      wr.resize(s.num_joints());
-      forward_kinematics(s, m.rotations_of(f), m.translations_of(f), wp.data(), nullptr, wr.data());
+    const bool bent = knee_change && std::abs((*knee_change)[li]) > 1e-9;
+    if (weight_of(rig, li, weight) <= 0 && !bent) continue;
+    if (wp.empty()) pose(m, f, wp, wr);
+    const LegAim g = aim_leg(rig, li, wp, weight, pin, now);
+    const Vec3 &A = g.A, &H = g.H, &K = g.K, &aim_now = g.aim_now;
+    const double l1 = g.l1, l2 = g.l2, lo = g.lo, hi = g.hi, wd = g.wd;
+    const int kd = g.kd;
+    const bool clamped = g.d > hi;
+    if (g.d < 1e-12) continue;
+    const Vec3 u = (g.target - H) / g.d;
+    double d = std::clamp(g.d, lo, hi);
+    if (knee_change || ease) {
+      // The knee angle: the estimate's plus the given change, or (a stream's ease) the one that
+      // holds the points fully, eased towards full extension, blended from the estimate's by the
+      // leg's weight (not by the reach, which bends a straight knee at once).
+      const double now_bend = knee_angle(l1, l2, g.d_now);
+      double bend = now_bend;
+      if (knee_change) {
+        bend += (*knee_change)[li];
+      } else {
+        const double W = g.wa + (1 - g.wa) * g.wd, soft = ease->soft * (l1 + l2), knee_at = l1 + l2 - soft;
+        double full = std::clamp((A + g.correction / W - H).norm(), lo, hi);
+        if (soft > 0 && full > knee_at) full = knee_at + soft * (1 - std::exp(-(full - knee_at) / soft));
+        bend = (1 - W) * now_bend + W * knee_angle(l1, l2, full);
+      }
+      d = std::clamp(leg_reach(l1, l2, std::clamp(bend, 0.0, M_PI)), lo, hi);
     }
-    const Vec3 A = wp[leg.ankle], H = wp[leg.hip], K = wp[leg.knee];
-    const double l1 = (K - H).norm(), l2 = (A - K).norm();
-    const double lo = std::abs(l1 - l2) + 1e-9 * (l1 + l2), hi = (l1 + l2) * (1 - 1e-6);
-    const double d_now = (A - H).norm();
-    const Vec3 aim_now = kd >= 0 ? Vec3(now.segment<3>(3 * kd).transpose()) : Vec3::Zero();
-    const Vec3 own = wa > 0 ? Vec3(pin[ka] - A) : Vec3::Zero();
-    const Vec3 toe = wd > 0 ? Vec3(pin[kd] - aim_now) : Vec3::Zero();
-    const Vec3 target = A + wa * own + (1 - wa) * wd * toe;
-    Vec3 ht = target - H;
-    double d = ht.norm();
-    const bool clamped = d > hi;
-    if (d < 1e-12) continue;
-    const Vec3 u = ht / d;
-    d = std::clamp(d, lo, hi);
-    if (asked) (*asked)[li] = knee_angle(l1, l2, d) - knee_angle(l1, l2, d_now);
-    if (ease && !knee_change) {
-      // The knee angle that holds the points fully, eased towards full extension, blended from
-      // the estimate's by the leg's weight (not by the reach, which bends a straight knee at once).
-      const double W = wa + (1 - wa) * wd, soft = ease->soft * (l1 + l2), knee_at = l1 + l2 - soft;
-      double full = std::clamp((A + (wa * own + (1 - wa) * wd * toe) / W - H).norm(), lo, hi);
-      if (soft > 0 && full > knee_at) full = knee_at + soft * (1 - std::exp(-(full - knee_at) / soft));
-      d = std::clamp(leg_reach(l1, l2, (1 - W) * knee_angle(l1, l2, std::clamp(d_now, lo, hi)) + W * knee_angle(l1, l2, full)), lo, hi);
-    }
-    if (knee_change) d = std::clamp(leg_reach(l1, l2, std::clamp(knee_angle(l1, l2, d_now) + (*knee_change)[li], 0.0, M_PI)), lo, hi);
     Vec3 v = (K - H) - (K - H).dot(u) * u;
     if (v.norm() < 1e-9 * l1) v = u.unitOrthogonal();
     v.normalize();
@@ -102,7 +151,7 @@ LegsPinned pin_legs(Motion& m, int f, const FootRig& rig, const std::vector<doub
     m.rotation(f, leg.knee) = (Wh.conjugate() * Wk).normalized();
     m.rotation(f, leg.ankle) = (Wk.conjugate() * Wa).normalized();
     ++result.pinned;
-    result.clamped += held && clamped;
+    result.clamped += g.held && clamped;
   }
   return result;
 }

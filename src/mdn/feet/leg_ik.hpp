@@ -41,10 +41,14 @@ struct KneeEase {
 /// `knee_change`, where given (radians, one per leg): each leg's knee angle is the estimate's
 /// plus this, instead of the one its target asks for; the hip still aims the ankle at the target,
 /// and a leg that no point holds but whose change is not 0 is bent by it, aimed at its own ankle.
-/// `asked`, where given, receives per leg the change of knee angle its target asks for (0 where
-/// no point holds the leg).
+/// `ease`, where given and `knee_change` is not: the knee eased as KneeEase says.
 LegsPinned pin_legs(Motion& m, int f, const FootRig& rig, const std::vector<double>& weight, const std::vector<Vec3>& pin,
                     const Eigen::Ref<const Eigen::RowVectorXd>& points_now, const std::vector<double>* knee_change = nullptr,
-                    std::vector<double>* asked = nullptr, const KneeEase* ease = nullptr);
+                    const KneeEase* ease = nullptr);
+
+/// Per leg, the change of knee angle (radians) from frame f's that pin_legs' target would ask for
+/// with these weights and pins (0 where no point holds the leg); `m` is not changed.
+std::vector<double> asked_knee_changes(const Motion& m, int f, const FootRig& rig, const std::vector<double>& weight,
+                                       const std::vector<Vec3>& pin, const Eigen::Ref<const Eigen::RowVectorXd>& points_now);
 
 }  // namespace mdn
