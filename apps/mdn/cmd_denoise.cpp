@@ -52,6 +52,7 @@ void add_denoise(CLI::App& app, Cli& cli) {
     if (!cli.quiet) {
       for (const auto& w : r.warnings) fmt::print(stderr, "warning: {}\n", w);
       fmt::print(stderr, "denoise: {} on {}, {} frames in {:.1f} ms -> {}\n", r.method, r.what, r.frames, r.seconds * 1000, out);
+      if (r.pins) fmt::print(stderr, "{}\n", pins_line(*r.pins));
     }
   });
 }

@@ -51,6 +51,14 @@ nlohmann::json summary_json(const Cli& cli, const BatchFlags& b, const std::vect
       f["method"] = o.report.method;
       f["frames"] = o.report.frames;
       f["denoise_s"] = o.report.seconds;
+      if (const auto& p = o.report.pins)
+        f["keep_contacts"] = {{"foot_points", p->points},
+                              {"contact_share", p->point_frames ? static_cast<double>(p->contact_frames) / p->point_frames : 0.0},
+                              {"skate_before_mm", p->skate_before_mm},
+                              {"skate_after_mm", p->skate_after_mm},
+                              {"leg_frames_pinned", p->frames_pinned},
+                              {"held_out_of_reach", p->held_short},
+                              {"max_shortfall_mm", p->max_shortfall_mm}};
     } else if (o.status == "skipped") {
       ++skipped;
     } else {

@@ -35,6 +35,14 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
+std::string pins_line(const KeepContactsReport& p) {
+  return fmt::format("keep-contacts: {} foot points, in contact on {:.0f}% of their frames; foot skate there {:.2f} -> {:.2f} mm/frame{}",
+                     p.points, p.point_frames ? 100.0 * p.contact_frames / p.point_frames : 0.0, p.skate_before_mm, p.skate_after_mm,
+                     p.held_short ? fmt::format("; on {} of {} pinned leg-frames a held foot could not reach its pin (short by up to {:.0f} mm)",
+                                                p.held_short, p.frames_pinned, p.max_shortfall_mm)
+                                  : "");
+}
+
 DenoiseFileReport denoise_file(const DenoiseFlags& flags, MethodPicker& methods, const std::string& in, const std::string& out) {
   DenoiseFileReport r;
   std::string why;
@@ -64,8 +72,11 @@ DenoiseFileReport denoise_file(const DenoiseFlags& flags, MethodPicker& methods,
   const auto t0 = std::chrono::steady_clock::now();
   ClipDenoiseOptions o{flags.keep_root, flags.keep_contacts, flags.feet};
   o.joints_by_motion = joints_chosen_by_motion(method, clip, flags.joints);
+  KeepContactsReport pins;
+  if (flags.keep_contacts) o.contacts_report = &pins;
   const Motion result = denoise_clip(method, clip, body, o, in);
   r.seconds = seconds_since(t0);
+  if (flags.keep_contacts) r.pins = pins;
   write_motion(result, out);
   r.method = method.name() + why;
   r.what = fmt::format("{} joints", body.size());

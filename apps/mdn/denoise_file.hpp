@@ -11,11 +11,13 @@
 
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
 #include "mdn/core/clip.hpp"
+#include "mdn/feet/keep_contacts.hpp"
 #include "method_context.hpp"
 #include "read_options.hpp"
 
@@ -48,8 +50,12 @@ struct DenoiseFileReport {
   std::string what;      // "54 joints" or "17 3D points (h36m-17)"
   long frames = 0;
   double seconds = 0;    // denoising alone
+  std::optional<KeepContactsReport> pins;  // with --keep-contacts: what the pins did
   std::vector<std::string> warnings;
 };
+
+/// What the pins did, in one line for the terminal.
+std::string pins_line(const KeepContactsReport& pins);
 
 DenoiseFileReport denoise_file(const DenoiseFlags& flags, MethodPicker& methods, const std::string& in, const std::string& out);
 

@@ -204,11 +204,21 @@ mdn_status mdn_clip_get_values(const mdn_clip* clip, double* out, size_t count) 
       return;
     }
     const mdn::Motion& m = c.motion();
+    for (int f = 0; f < m.num_frames(); ++f) mdn::write_pose(m, f, out + static_cast<size_t>(4) * m.num_joints() * f, nullptr);
+  });
+}
+
+mdn_status mdn_clip_get_translations(const mdn_clip* clip, double* out, size_t count) {
+  return guarded("mdn_clip_get_translations", [&] {
+    need(clip, "clip");
+    need(out, "out");
+    const mdn::Clip& c = clip->file.clip;
+    if (c.kind() != mdn::ClipKind::Rotations) throw ArgumentError("clip is keypoints: it has no translations");
+    const mdn::Motion& m = c.motion();
+    check_count("out", count, static_cast<size_t>(m.num_frames()) * m.num_joints() * 3);
     for (int f = 0; f < m.num_frames(); ++f)
-      for (int j = 0; j < m.num_joints(); ++j, out += 4) {
-        const mdn::Quat& q = m.rotation(f, j);
-        out[0] = q.w(), out[1] = q.x(), out[2] = q.y(), out[3] = q.z();
-      }
+      for (int j = 0; j < m.num_joints(); ++j, out += 3)
+        for (int k = 0; k < 3; ++k) out[k] = m.translation(f, j)[k];
   });
 }
 
@@ -279,26 +289,36 @@ mdn_status mdn_denoise_keypoints_float(const mdn_denoiser* denoiser, const float
   return guarded("mdn_denoise_keypoints_float", [&] { denoise_keypoints(denoiser, in, out, frames, points, dims, fps, layout); });
 }
 
-mdn_status mdn_denoise_rotations(const mdn_denoiser* denoiser, const mdn_clip* skeleton, const double* in, double* out, int frames,
-                                 int joints, double fps) {
-  return guarded("mdn_denoise_rotations", [&] {
+mdn_status mdn_denoise_rotations_with(const mdn_denoiser* denoiser, const mdn_clip* skeleton, const double* in,
+                                      const double* in_translations, double* out, double* out_translations, int frames, int joints,
+                                      double fps, int options) {
+  return guarded("mdn_denoise_rotations_with", [&] {
     need(denoiser, "denoiser");
     need(skeleton, "skeleton");
     need(in, "in");
     need(out, "out");
+    if (options & ~(MDN_KEEP_ROOT | MDN_KEEP_CONTACTS)) throw ArgumentError("unknown option bits " + std::to_string(options));
     if (skeleton->file.clip.kind() != mdn::ClipKind::Rotations) throw ArgumentError("skeleton is a keypoint clip, not rotations on a skeleton");
     const auto& sk = skeleton->file.clip.motion().shared_skeleton();
     check_positive("frames", frames);
     if (joints != sk->num_joints()) throw ArgumentError("joints is " + std::to_string(joints) + ", the skeleton has " + std::to_string(sk->num_joints()));
-    const size_t n = static_cast<size_t>(frames) * joints * 4;
+    const size_t n = static_cast<size_t>(frames) * joints * 4, nt = static_cast<size_t>(frames) * joints * 3;
     if (overlap(in, n, out, n)) throw ArgumentError("in and out overlap");
-    std::vector<mdn::Quat> q(static_cast<size_t>(frames) * joints);
-    for (size_t i = 0; i < q.size(); ++i) q[i] = mdn::Quat(in[4 * i], in[4 * i + 1], in[4 * i + 2], in[4 * i + 3]);
-    const std::vector<mdn::Quat> r = mdn::denoise_rotation_array(*denoiser->method, sk, q.data(), frames, fps, {}, "rotations");
-    for (size_t i = 0; i < r.size(); ++i) {
-      out[4 * i] = r[i].w(), out[4 * i + 1] = r[i].x(), out[4 * i + 2] = r[i].y(), out[4 * i + 3] = r[i].z();
-    }
+    if (out_translations && (overlap(out_translations, nt, out, n) || overlap(out_translations, nt, in, n) ||
+                             (in_translations && overlap(out_translations, nt, in_translations, nt))))
+      throw ArgumentError("out_translations overlaps another array");
+    mdn::ClipDenoiseOptions o;
+    o.keep_root = options & MDN_KEEP_ROOT;
+    o.keep_contacts = options & MDN_KEEP_CONTACTS;
+    const mdn::Motion r = mdn::denoise_pose_arrays(*denoiser->method, sk, in, in_translations, frames, fps, o, {}, "rotations");
+    for (int f = 0; f < frames; ++f)
+      mdn::write_pose(r, f, out + static_cast<size_t>(4) * joints * f, out_translations ? out_translations + static_cast<size_t>(3) * joints * f : nullptr);
   });
+}
+
+mdn_status mdn_denoise_rotations(const mdn_denoiser* denoiser, const mdn_clip* skeleton, const double* in, double* out, int frames,
+                                 int joints, double fps) {
+  return mdn_denoise_rotations_with(denoiser, skeleton, in, nullptr, out, nullptr, frames, joints, fps, 0);
 }
 
 mdn_status mdn_stream_open(const mdn_denoiser* denoiser, int channels, double fps, mdn_stream** out) {
@@ -314,15 +334,24 @@ mdn_status mdn_stream_open(const mdn_denoiser* denoiser, int channels, double fp
   });
 }
 
-mdn_status mdn_stream_open_rotations(const mdn_denoiser* denoiser, const mdn_clip* skeleton, double fps, mdn_stream** out) {
-  return guarded("mdn_stream_open_rotations", [&] {
+mdn_status mdn_stream_open_rotations_with(const mdn_denoiser* denoiser, const mdn_clip* skeleton, double fps, int options, mdn_stream** out) {
+  return guarded("mdn_stream_open_rotations_with", [&] {
     need(denoiser, "denoiser");
     need(skeleton, "skeleton");
     need(out, "out");
+    if (options & ~(MDN_KEEP_ROOT | MDN_KEEP_CONTACTS | MDN_TRANSLATIONS)) throw ArgumentError("unknown option bits " + std::to_string(options));
     if (skeleton->file.clip.kind() != mdn::ClipKind::Rotations) throw ArgumentError("skeleton is a keypoint clip, not rotations on a skeleton");
+    mdn::PoseStreamOptions o;
+    o.translations = options & MDN_TRANSLATIONS;
+    o.keep_root = options & MDN_KEEP_ROOT;
+    o.keep_contacts = options & MDN_KEEP_CONTACTS;
     *out = new mdn_stream{std::make_unique<mdn::RotationStream>(*denoiser->method, skeleton->file.clip.motion().shared_skeleton(), mdn::check_fps(fps),
-                                                                "rotations")};
+                                                                "rotations", o)};
   });
+}
+
+mdn_status mdn_stream_open_rotations(const mdn_denoiser* denoiser, const mdn_clip* skeleton, double fps, mdn_stream** out) {
+  return mdn_stream_open_rotations_with(denoiser, skeleton, fps, 0, out);
 }
 
 void mdn_stream_free(mdn_stream* stream) { delete stream; }

@@ -3,7 +3,7 @@
 // Contract. `read`, `write`, `denoise`, `methods`, `default_method`, `stream`; `Clip` wraps a clip
 // as read (either kind, with what its writer needs). Arrays are numpy, row-major: keypoints
 // (frames, points, 2 or 3), NaN for a missing point; rotations (frames, joints, 4) quaternions
-// w, x, y, z. mdn computes in float64: a C-contiguous float64 array is read in place, any other
+// w, x, y, z, with translations (frames, joints, 3) where given (then returned beside them). mdn computes in float64: a C-contiguous float64 array is read in place, any other
 // is converted once; results are new float64 arrays, or keypoints go into `out=`. Methods are made
 // once per method string and kept. Bad input raises mdn.InputError (a
 // ValueError) with the mdn command's one-line message. The GIL is released while a method runs.
@@ -133,28 +133,40 @@ py::array_t<double> denoise_keypoints(const py::array_t<T, py::array::c_style | 
   return out;
 }
 
-py::array_t<double> denoise_rotations(const Array& a, const mdn::ClipFile& skeleton, const std::optional<std::string>& method, double fps,
-                                      const std::vector<std::string>& joints) {
+// Rotations (frames, joints, 4) of a skeleton's joints, denoised; with translations (frames,
+// joints, 3) given, (rotations, translations).
+py::object denoise_rotations(const Array& a, const mdn::ClipFile& skeleton, const std::optional<std::string>& method, double fps,
+                             const std::vector<std::string>& joints, const std::optional<Array>& translations, bool keep_root,
+                             bool keep_contacts) {
   if (skeleton.clip.kind() != mdn::ClipKind::Rotations) throw mdn::InputError("skeleton", "is a keypoint clip, not rotations on a skeleton");
   const mdn::Motion& sk = skeleton.clip.motion();
   require_shape(a, 4, 4, "rotations (frames, joints, 4): quaternions w, x, y, z");
   if (a.shape(1) != sk.num_joints())
     throw mdn::InputError("array", "has " + std::to_string(a.shape(1)) + " joints, the skeleton " + std::to_string(sk.num_joints()));
   const int F = static_cast<int>(a.shape(0)), J = sk.num_joints();
+  if (translations) {
+    require_shape(*translations, 3, 3, "translations (frames, joints, 3)");
+    if (translations->shape(0) != F || translations->shape(1) != J)
+      throw mdn::InputError("translations", "have " + std::to_string(translations->shape(0)) + " frames of " + std::to_string(translations->shape(1)) +
+                                                " joints, the rotations " + std::to_string(F) + " of " + std::to_string(J));
+  }
   const std::string spec = method ? *method : mdn::choose_default_method(library().registry, skeleton.clip).method;
   const auto m = make_method(spec);
-  std::vector<mdn::Quat> q(static_cast<size_t>(F) * J);
-  const double* in = a.data();
-  for (size_t i = 0; i < q.size(); ++i) q[i] = mdn::Quat(in[4 * i], in[4 * i + 1], in[4 * i + 2], in[4 * i + 3]);
-  std::vector<mdn::Quat> r;
+  mdn::ClipDenoiseOptions o;
+  o.keep_root = keep_root;
+  o.keep_contacts = keep_contacts;
+  std::optional<mdn::Motion> r;
   {
     py::gil_scoped_release release;
-    r = mdn::denoise_rotation_array(*m, sk.shared_skeleton(), q.data(), F, fps, joints, "array");
+    r = mdn::denoise_pose_arrays(*m, sk.shared_skeleton(), a.data(), translations ? translations->data() : nullptr, F, fps, o, joints, "array");
   }
   py::array_t<double> out({F, J, 4});
-  double* o = out.mutable_data();
-  for (size_t i = 0; i < r.size(); ++i) o[4 * i] = r[i].w(), o[4 * i + 1] = r[i].x(), o[4 * i + 2] = r[i].y(), o[4 * i + 3] = r[i].z();
-  return out;
+  std::optional<py::array_t<double>> out_t;
+  if (translations) out_t = py::array_t<double>({F, J, 3});
+  for (int f = 0; f < F; ++f)
+    mdn::write_pose(*r, f, out.mutable_data() + static_cast<size_t>(4) * J * f, out_t ? out_t->mutable_data() + static_cast<size_t>(3) * J * f : nullptr);
+  if (out_t) return py::make_tuple(out, *out_t);
+  return std::move(out);
 }
 
 // A stream over one method; keeps the method alive as long as the stream.
@@ -246,8 +258,15 @@ PYBIND11_MODULE(mdn, m) {
         "Denoise a clip as `mdn denoise` does; method None: the default for the clip");
   m.def("denoise", [](const py::array& raw, const std::optional<std::string>& method, double fps, const std::optional<std::string>& layout,
                       const mdn::ClipFile* skeleton, bool fill_missing, const std::vector<std::string>& joints,
-                      std::optional<py::array_t<double>> out) {
-    if (skeleton) return denoise_rotations(Array::ensure(raw), *skeleton, method, fps, joints);
+                      std::optional<py::array_t<double>> out, const std::optional<py::array>& translations, bool keep_root,
+                      bool keep_contacts) -> py::object {
+    if (skeleton) {
+      std::optional<Array> t;
+      if (translations) t = Array::ensure(*translations);
+      return denoise_rotations(Array::ensure(raw), *skeleton, method, fps, joints, t, keep_root, keep_contacts);
+    }
+    if (translations || keep_root || keep_contacts)
+      throw mdn::InputError("array", "translations=, keep_root= and keep_contacts= go with rotations on a skeleton (skeleton=)");
     require_shape(raw, 2, 3, "keypoints (frames, points, 2 or 3) or, with skeleton=, rotations (frames, joints, 4)");
     using Floats = py::array_t<float, py::array::c_style | py::array::forcecast>;
     if (raw.dtype().is(py::dtype::of<float>()) && (raw.flags() & py::array::c_style))
@@ -257,18 +276,26 @@ PYBIND11_MODULE(mdn, m) {
     return denoise_keypoints<double>(a, method, fps, layout, fill_missing, std::move(out));
   }, py::arg("array"), py::arg("method") = py::none(), py::arg("fps") = 30.0, py::arg("layout") = py::none(),
         py::arg("skeleton") = nullptr, py::arg("fill_missing") = false, py::arg("joints") = std::vector<std::string>{},
-        py::arg("out") = py::none(),
+        py::arg("out") = py::none(), py::arg("translations") = py::none(), py::arg("keep_root") = false, py::arg("keep_contacts") = false,
         "Denoise keypoints (frames, points, 2|3) in `layout` (into `out`, a float64 array of that shape, when given), or with "
-        "skeleton= a clip, rotations (frames, joints, 4) of its joints");
-  m.def("stream", [](const std::string& method, std::optional<int> channels, double fps, const mdn::ClipFile* skeleton) {
+        "skeleton= a clip, rotations (frames, joints, 4) of its joints; with translations= (frames, joints, 3) too (the root's "
+        "position, the other joints' offsets, file units: clip.translations), the result is (rotations, translations)");
+  m.def("stream", [](const std::string& method, std::optional<int> channels, double fps, const mdn::ClipFile* skeleton, bool translations,
+                     bool keep_root, bool keep_contacts) {
     std::shared_ptr<const mdn::Method> meth = make_method(method);
     if (skeleton) {
       if (skeleton->clip.kind() != mdn::ClipKind::Rotations) throw mdn::InputError("skeleton", "a keypoint clip, not rotations on a skeleton");
-      auto s = std::make_unique<mdn::RotationStream>(*meth, skeleton->clip.motion().shared_skeleton(), mdn::check_fps(fps), "stream");
+      mdn::PoseStreamOptions o;
+      o.translations = translations;
+      o.keep_root = keep_root;
+      o.keep_contacts = keep_contacts;
+      auto s = std::make_unique<mdn::RotationStream>(*meth, skeleton->clip.motion().shared_skeleton(), mdn::check_fps(fps), "stream", o);
       if (channels && *channels != s->channels())
         throw mdn::InputError("stream", "channels is " + std::to_string(*channels) + ", the skeleton's poses have " + std::to_string(s->channels()));
       return PyStream{meth, std::move(s)};
     }
+    if (translations || keep_root || keep_contacts)
+      throw mdn::InputError("stream", "translations=, keep_root= and keep_contacts= go with a stream of poses (skeleton=)");
     if (!channels) throw mdn::InputError("stream", "give channels (values per frame), or skeleton= a clip whose poses to stream");
     mdn::TrackInfo info;
     info.kind = mdn::TrackKind::Coordinates;
@@ -277,6 +304,8 @@ PYBIND11_MODULE(mdn, m) {
     auto s = meth->open_stream(info, *channels);
     return PyStream{meth, std::move(s)};
   }, py::arg("method"), py::arg("channels") = py::none(), py::arg("fps") = 30.0, py::arg("skeleton") = nullptr,
+        py::arg("translations") = false, py::arg("keep_root") = false, py::arg("keep_contacts") = false,
         "A stream of `channels` values per frame, or with skeleton= a clip, of its poses: every joint's local rotation, "
-        "(joints * 4) values w, x, y, z per frame, as denoise(..., skeleton=) takes them");
+        "(joints * 4) values w, x, y, z per frame, as denoise(..., skeleton=) takes them, followed with translations=True by "
+        "every joint's local translation (joints * 3 values); keep_contacts=True pins the feet as `mdn stream --keep-contacts`");
 }

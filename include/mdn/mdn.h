@@ -77,6 +77,9 @@ MDN_API void mdn_clip_free(mdn_clip* clip);
 MDN_API mdn_status mdn_clip_get_info(const mdn_clip* clip, mdn_clip_info* info);
 /* The clip's values: keypoints frames x points x dims; rotations frames x joints x 4. */
 MDN_API mdn_status mdn_clip_get_values(const mdn_clip* clip, double* out, size_t count);
+/* Rotations: each joint's local translation, frames x joints x 3 in the file's units (the root's
+ * position in the world, the other joints' offsets). */
+MDN_API mdn_status mdn_clip_get_translations(const mdn_clip* clip, double* out, size_t count);
 /* Joint or point `index`'s name. */
 MDN_API mdn_status mdn_clip_item_name(const mdn_clip* clip, int index, char* buf, size_t size, size_t* needed);
 
@@ -91,8 +94,9 @@ MDN_API mdn_status mdn_denoiser_lookahead(const mdn_denoiser* denoiser, int* loo
 /* The clip denoised as `mdn denoise` does it (default options). */
 MDN_API mdn_status mdn_denoise_clip(const mdn_denoiser* denoiser, const mdn_clip* in, mdn_clip** out);
 /* The same with the command's options, or-ed: --keep-root, --keep-contacts (pin the feet while they
- * touch the ground), --fill (keypoints: estimate missing points too). */
-enum { MDN_KEEP_ROOT = 1, MDN_KEEP_CONTACTS = 2, MDN_FILL_MISSING = 4 };
+ * touch the ground), --fill (keypoints: estimate missing points too). MDN_TRANSLATIONS: a pose
+ * stream's frames carry translations (mdn_stream_open_rotations_with). */
+enum { MDN_KEEP_ROOT = 1, MDN_KEEP_CONTACTS = 2, MDN_FILL_MISSING = 4, MDN_TRANSLATIONS = 8 };
 MDN_API mdn_status mdn_denoise_clip_with(const mdn_denoiser* denoiser, const mdn_clip* in, int options, mdn_clip** out);
 /* Keypoints frames x points x dims (dims 2 or 3) of a layout: its name ("coco-17", ...), or NULL
  * for the named layout with that many points, else one of its own. `in` and `out` hold
@@ -107,6 +111,14 @@ MDN_API mdn_status mdn_denoise_keypoints_float(const mdn_denoiser* denoiser, con
  * rotations; its joint order), at `fps`. */
 MDN_API mdn_status mdn_denoise_rotations(const mdn_denoiser* denoiser, const mdn_clip* skeleton, const double* in, double* out,
                                          int frames, int joints, double fps);
+/* The same with each joint's local translation per frame, frames x joints x 3 in the skeleton's
+ * units (the root's position in the world, the other joints' offsets; in_translations NULL: the
+ * rest offsets; out_translations NULL: not returned), and the options MDN_KEEP_ROOT and
+ * MDN_KEEP_CONTACTS: what mdn_denoise_clip_with gives for a clip of the same poses. Pinning the
+ * feet needs the root's motion, hence the translations. */
+MDN_API mdn_status mdn_denoise_rotations_with(const mdn_denoiser* denoiser, const mdn_clip* skeleton, const double* in,
+                                              const double* in_translations, double* out, double* out_translations, int frames,
+                                              int joints, double fps, int options);
 
 /* A stream of `channels` values per frame (keypoint coordinates, any signal) at `fps`. */
 MDN_API mdn_status mdn_stream_open(const mdn_denoiser* denoiser, int channels, double fps, mdn_stream** out);
@@ -117,6 +129,12 @@ MDN_API mdn_status mdn_stream_open(const mdn_denoiser* denoiser, int channels, d
  * whether the take starts with a reference T-pose). Learned methods stream this way too. The
  * stream uses the denoiser: free it before the denoiser. */
 MDN_API mdn_status mdn_stream_open_rotations(const mdn_denoiser* denoiser, const mdn_clip* skeleton, double fps, mdn_stream** out);
+/* The same with options, or-ed: MDN_TRANSLATIONS (each frame's joints x 4 rotation values are
+ * followed by joints x 3 translation values, as mdn_denoise_rotations_with takes them: channels =
+ * 7 * joints), MDN_KEEP_ROOT, MDN_KEEP_CONTACTS (the feet pinned on the contacts decided on the
+ * frames pushed so far, as `mdn stream --keep-contacts`; a skeleton without legs is refused). */
+MDN_API mdn_status mdn_stream_open_rotations_with(const mdn_denoiser* denoiser, const mdn_clip* skeleton, double fps, int options,
+                                                  mdn_stream** out);
 MDN_API void mdn_stream_free(mdn_stream* stream);
 /* Pushes one frame (`channels` values, NaN: missing). When the estimate of the frame pushed
  * `lookahead` calls ago is ready, writes it to `out` and sets *ready to 1, else to 0. */

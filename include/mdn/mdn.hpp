@@ -14,6 +14,7 @@
 //               denoise/method_spec.hpp, denoise/model_cache.hpp, filters/track.hpp (views),
 //               denoise/stream_run.hpp (a method fed one frame at a time, its lookahead checked)
 //   driving     denoise/clip_denoise.hpp (a method over a whole clip), denoise/default_method.hpp,
+//               denoise/pose_arrays.hpp (a caller's rotation and translation arrays),
 //               denoise/motion_stream.hpp and denoise/rotation_stream.hpp (a clip's frames as they arrive)
 //   feet        feet/foot_rig.hpp (legs of any skeleton), feet/contacts.hpp (contact detection),
 //               feet/foot_metrics.hpp (skating, penetration), feet/keep_contacts.hpp (leg IK pins)
@@ -39,6 +40,7 @@
 #include "mdn/denoise/method_spec.hpp"
 #include "mdn/denoise/model_cache.hpp"
 #include "mdn/denoise/outlier_repair.hpp"
+#include "mdn/denoise/pose_arrays.hpp"
 #include "mdn/denoise/registry.hpp"
 #include "mdn/denoise/requirements.hpp"
 #include "mdn/denoise/motion_stream.hpp"

@@ -186,8 +186,39 @@ int main(int argc, char** argv) {
   double worst = 0;
   for (int i = 0; i < F * 2 * 4; ++i) worst = fmax(worst, fabs(denoised_rotations[i] - smooth_rotations[i]));
   check(worst < 1e-9, "raw rotations denoise as the clip does");
+
+  /* with each joint's translation: the clip's numbers, the root's position included */
+  double* translations = malloc(sizeof(double) * F * 2 * 3);
+  double* smooth_translations = malloc(sizeof(double) * F * 2 * 3);
+  double* denoised_translations = malloc(sizeof(double) * F * 2 * 3);
+  refused(mdn_clip_get_translations(clip, translations, F * 2 * 3 - 1), MDN_ERROR_ARGUMENT, "holds", "get_translations with a wrong count");
+  refused(mdn_clip_get_translations(clip, NULL, F * 2 * 3), MDN_ERROR_ARGUMENT, "out", "get_translations into NULL");
+  check(mdn_clip_get_translations(clip, translations, F * 2 * 3) == MDN_OK && translations[10 * 6] == 5 && translations[10 * 6 + 1] == 90 &&
+            translations[10 * 6 + 4] == -40,
+        "get_translations: the root's position as written (frame 10), the knee's offset");
+  check(mdn_clip_get_translations(smooth, smooth_translations, F * 2 * 3) == MDN_OK, "the denoised clip's translations");
+  refused(mdn_denoise_rotations_with(gaussian, clip, rotations, translations, denoised_rotations, denoised_translations, F, 2, 30, 16),
+          MDN_ERROR_ARGUMENT, "option", "an unknown option bit");
+  refused(mdn_denoise_rotations_with(gaussian, clip, rotations, translations, denoised_rotations, denoised_translations, F, 2, 30,
+                                     MDN_KEEP_CONTACTS),
+          MDN_ERROR_INPUT, "legs", "keep-contacts on a figure without legs");
+  refused(mdn_denoise_rotations_with(gaussian, clip, rotations, translations, denoised_rotations, denoised_rotations, F, 2, 30, 0),
+          MDN_ERROR_ARGUMENT, "overlap", "out_translations over out");
+  check(mdn_denoise_rotations_with(gaussian, clip, rotations, translations, denoised_rotations, denoised_translations, F, 2, 30, 0) == MDN_OK,
+        "denoise_rotations_with translations");
+  worst = 0;
+  for (int i = 0; i < F * 2 * 4; ++i) worst = fmax(worst, fabs(denoised_rotations[i] - smooth_rotations[i]));
+  for (int i = 0; i < F * 2 * 3; ++i) worst = fmax(worst, fabs(denoised_translations[i] - smooth_translations[i]));
+  check(worst < 1e-9, "rotations with translations denoise as the clip does, the root's position included");
+  check(mdn_denoise_rotations_with(gaussian, clip, rotations, translations, denoised_rotations, denoised_translations, F, 2, 30,
+                                   MDN_KEEP_ROOT) == MDN_OK &&
+            denoised_rotations[8 * 7 + 3] == rotations[8 * 7 + 3] && denoised_translations[6 * 7] == translations[6 * 7],
+        "with MDN_KEEP_ROOT the root's rotation and position come back as given");
   rotations[4] = rotations[5] = rotations[6] = rotations[7] = 0;
   refused(mdn_denoise_rotations(gaussian, clip, rotations, denoised_rotations, F, 2, 30), MDN_ERROR_INPUT, "frame 0", "a zero quaternion");
+  translations[6 * 3] = NAN;
+  refused(mdn_denoise_rotations_with(gaussian, clip, smooth_rotations, translations, denoised_rotations, NULL, F, 2, 30, 0), MDN_ERROR_INPUT,
+          "frame 3, joint 'hip': a translation that is not finite", "a NaN translation names its frame and joint");
 
   /* raw keypoints, and the same keypoints read as a .npy from memory */
   double* points = malloc(sizeof(double) * F * 17 * 3); /* room for the 17-point call below */
@@ -282,7 +313,37 @@ int main(int argc, char** argv) {
   check(mdn_stream_reset(poses) == MDN_OK, "reset the pose stream");
   refused(mdn_stream_push(poses, zero_pose, streamed, 8, &ready), MDN_ERROR_INPUT, "frame 0, joint", "a zero quaternion pushed");
   mdn_stream_free(poses);
-  free(expected), free(streamed);
+  poses = NULL;
+
+  /* ... and with translations: frames of 2 x 4 rotation values, then 2 x 3 translation values */
+  refused(mdn_stream_open_rotations_with(euro, clip, 30, 32, &poses), MDN_ERROR_ARGUMENT, "option", "an unknown option bit");
+  refused(mdn_stream_open_rotations_with(euro, clip, 30, MDN_TRANSLATIONS | MDN_KEEP_CONTACTS, &poses), MDN_ERROR_INPUT, "legs",
+          "a pose stream with keep-contacts on a figure without legs");
+  check(poses == NULL, "no stream from refused calls");
+  check(mdn_stream_open_rotations_with(euro, clip, 30, MDN_TRANSLATIONS, &poses) == MDN_OK && poses, "a stream of poses with translations");
+  double* expected_translations = malloc(sizeof(double) * F * 2 * 3);
+  check(mdn_denoise_rotations_with(euro, clip, smooth_rotations, smooth_translations, expected, expected_translations, F, 2, 30, 0) == MDN_OK,
+        "One-Euro on rotations with translations");
+  double frame14[14], out14[14];
+  handed = 0;
+  worst = 0;
+  for (int t = 0; t <= F; ++t) {
+    if (t < F) {
+      memcpy(frame14, smooth_rotations + t * 8, sizeof(double) * 8);
+      memcpy(frame14 + 8, smooth_translations + t * 6, sizeof(double) * 6);
+      refused(mdn_stream_push(poses, frame14, out14, 8, &ready), MDN_ERROR_ARGUMENT, "channels", "a pose without its translations");
+      check(mdn_stream_push(poses, frame14, out14, 14, &ready) == MDN_OK, "push a pose with translations");
+    } else {
+      check(mdn_stream_flush(poses, out14, 14, &ready) == MDN_OK, "flush");
+    }
+    if (!ready) continue;
+    for (int i = 0; i < 8; ++i) worst = fmax(worst, fabs(out14[i] - expected[handed * 8 + i]));
+    for (int i = 0; i < 6; ++i) worst = fmax(worst, fabs(out14[8 + i] - expected_translations[handed * 6 + i]));
+    ++handed;
+  }
+  check(handed == F && worst < 1e-12, "the streamed poses and translations are the offline run's");
+  mdn_stream_free(poses);
+  free(expected), free(streamed), free(expected_translations), free(translations), free(smooth_translations), free(denoised_translations);
 
   mdn_stream_free(stream);
   mdn_denoiser_free(euro);

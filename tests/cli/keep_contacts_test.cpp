@@ -5,6 +5,8 @@
 // $MDN_CONTACT_DETECTOR replaces the shipped contact detector.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <nlohmann/json.hpp>
 
 #include "mdn/feet/foot_rig.hpp"
@@ -49,8 +51,21 @@ TEST(KeepContactsCli, PinsTheFeetOfANoisyWalkAndTouchesOnlyTheLegs) {
   ASSERT_EQ(run_mdn({"noise", clean, d + "/noisy.bvh", "--seed", "5"}).exit_code, 0);
   RunResult r = run_mdn({"denoise", d + "/noisy.bvh", d + "/plain.bvh", "--method", "gaussian:sigma=2"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("keep-contacts:"), std::string::npos) << r.err;
   r = run_mdn({"denoise", d + "/noisy.bvh", d + "/kept.bvh", "--method", "gaussian:sigma=2", "--keep-contacts"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The command says what the pins did: the foot points, and the skate on the contacts it pinned.
+  double share = 0, before = 0, after = 0;
+  const size_t at = r.err.find("keep-contacts: 6 foot points, in contact on ");
+  ASSERT_NE(at, std::string::npos) << r.err;
+  ASSERT_EQ(std::sscanf(r.err.c_str() + at, "keep-contacts: 6 foot points, in contact on %lf%% of their frames; foot skate there %lf -> %lf", &share,
+                        &before, &after),
+            3)
+      << r.err;
+  EXPECT_GT(share, 20);
+  EXPECT_LT(share, 90);
+  EXPECT_GT(before, 2.0);
+  EXPECT_LT(after, 0.2 * before);
   r = run_mdn({"-q", "eval", "--clean", clean, "--noisy", d + "/noisy.bvh", "--denoised", d + "/plain.bvh", d + "/kept.bvh", "--labels", "plain,kept",
                "--json", d + "/eval.json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -52,6 +52,26 @@ def two_joint_bvh(path, frames=90):
             f.write(f"{0.5 * t:g} 90 0 {5 * math.sin(0.1 * t) + jitter:g} 0 0 {30 * math.sin(0.2 * t) + jitter:g} 0 0\n")
 
 
+def noisy_walker_bvh(path, frames=120, seed=3):
+    """A walker in cm whose left leg swings and stands still on frames [45, 75), the right foot
+    planted throughout, the hips swaying; Gaussian noise (5.7 degrees) on the legs' channels."""
+    rng = np.random.default_rng(seed)
+    leg = lambda side, x: (f" JOINT {side}UpLeg\n {{\n  OFFSET {x} 0 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
+                           f"  JOINT {side}Leg\n  {{\n   OFFSET 0 -45 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n"
+                           f"   JOINT {side}Foot\n   {{\n    OFFSET 0 -45 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
+                           "    End Site\n    {\n     OFFSET 0 -5 12\n    }\n   }\n  }\n }\n")
+    with open(path, "w") as f:
+        f.write("HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n")
+        f.write(leg("Left", 10) + leg("Right", -10))
+        f.write(" JOINT Spine\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 50 0\n"
+                "  }\n }\n}\nMOTION\n")
+        f.write(f"Frames: {frames}\nFrame Time: 0.0333333\n")
+        for t in range(frames):
+            swing = 0.0 if 45 <= t < 75 else math.degrees(0.8 * math.sin(math.pi * t / 15))
+            legs = np.array([0, swing, 0, 0, 17.2, 0, 0, 0, 0, 0, 0, 0, 0, 17.2, 0, 0, 0, 0]) + rng.normal(0, 5.7, 18)
+            f.write(" ".join(f"{v:.4f}" for v in [1.5 * math.sin(0.05 * t), 95, 0, 0, 0, 0, *legs, 0, 0, 0]) + "\n")
+
+
 def message(e):
     return str(e)
 
@@ -188,6 +208,47 @@ class Rotations(unittest.TestCase):
             mdn.stream("gaussian", skeleton=clip)
         with self.assertRaisesRegex(mdn.InputError, "give channels"):
             mdn.stream("one-euro")
+
+    def test_rotations_with_translations_and_pinned_feet_are_the_commands(self):
+        path, cli = work("walker.bvh"), work("walker_cli.bvh")
+        noisy_walker_bvh(path)
+        clip = mdn.read(path)
+        method = "kalman:lookahead=2"
+        code, err = run_cli("denoise", path, cli, "--force", "--method", method, "--keep-contacts")
+        self.assertEqual(code, 0, err)
+        want = mdn.read(cli)
+        q, t = mdn.denoise(clip.values, skeleton=clip, fps=clip.fps, method=method, translations=clip.translations, keep_contacts=True)
+        np.testing.assert_allclose(q, want.values, atol=1e-6)
+        np.testing.assert_allclose(t, want.translations, atol=1e-6)
+        q_free, _ = mdn.denoise(clip.values, skeleton=clip, fps=clip.fps, method=method, translations=clip.translations)
+        self.assertGreater(float(np.abs(q_free - q).max()), 1e-3, "the pins changed the legs")
+        # the same poses as a stream: `mdn stream --keep-contacts` on the same file
+        p = subprocess.run([MDN, "-q", "stream", path, "--method", method, "--keep-contacts"], capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        streamed = work("walker_stream_cli.bvh")
+        with open(streamed, "w") as f:
+            f.write(p.stdout)
+        want = mdn.read(streamed)
+        J = len(clip.names)
+
+        def run_stream(keep_contacts):
+            s = mdn.stream(method, skeleton=clip, fps=clip.fps, translations=True, keep_contacts=keep_contacts)
+            self.assertEqual(s.channels, 7 * J)
+            got = []
+            for rot, tr in zip(clip.values, clip.translations):
+                if (out := s.push(np.concatenate([rot.ravel(), tr.ravel()]))) is not None:
+                    got.append(out)
+            while (out := s.flush()) is not None:
+                got.append(out)
+            return np.array(got)
+        got = run_stream(True)
+        np.testing.assert_allclose(got[:, :4 * J].reshape(want.values.shape), want.values, atol=1e-6)
+        np.testing.assert_allclose(got[:, 4 * J:].reshape(want.translations.shape), want.translations, atol=1e-6)
+        self.assertGreater(float(np.abs(run_stream(False) - got).max()), 1e-3, "the stream's pins changed the legs")
+        with self.assertRaisesRegex(mdn.InputError, "skeleton="):
+            mdn.stream("one-euro", 3, keep_contacts=True)
+        with self.assertRaisesRegex(mdn.InputError, "translations"):
+            mdn.denoise(clip.values, skeleton=clip, translations=clip.translations[:10])
 
     @unittest.skipUnless(DATA and os.path.isdir(os.path.join(DATA, "cmu")), "no shared data: the CMU clip is skipped")
     def test_cmu_clip_with_the_learned_default_equals_the_command(self):

@@ -152,27 +152,6 @@ void denoise_keypoint_array(const Method& method, const float* in, double* out, 
   denoise_keypoints(method, in, out, frames, layout, fps, fill_missing, name);
 }
 
-std::vector<Quat> denoise_rotation_array(const Method& method, const std::shared_ptr<const Skeleton>& skeleton, const Quat* in,
-                                         int frames, double fps, const std::vector<std::string>& joint_names,
-                                         const std::string& name) {
-  if (!skeleton) throw InputError(name, "rotations need a skeleton");
-  if (frames < 0) throw InputError(name, "a negative frame count (" + std::to_string(frames) + ")");
-  Motion m(skeleton, check_fps(fps), frames);
-  const int J = skeleton->num_joints();
-  for (int f = 0; f < frames; ++f)
-    for (int j = 0; j < J; ++j) {
-      const Quat& q = in[static_cast<size_t>(f) * J + j];
-      if (!q.coeffs().allFinite() || q.norm() < 1e-9)
-        throw InputError(name, "frame " + std::to_string(f) + ", joint '" + skeleton->joint(j).name + "': not a rotation (a zero or non-finite quaternion)");
-      m.rotation(f, j) = q.normalized();
-    }
-  const Clip out = denoise_clip(method, Clip(std::move(m)), joint_names, {}, name);
-  std::vector<Quat> result(static_cast<size_t>(frames) * J);
-  for (int f = 0; f < frames; ++f)
-    for (int j = 0; j < J; ++j) result[static_cast<size_t>(f) * J + j] = out.motion().rotation(f, j);
-  return result;
-}
-
 std::vector<int> select_joints(const Method& method, const Motion& clip, const std::vector<std::string>& names, const std::string& clip_name) {
   const std::vector<std::string>& want = names.empty() ? method.requirements().joints : names;
   if (method.requirements().streams() && joints_chosen_by_motion(method, clip, names)) {
@@ -238,7 +217,7 @@ Motion denoise_take(const Method& method, const Motion& take, const std::vector<
   if (options.joints_by_motion && method.requirements().streams()) hold_until_moved(out, take, joints, method.requirements().lookahead);
   if (!options.keep_contacts) return out;
   const FootRig rig = legs_to_pin(take.skeleton(), options.feet, clip_name);
-  return keep_contacts(out, rig, detect_contacts(take, rig));
+  return keep_contacts(out, rig, detect_contacts(take, rig), 0.15, options.contacts_report);
 }
 
 }  // namespace

@@ -34,6 +34,8 @@
 
 namespace mdn {
 
+struct KeepContactsReport;
+
 struct ClipDenoiseOptions {
   bool keep_root = false;
   /// After denoising, pin the feet where they touch the ground (feet/keep_contacts.hpp), on the
@@ -41,6 +43,8 @@ struct ClipDenoiseOptions {
   /// names and the tree do not find them (feet/foot_rig.hpp).
   bool keep_contacts = false;
   std::vector<std::string> feet;
+  /// With keep_contacts, where given: what the pins did (feet/keep_contacts.hpp).
+  KeepContactsReport* contacts_report = nullptr;
   /// Keypoints: the result holds the method's estimate at missing points too (their confidence
   /// stays as given) instead of leaving them missing.
   bool fill_missing = false;
@@ -85,14 +89,6 @@ void denoise_keypoint_array(const Method& method, const double* in, double* out,
 void denoise_keypoint_array(const Method& method, const float* in, double* out, int frames,
                             const std::shared_ptr<const KeypointLayout>& layout, double fps, bool fill_missing = false,
                             const std::string& name = "keypoints");
-/// Local rotations of every joint of `skeleton` (frames x joints, the skeleton's joint order),
-/// denoised as `denoise_clip` denoises a clip of them (the body joints of `joint_names`, else the
-/// method's or the moving ones, and the root's orientation); the translations are the rest
-/// offsets and are not returned. InputError naming `name` and the frame for a zero or non-finite
-/// quaternion (others are normalised).
-std::vector<Quat> denoise_rotation_array(const Method& method, const std::shared_ptr<const Skeleton>& skeleton, const Quat* in,
-                                         int frames, double fps, const std::vector<std::string>& joint_names = {},
-                                         const std::string& name = "rotations");
 /// Rotations and translations that are not finite are replaced by interpolation (slerp / linear)
 /// between the nearest finite frames of the same joint, or held at the edges. InputError
 /// (naming `name` and the joint) when a joint has no finite frame at all.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mdn/feet/foot_metrics.hpp"
 #include "mdn/feet/leg_ik.hpp"
 #include "mdn/util/pentadiagonal.hpp"
 
@@ -110,8 +111,18 @@ Motion keep_contacts(const Motion& est, const FootRig& rig, const FootContacts& 
     const LegsPinned r = pin_legs(out, f, rig, weight, pin, pos.row(f) / unit, &knee);
     rep.frames_pinned += r.pinned;
     rep.unreachable += r.clamped;
+    rep.held_short += r.shortfall * unit > 1.0;
+    rep.max_shortfall_mm = std::max(rep.max_shortfall_mm, r.shortfall * unit);
   }
-  if (report) *report = rep;
+  if (report) {
+    rep.points = c.points();
+    rep.point_frames = static_cast<long>(c.points()) * T;
+    for (const auto& on : c.on)
+      for (std::uint8_t x : on) rep.contact_frames += x;
+    rep.skate_before_mm = measure_feet(pos, c, pos, est.fps()).skate_mm;
+    rep.skate_after_mm = measure_feet(pos, c, foot_point_positions_mm(out, rig), est.fps()).skate_mm;
+    *report = rep;
+  }
   return out;
 }
 

@@ -22,6 +22,16 @@ namespace mdn {
 struct KeepContactsReport {
   long frames_pinned = 0;   // leg-frames the IK changed
   long unreachable = 0;     // of them, where the target lay beyond the leg's reach
+  /// Leg-frames where a point of the leg was fully held and its target lay over 1 mm beyond the
+  /// leg's reach (the foot then stands off its pin by that much), and the most it did (mm).
+  long held_short = 0;
+  double max_shortfall_mm = 0;
+  int points = 0;           // foot points
+  long contact_frames = 0;  // point-frames in contact
+  long point_frames = 0;
+  /// Foot skate (feet/foot_metrics.hpp: the mean horizontal step, mm per frame, over consecutive
+  /// frames of a contact) of the estimate, and of the result, on `contacts`.
+  double skate_before_mm = 0, skate_after_mm = 0;
 };
 
 Motion keep_contacts(const Motion& estimate, const FootRig& rig, const FootContacts& contacts, double blend_s = 0.15,

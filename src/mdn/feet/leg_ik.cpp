@@ -152,6 +152,7 @@ LegsPinned pin_legs(Motion& m, int f, const FootRig& rig, const std::vector<doub
     m.rotation(f, leg.ankle) = (Wk.conjugate() * Wa).normalized();
     ++result.pinned;
     result.clamped += g.held && clamped;
+    if (clamped && (g.wa >= 1 || g.wd >= 1)) result.shortfall = std::max(result.shortfall, g.d - hi);
   }
   return result;
 }

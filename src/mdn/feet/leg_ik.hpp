@@ -27,6 +27,7 @@ inline double smoothstep(double x) { return x <= 0 ? 0 : x >= 1 ? 1 : x * x * (3
 
 struct LegsPinned {
   int pinned = 0, clamped = 0;
+  double shortfall = 0;  // file units: the most a fully held leg's target lay beyond its reach
 };
 
 /// How a stream eases the knee, with no later frame to smooth its angle by (keep_contacts does):
