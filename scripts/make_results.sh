@@ -72,7 +72,7 @@ if want keypoints; then
   rm -f "$out/keypoints.md"
   for d in "$data" "$bandai"; do
     for layout in h36m-17 coco-17; do
-      "$mdn" -q eval --data "$d" --keypoints "$layout" --methods "$kp_methods" >> "$out/keypoints.md"
+      "$mdn" -q eval --data "$d" --keypoints "$layout" --keep-contacts --methods "$kp_methods" >> "$out/keypoints.md"
       echo >> "$out/keypoints.md"
     done
   done
@@ -230,7 +230,9 @@ streaming_tables() {  # PREFIX: the summary over the lookaheads, then each table
   echo
   echo "Layouts and noise in docs/formats.md (\`mdn eval --keypoints LAYOUT\`). mdn-keypoints is the learned keypoint model"
   echo "(docs/models.md), trained on h36m-17 tracks of the CMU and Bandai training clips: the coco-17 tables are a layout it never"
-  echo "saw. \"affected MPJPE\": the point-frames the noise swapped left for right or missed, alone."
+  echo "saw. \"affected MPJPE\": the point-frames the noise swapped left for right or missed, alone. The foot metrics are the"
+  echo "rotation tables' (docs/feet.md) on the layout's ankles (coco-17, h36m-17); \"+keep-contacts\": the method's estimate with"
+  echo "its feet pinned on the contacts detected on the noisy window (the keypoint leg IK of docs/feet.md)."
   echo
   show keypoints
   echo

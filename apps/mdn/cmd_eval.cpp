@@ -14,6 +14,8 @@
 #include "mdn/data/pose_vector.hpp"
 #include "mdn/eval/clip_comparison.hpp"
 #include "mdn/eval/seam_analysis.hpp"
+#include "mdn/feet/contacts.hpp"
+#include "mdn/feet/foot_metrics.hpp"
 #include "method_context.hpp"
 #include "read_options.hpp"
 
@@ -79,7 +81,16 @@ void add_eval(CLI::App& app, Cli& cli) {
       files.insert(files.end(), opt->denoised.begin(), opt->denoised.end());
       std::string md = fmt::format("### keypoint tracks measured against {} ({}, {} points, {}D, {} frames)\n\n", opt->clean, c.clip.layout().name(),
                                    c.clip.num_points(), c.clip.dims(), c.clip.num_frames());
-      md += fmt::format("| clip | MPJPE {0} | PA-MPJPE {0} | accel {0}/frame^2 | bone length std {0} |\n|---|---|---|---|---|\n", u);
+      // 3D tracks of a layout with legs: the foot metrics too, on the contacts of the clean track.
+      const FootRig rig = c.clip.dims() == 3 ? find_foot_rig(c.clip.layout()) : FootRig{};
+      Eigen::MatrixXd clean_feet;
+      FootContacts clean_contacts;
+      if (!rig.empty()) {
+        clean_feet = foot_point_positions(c.clip, rig) * keypoint_unit_mm(c.clip, rig);
+        clean_contacts = detect_contacts(clean_feet, c.clip.fps(), find_up_axis(c.clip, rig));
+      }
+      md += fmt::format("| clip | MPJPE {0} | PA-MPJPE {0} | accel {0}/frame^2 | bone length std {0} |{1}\n|---|---|---|---|---|{2}\n", u,
+                        rig.empty() ? "" : " foot skate mm/frame |", rig.empty() ? "" : "---|");
       nlohmann::json rows = nlohmann::json::array();
       for (size_t i = 0; i < files.size(); ++i) {
         const KeypointFile e = read_keypoint_input(cli, files[i], opt->flags);
@@ -88,8 +99,16 @@ void add_eval(CLI::App& app, Cli& cli) {
                                                  e.clip.dims(), c.clip.num_frames(), c.clip.num_points(), c.clip.dims()));
         const std::string label = i == 0 ? "noisy" : (i - 1 < opt->labels.size() ? opt->labels[i - 1] : std::filesystem::path(files[i]).stem().string());
         const KeypointMetrics m = measure_keypoints(c.clip, e.clip, unit);
-        md += fmt::format("| {} | {:.1f} | {:.1f} | {:.2f} | {:.2f} |\n", label, m.mpjpe, m.pa_mpjpe, m.accel, m.bone_std);
-        rows.push_back({{"method", label}, {"mpjpe", m.mpjpe}, {"pa_mpjpe", m.pa_mpjpe}, {"accel", m.accel}, {"bone_std", m.bone_std}, {"unit", u}});
+        md += fmt::format("| {} | {:.1f} | {:.1f} | {:.2f} | {:.2f} |", label, m.mpjpe, m.pa_mpjpe, m.accel, m.bone_std);
+        nlohmann::json row = {{"method", label}, {"mpjpe", m.mpjpe}, {"pa_mpjpe", m.pa_mpjpe}, {"accel", m.accel}, {"bone_std", m.bone_std}, {"unit", u}};
+        if (!rig.empty()) {
+          const FootMetrics feet =
+              measure_feet(clean_feet, clean_contacts, foot_point_positions(e.clip, rig) * keypoint_unit_mm(c.clip, rig), c.clip.fps());
+          md += fmt::format(" {:.2f} |", feet.skate_mm);
+          row["foot_skate_mm"] = feet.skate_mm;
+        }
+        md += "\n";
+        rows.push_back(row);
       }
       md += fmt::format("\nThe clean track's own bone length std: {:.2f} {}.\n", measure_keypoints(c.clip, c.clip, unit).clean_bone_std, u);
       fmt::print("{}", md);
@@ -147,16 +166,26 @@ void add_eval(CLI::App& app, Cli& cli) {
       if (opt->keypoint_sigma >= 0) k.noise.sigma = opt->keypoint_sigma;
       k.noise = scaled_keypoint_noise(k.noise, opt->keypoint_scale);
       k.dims = opt->keypoint_dims;
+      k.keep_contacts = opt->o.keep_contacts;
       const KeypointTable table = run_keypoint_evaluation(k);
       const std::string md = keypoint_markdown(table);
       fmt::print("{}", md);
       if (!opt->md_out.empty()) write_file_atomically(opt->md_out, md);
       if (!opt->json_out.empty()) {
         nlohmann::json rows = nlohmann::json::array();
-        for (const auto& r : table.rows)
-          rows.push_back({{"method", r.method}, {"chosen", r.chosen}, {"mpjpe", r.metrics.mpjpe}, {"pa_mpjpe", r.metrics.pa_mpjpe}, {"accel", r.metrics.accel},
-                          {"bone_std", r.metrics.bone_std}, {"affected_mpjpe", r.affected_mpjpe}, {"unit", table.unit}});
-        write_json_file(opt->json_out, {{"protocol", "keypoints"}, {"title", table.title}, {"rows", rows}});
+        for (const auto& r : table.rows) {
+          nlohmann::json row = {{"method", r.method}, {"chosen", r.chosen}, {"mpjpe", r.metrics.mpjpe}, {"pa_mpjpe", r.metrics.pa_mpjpe},
+                                {"accel", r.metrics.accel}, {"bone_std", r.metrics.bone_std}, {"affected_mpjpe", r.affected_mpjpe}, {"unit", table.unit}};
+          if (table.has_feet)
+            row.update({{"foot_skate_mm", r.feet.skate_mm}, {"skating", r.feet.skate_ratio}, {"penetration", r.feet.penetration},
+                        {"penetration_mm", r.feet.penetration_mm}});
+          rows.push_back(row);
+        }
+        nlohmann::json out = {{"protocol", "keypoints"}, {"title", table.title}, {"rows", rows}};
+        if (table.has_feet)
+          out.update({{"clean_foot_skate_mm", table.clean_feet.skate_mm}, {"noisy_contact_agreement", table.contacts.agreement()},
+                      {"noisy_contact_recall", table.contacts.recall()}, {"noisy_contact_precision", table.contacts.precision()}});
+        write_json_file(opt->json_out, out);
       }
       return;
     }

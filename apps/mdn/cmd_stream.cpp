@@ -162,7 +162,7 @@ struct KeypointLine {
 };
 
 void stream_keypoints(const Cli& cli, const StreamOptions& o, std::istream& in, const std::string& name, long lines_before) {
-  if (o.keep_contacts) throw InputError(name, "--keep-contacts works on rotations on a skeleton, not on keypoints");
+  if (o.keep_contacts) throw InputError(name, "--keep-contacts in a stream works on rotations on a skeleton, not on keypoint lines (mdn denoise --keep-contacts pins 3D keypoint files)");
   std::shared_ptr<const KeypointLayout> layout;
   std::unique_ptr<const Method> method;
   std::unique_ptr<Stream> stream;

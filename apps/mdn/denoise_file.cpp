@@ -47,7 +47,6 @@ DenoiseFileReport denoise_file(const DenoiseFlags& flags, MethodPicker& methods,
   DenoiseFileReport r;
   std::string why;
   if (is_keypoint_path(in)) {
-    if (flags.keep_contacts) throw InputError(in, "--keep-contacts works on rotations on a skeleton, not on keypoints");
     KeypointReadOptions o = flags.read.keypoints;
     o.limits = flags.read.options(false).limits;
     const KeypointFile kf = read_keypoints(in, o);
@@ -57,8 +56,12 @@ DenoiseFileReport denoise_file(const DenoiseFlags& flags, MethodPicker& methods,
     const auto t0 = std::chrono::steady_clock::now();
     ClipDenoiseOptions ko;
     ko.fill_missing = flags.read.fill;
+    ko.keep_contacts = flags.keep_contacts;
+    KeepContactsReport pins;
+    if (flags.keep_contacts) ko.contacts_report = &pins;
     const Clip result = denoise_clip(method, Clip(kf.clip), {}, ko, in);
     r.seconds = seconds_since(t0);
+    if (flags.keep_contacts) r.pins = pins;
     write_keypoints(result.keypoints(), kf, out);
     r.method = method.name() + why;
     r.what = fmt::format("{} {}D points ({})", kf.clip.num_points(), kf.clip.dims(), kf.clip.layout().name());

@@ -15,6 +15,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -113,7 +114,7 @@ mdn::ClipFile denoise_clip(const mdn::ClipFile& in, const std::optional<std::str
 template <typename T>
 py::array_t<double> denoise_keypoints(const py::array_t<T, py::array::c_style | py::array::forcecast>& a, const std::optional<std::string>& method,
                                       double fps, const std::optional<std::string>& layout, bool fill_missing,
-                                      std::optional<py::array_t<double>> into) {
+                                      std::optional<py::array_t<double>> into, bool keep_contacts = false) {
   const int F = static_cast<int>(a.shape(0)), P = static_cast<int>(a.shape(1)), D = static_cast<int>(a.shape(2));
   const auto l = mdn::resolve_layout(layout.value_or(""), P, D, "array");
   const std::string spec = method ? *method : mdn::choose_default_method(library().registry, mdn::Clip(mdn::Keypoints(l, fps, F))).method;  // the frame count decides too
@@ -129,7 +130,14 @@ py::array_t<double> denoise_keypoints(const py::array_t<T, py::array::c_style | 
   const T* in = a.data();
   double* o = out.mutable_data();
   py::gil_scoped_release release;
-  mdn::denoise_keypoint_array(*m, in, o, F, l, fps, fill_missing, "array");
+  if constexpr (std::is_same_v<T, double>) {
+    mdn::ClipDenoiseOptions opts;
+    opts.fill_missing = fill_missing;
+    opts.keep_contacts = keep_contacts;
+    mdn::denoise_keypoint_array(*m, in, o, F, l, fps, opts, "array");
+  } else {
+    mdn::denoise_keypoint_array(*m, in, o, F, l, fps, fill_missing, "array");
+  }
   return out;
 }
 
@@ -265,21 +273,21 @@ PYBIND11_MODULE(mdn, m) {
       if (translations) t = Array::ensure(*translations);
       return denoise_rotations(Array::ensure(raw), *skeleton, method, fps, joints, t, keep_root, keep_contacts);
     }
-    if (translations || keep_root || keep_contacts)
-      throw mdn::InputError("array", "translations=, keep_root= and keep_contacts= go with rotations on a skeleton (skeleton=)");
+    if (translations || keep_root) throw mdn::InputError("array", "translations= and keep_root= go with rotations on a skeleton (skeleton=)");
     require_shape(raw, 2, 3, "keypoints (frames, points, 2 or 3) or, with skeleton=, rotations (frames, joints, 4)");
     using Floats = py::array_t<float, py::array::c_style | py::array::forcecast>;
-    if (raw.dtype().is(py::dtype::of<float>()) && (raw.flags() & py::array::c_style))
+    if (!keep_contacts && raw.dtype().is(py::dtype::of<float>()) && (raw.flags() & py::array::c_style))
       return denoise_keypoints<float>(Floats::ensure(raw), method, fps, layout, fill_missing, std::move(out));
     const Array a = Array::ensure(raw);
     if (!a) throw mdn::InputError("array", "expected an array of numbers");
-    return denoise_keypoints<double>(a, method, fps, layout, fill_missing, std::move(out));
+    return denoise_keypoints<double>(a, method, fps, layout, fill_missing, std::move(out), keep_contacts);
   }, py::arg("array"), py::arg("method") = py::none(), py::arg("fps") = 30.0, py::arg("layout") = py::none(),
         py::arg("skeleton") = nullptr, py::arg("fill_missing") = false, py::arg("joints") = std::vector<std::string>{},
         py::arg("out") = py::none(), py::arg("translations") = py::none(), py::arg("keep_root") = false, py::arg("keep_contacts") = false,
         "Denoise keypoints (frames, points, 2|3) in `layout` (into `out`, a float64 array of that shape, when given), or with "
         "skeleton= a clip, rotations (frames, joints, 4) of its joints; with translations= (frames, joints, 3) too (the root's "
-        "position, the other joints' offsets, file units: clip.translations), the result is (rotations, translations)");
+        "position, the other joints' offsets, file units: clip.translations), the result is (rotations, translations). "
+        "keep_contacts=True pins the feet (rotations, or 3D keypoints of a layout with legs) as `mdn denoise --keep-contacts`");
   m.def("stream", [](const std::string& method, std::optional<int> channels, double fps, const mdn::ClipFile* skeleton, bool translations,
                      bool keep_root, bool keep_contacts) {
     std::shared_ptr<const mdn::Method> meth = make_method(method);

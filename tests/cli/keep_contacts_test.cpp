@@ -9,8 +9,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mdn/core/keypoint_layouts.hpp"
+#include "mdn/eval/keypoints_from_motion.hpp"
 #include "mdn/feet/foot_rig.hpp"
 #include "mdn/io/bvh.hpp"
+#include "mdn/io/keypoint_files.hpp"
+#include "mdn/noise/keypoint_noise.hpp"
 #include "support/test_support.hpp"
 
 using namespace mdn;
@@ -97,6 +101,47 @@ TEST(KeepContactsCli, PinsTheFeetOfANoisyWalkAndTouchesOnlyTheLegs) {
   EXPECT_FALSE(file_exists(d + "/bad.bvh"));
 }
 
+// 3D keypoints (h36m-17 of a Bandai walk, estimator noise): `--keep-contacts` pins the ankles
+// (the knees and ankles alone move), `mdn eval --clean` measures the skate fall, and 2D points are
+// refused in one line, exit 2, nothing written.
+TEST(KeepContactsCli, PinsTheAnklesOf3DKeypoints) {
+  MDN_REQUIRE_DATA(data);
+  const std::string d = temp_dir("keepcontacts_keypoints");
+  const Keypoints clean = keypoints_from_motion(read_bvh(data + "/other/bandai_namco/dataset-1_walk_normal_001.bvh"), "h36m-17");
+  const Keypoints noisy = noisy_keypoints(clean, keypoint_noise_preset("estimator"), 1.0, 5);
+  write_keypoints(clean, keypoint_file_of(clean, KeypointFormat::Npy), d + "/clean.npy");
+  write_keypoints(noisy, keypoint_file_of(noisy, KeypointFormat::Npy), d + "/noisy.npy");
+  RunResult r = run_mdn({"denoise", d + "/noisy.npy", d + "/plain.npy", "--layout", "h36m-17", "--method", "gaussian:sigma=2", "--fill"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_mdn({"denoise", d + "/noisy.npy", d + "/kept.npy", "--layout", "h36m-17", "--method", "gaussian:sigma=2", "--fill", "--keep-contacts"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("keep-contacts: 2 foot points"), std::string::npos) << r.err;
+  r = run_mdn({"-q", "eval", "--clean", d + "/clean.npy", "--noisy", d + "/noisy.npy", "--denoised", d + "/plain.npy", d + "/kept.npy", "--labels",
+               "plain,kept", "--layout", "h36m-17", "--json", d + "/eval.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = nlohmann::json::parse(read_text(d + "/eval.json"))["rows"];
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_LT(rows[2]["foot_skate_mm"].get<double>(), 0.5 * rows[1]["foot_skate_mm"].get<double>());
+  EXPECT_LT(rows[2]["mpjpe"].get<double>(), 1.03 * rows[1]["mpjpe"].get<double>());
+  const Keypoints plain = read_keypoints(d + "/plain.npy", {"h36m-17"}).clip, kept = read_keypoints(d + "/kept.npy", {"h36m-17"}).clip;
+  long moved = 0;
+  for (int f = 0; f < plain.num_frames(); ++f)
+    for (int p = 0; p < plain.num_points(); ++p)
+      for (int c = 0; c < 3; ++c) {
+        const bool leg = p == 2 || p == 3 || p == 5 || p == 6;  // the knees and ankles
+        if (!leg) EXPECT_EQ(plain.point(f, p)[c], kept.point(f, p)[c]) << "frame " << f << " point " << p;
+        moved += plain.point(f, p)[c] != kept.point(f, p)[c];
+      }
+  EXPECT_GT(moved, 100);
+  Keypoints flat(named_layout("h36m-17", 2), 30, 10);
+  write_keypoints(flat, keypoint_file_of(flat, KeypointFormat::Npy), d + "/flat.npy");
+  r = run_mdn({"denoise", d + "/flat.npy", d + "/flat_out.npy", "--layout", "h36m-17", "--keep-contacts"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(d + "/flat.npy: --keep-contacts needs 3D keypoints"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(file_exists(d + "/flat_out.npy"));
+}
+
 // `mdn stream --keep-contacts`: the stream pins the feet on contacts it decides as frames arrive;
 // against the same stream without it, skating falls by more than half, no frame pops, and only the
 // legs' rotation channels change. Keypoint lines are refused in one line, exit 2.
@@ -125,7 +170,7 @@ TEST(KeepContactsCli, TheStreamPinsTheFeetAsFramesArrive) {
   write_text(d + "/points.jsonl", "[[0,0,0],[1,1,1]]\n[[0,0,0],[1,1,1]]\n");
   r = run_mdn({"stream", d + "/points.jsonl", "--method", "one-euro", "--keep-contacts"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find(d + "/points.jsonl: --keep-contacts works on rotations"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(d + "/points.jsonl: --keep-contacts in a stream works on rotations"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
 }

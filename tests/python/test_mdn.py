@@ -137,6 +137,30 @@ class Keypoints(unittest.TestCase):
         filled = mdn.denoise(a, method="gaussian:sigma=2", layout="coco-17", fill_missing=True)
         self.assertFalse(np.isnan(filled).any())
 
+    def test_pinned_feet_of_3d_keypoints_are_the_commands(self):
+        # h36m-17 standing still (mm, Y up), knees a little bent, the points jittering: the ankles are in contact throughout
+        rng = np.random.default_rng(4)
+        pose = np.zeros((17, 3))
+        pose[:, 1] = 1000
+        for side, x in ((1, -100), (4, 100)):  # right, left: hip, knee, ankle
+            pose[side:side + 3, 0] = x
+            pose[side:side + 3, 1] = (900, 480, 80)
+            pose[side + 1, 2] = 80  # the knee a little bent
+        pose[0, 1] = 900
+        a = np.repeat(pose[None], 90, axis=0) + rng.normal(0, 8, (90, 17, 3))
+        src, cli = work("stand_in.npy"), work("stand_cli.npy")
+        np.save(src, a)
+        code, err = run_cli("denoise", src, cli, "--force", "--layout", "h36m-17", "--method", "gaussian:sigma=2", "--keep-contacts")
+        self.assertEqual(code, 0, err)
+        py = mdn.denoise(a, method="gaussian:sigma=2", fps=30, layout="h36m-17", keep_contacts=True)
+        np.testing.assert_allclose(py, np.load(cli), atol=1e-6)
+        free = mdn.denoise(a, method="gaussian:sigma=2", fps=30, layout="h36m-17")
+        self.assertGreater(float(np.abs(free[:, [3, 6]] - py[:, [3, 6]]).max()), 0.1, "the ankles were pinned")
+        np.testing.assert_array_equal(free[:, [0, 1, 4, 7, 10]], py[:, [0, 1, 4, 7, 10]])  # pelvis, hips, spine, head
+        self.assertLess(float(np.ptp(py[10:80, 3], axis=0).max()), 1.0, "the right ankle held within a millimetre")
+        with self.assertRaisesRegex(mdn.InputError, "3D keypoints"):
+            mdn.denoise(a[:, :, :2], method="gaussian:sigma=2", layout="h36m-17", keep_contacts=True)
+
     def test_read_denoise_write_is_the_command(self):
         a = jittery_points(240, 17, 3)
         src, cli, py = work("rw_in.npy"), work("rw_cli.npy"), work("rw_py.npy")

@@ -1,5 +1,5 @@
 #include "mdn/denoise/clip_denoise.hpp"
-#include "mdn/denoise/missing_points.hpp"
+#include "mdn/core/missing_points.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -152,6 +152,18 @@ void denoise_keypoint_array(const Method& method, const float* in, double* out, 
   denoise_keypoints(method, in, out, frames, layout, fps, fill_missing, name);
 }
 
+void denoise_keypoint_array(const Method& method, const double* in, double* out, int frames,
+                            const std::shared_ptr<const KeypointLayout>& layout, double fps, const ClipDenoiseOptions& options,
+                            const std::string& name) {
+  if (!options.keep_contacts) return denoise_keypoint_array(method, in, out, frames, layout, fps, options.fill_missing, name);
+  if (!layout) throw InputError(name, "keypoints need a layout");
+  if (frames < 0) throw InputError(name, "a negative frame count (" + std::to_string(frames) + ")");
+  Keypoints k(layout, check_fps(fps), frames);
+  std::copy(in, in + static_cast<size_t>(frames) * layout->num_points() * layout->dims(), k.data());
+  const Clip result = denoise_clip(method, Clip(std::move(k)), {}, options, name);
+  std::copy(result.keypoints().data(), result.keypoints().data() + static_cast<size_t>(frames) * layout->num_points() * layout->dims(), out);
+}
+
 std::vector<int> select_joints(const Method& method, const Motion& clip, const std::vector<std::string>& names, const std::string& clip_name) {
   const std::vector<std::string>& want = names.empty() ? method.requirements().joints : names;
   if (method.requirements().streams() && joints_chosen_by_motion(method, clip, names)) {
@@ -243,7 +255,19 @@ Clip denoise_clip(const Method& method, const Clip& clip, const std::vector<std:
   if (clip.kind() == ClipKind::Keypoints) {
     const Keypoints& k = clip.keypoints();
     Keypoints out = k;
-    denoise_keypoint_array(method, k.data(), out.data(), k.num_frames(), k.shared_layout(), k.fps(), options.fill_missing, clip_name);
+    if (!options.keep_contacts) {
+      denoise_keypoint_array(method, k.data(), out.data(), k.num_frames(), k.shared_layout(), k.fps(), options.fill_missing, clip_name);
+      return Clip(std::move(out));
+    }
+    // The pins work on the whole estimate; points missing in the input are missing again after.
+    const FootRig rig = keypoint_legs_to_pin(k.layout(), clip_name);
+    denoise_keypoint_array(method, k.data(), out.data(), k.num_frames(), k.shared_layout(), k.fps(), true, clip_name);
+    const double unit = keypoint_unit_mm(k, rig);
+    out = keep_contacts(out, rig, detect_contacts(k, rig, unit), unit, 0.15, options.contacts_report);
+    if (!options.fill_missing)
+      for (int f = 0; f < k.num_frames(); ++f)
+        for (int p = 0; p < k.num_points(); ++p)
+          if (k.missing(f, p)) std::fill(out.point(f, p), out.point(f, p) + k.dims(), std::numeric_limits<double>::quiet_NaN());
     return Clip(std::move(out));
   }
   const Motion& m = clip.motion();

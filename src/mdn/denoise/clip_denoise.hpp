@@ -20,7 +20,9 @@
 // `any_channels`); confidences are passed through. Missing points (NaN) are filled by linear
 // interpolation between the frames where the point is seen for the method and are missing again
 // in the result unless `fill_missing`.
-// With `keep_contacts`, a skeleton without legs is an InputError naming the clip.
+// With `keep_contacts`, a skeleton without legs is an InputError naming the clip; 3D keypoints of a
+// layout with legs are pinned too (feet/keep_contacts.hpp, the track's unit from its legs' length),
+// 2D keypoints and a layout without legs are InputErrors.
 // `fill_nonfinite` interpolates NaN/inf frames of a motion (readers refuse them otherwise).
 #pragma once
 
@@ -88,6 +90,11 @@ void denoise_keypoint_array(const Method& method, const double* in, double* out,
                             const std::string& name = "keypoints");
 void denoise_keypoint_array(const Method& method, const float* in, double* out, int frames,
                             const std::shared_ptr<const KeypointLayout>& layout, double fps, bool fill_missing = false,
+                            const std::string& name = "keypoints");
+/// The same with the clip driver's options (`fill_missing`, `keep_contacts` on 3D points): what
+/// `denoise_clip` gives for a clip of these points.
+void denoise_keypoint_array(const Method& method, const double* in, double* out, int frames,
+                            const std::shared_ptr<const KeypointLayout>& layout, double fps, const ClipDenoiseOptions& options,
                             const std::string& name = "keypoints");
 /// Rotations and translations that are not finite are replaced by interpolation (slerp / linear)
 /// between the nearest finite frames of the same joint, or held at the edges. InputError

@@ -9,7 +9,10 @@
 #include "mdn/denoise/clip_denoise.hpp"
 #include "mdn/eval/evaluation.hpp"
 #include "mdn/eval/keypoints_from_motion.hpp"
+#include "mdn/feet/contacts.hpp"
+#include "mdn/feet/foot_metrics.hpp"
 #include "mdn/feet/foot_rig.hpp"
+#include "mdn/feet/keep_contacts.hpp"
 #include "mdn/io/input_error.hpp"
 #include "mdn/util/progress.hpp"
 
@@ -20,7 +23,19 @@ namespace {
 struct KeypointWindow {
   Keypoints clean, noisy;
   std::vector<std::uint8_t> affected;
+  Eigen::MatrixXd clean_feet;  // 3D: the foot points' positions (mm)
+  FootContacts clean_contacts, noisy_contacts;
 };
+
+// The foot points of 3D windows (eval/keypoints_from_motion.hpp makes them in mm): the clean
+// contacts, as the rotation tables detect them, and those detected on the noisy window (its
+// missing points filled as a method gets them).
+void detect_window_feet(KeypointWindow& w, const FootRig& rig) {
+  const UpAxis up = find_up_axis(w.clean, rig);
+  w.clean_feet = foot_point_positions(w.clean, rig);
+  w.clean_contacts = detect_contacts(w.clean_feet, w.clean.fps(), up);
+  w.noisy_contacts = detect_contacts(w.noisy, rig, 1.0);
+}
 
 std::vector<KeypointWindow> windows_of(const std::vector<DatasetClip>& clips, const KeypointEvalOptions& o) {
   std::vector<Keypoints> tracks;
@@ -45,20 +60,32 @@ std::vector<KeypointWindow> windows_of(const std::vector<DatasetClip>& clips, co
       unit = 1.0 / camera.pixels_per_mm();
     }
     w.noisy = noisy_keypoints(w.clean, o.noise, unit, o.seed * 1000003ull + 17ull + i, &w.affected);
+    if (o.dims == 3) {
+      const FootRig rig = find_foot_rig(w.clean.layout());
+      if (!rig.empty()) detect_window_feet(w, rig);
+    }
     out.push_back(std::move(w));
   }
   return out;
 }
 
-KeypointRow measure(const Method& m, const std::vector<KeypointWindow>& set) {
+// The estimate's feet pinned on the contacts detected on the noisy window (tracks in mm).
+Keypoints keep_contacts_of(const Keypoints& est, const FootContacts& contacts) {
+  return keep_contacts(est, find_foot_rig(est.layout()), contacts, 1.0);
+}
+
+KeypointRow measure(const Method& m, const std::vector<KeypointWindow>& set, bool keep_contacts = false) {
   KeypointRow r;
-  r.method = m.name();
+  r.method = m.name() + (keep_contacts ? " +keep-contacts" : "");
   double aff = 0;
   for (const auto& w : set) {
     ClipDenoiseOptions fill;
     fill.fill_missing = true;  // missed detections are measured on the estimate the method makes of them
-    const Keypoints est = denoise_clip(m, Clip(w.noisy), {}, fill, "evaluation window").keypoints();
+    Keypoints est = denoise_clip(m, Clip(w.noisy), {}, fill, "evaluation window").keypoints();
+    if (keep_contacts && w.clean_feet.size()) est = keep_contacts_of(est, w.noisy_contacts);
     const KeypointMetrics k = measure_keypoints(w.clean, est, 1.0);
+    if (w.clean_feet.size())
+      r.feet.add(measure_feet(w.clean_feet, w.clean_contacts, foot_point_positions(est, find_foot_rig(est.layout())), w.clean.fps()));
     r.metrics.mpjpe += k.mpjpe / set.size();
     r.metrics.pa_mpjpe += k.pa_mpjpe / set.size();
     r.metrics.accel += k.accel / set.size();
@@ -85,6 +112,12 @@ KeypointTable run_keypoint_evaluation(const KeypointEvalOptions& o) {
     throw InputError(o.data, fmt::format("no {} clip is as long as the windows ({} frames)", val.empty() ? "validation" : "test", o.length));
   KeypointTable t;
   t.unit = o.dims == 2 ? "px" : "mm";
+  for (const auto& w : test)
+    if (w.clean_feet.size()) {
+      t.has_feet = true;
+      t.clean_feet.add(measure_feet(w.clean_feet, w.clean_contacts, w.clean_feet, w.clean.fps()));
+      t.contacts.add(compare_contacts(w.noisy_contacts, w.clean_contacts));
+    }
   const std::string seen = o.dims == 2 ? fmt::format("2D, px: a {:.0f} px camera {:.0f} m away at a random azimuth, the noise in mm at the subject x {:.3f} px/mm",
                                                       o.camera.focal_px, o.camera.distance_mm / 1000, o.camera.pixels_per_mm())
                                        : std::string("3D, mm");
@@ -112,9 +145,15 @@ KeypointTable run_keypoint_evaluation(const KeypointEvalOptions& o) {
       }
       chosen = use.text();
     }
-    KeypointRow row = measure(*o.registry->make(use, o.context), test);
+    const auto method = o.registry->make(use, o.context);
+    KeypointRow row = measure(*method, test);
     row.chosen = chosen;
     t.rows.push_back(row);
+    if (o.keep_contacts && t.has_feet) {
+      KeypointRow pinned = measure(*method, test, true);
+      pinned.chosen = chosen;
+      t.rows.push_back(pinned);
+    }
     bar.update(++step, spec.name);
   }
   bar.finish();
@@ -123,13 +162,24 @@ KeypointTable run_keypoint_evaluation(const KeypointEvalOptions& o) {
 
 std::string keypoint_markdown(const KeypointTable& t) {
   const std::string& u = t.unit;
-  std::string s = "### " + t.title + fmt::format("\n\n| method | MPJPE {0} | PA-MPJPE {0} | accel {0}/f^2 | bone length std {0} | affected MPJPE {0} |\n|---|---|---|---|---|---|\n", u);
-  for (const auto& r : t.rows)
-    s += fmt::format("| {} | {:.1f} | {:.1f} | {:.2f} | {:.2f} | {:.1f} |\n", r.method, r.metrics.mpjpe, r.metrics.pa_mpjpe, r.metrics.accel, r.metrics.bone_std,
+  std::string s = "### " + t.title + fmt::format("\n\n| method | MPJPE {0} | PA-MPJPE {0} | accel {0}/f^2 | bone length std {0} | affected MPJPE {0} |", u);
+  if (t.has_feet) s += " foot skate mm/f | skating % | penetration % | depth mm |";
+  s += t.has_feet ? "\n|---|---|---|---|---|---|---|---|---|---|\n" : "\n|---|---|---|---|---|---|\n";
+  for (const auto& r : t.rows) {
+    s += fmt::format("| {} | {:.1f} | {:.1f} | {:.2f} | {:.2f} | {:.1f} |", r.method, r.metrics.mpjpe, r.metrics.pa_mpjpe, r.metrics.accel, r.metrics.bone_std,
                      r.affected_mpjpe);
+    if (t.has_feet) s += fmt::format(" {:.2f} | {:.1f} | {:.1f} | {:.1f} |", r.feet.skate_mm, 100 * r.feet.skate_ratio, 100 * r.feet.penetration, r.feet.penetration_mm);
+    s += "\n";
+  }
   if (!t.rows.empty())
     s += fmt::format("\nThe clean windows' own bone length std: {:.2f} {}{}. Affected: the {} point-frames the noise swapped or missed.\n",
                      t.rows[0].metrics.clean_bone_std, u, u == "px" ? " (bones foreshorten as the body turns)" : "", t.rows[0].affected);
+  if (t.has_feet)
+    s += fmt::format("\nFeet (docs/feet.md; the layout's ankles, and toes where it has them): the clean windows skate {:.2f} mm/frame (skating {:.1f}%), with {:.1f}% of foot "
+                     "point-frames in contact; the contacts detected on the noisy windows agree with the clean ones on {:.1f}% of point-frames (recall "
+                     "{:.1f}%, precision {:.1f}%).\n",
+                     t.clean_feet.skate_mm, 100 * t.clean_feet.skate_ratio, 100 * t.contacts.prevalence(), 100 * t.contacts.agreement(),
+                     100 * t.contacts.recall(), 100 * t.contacts.precision());
   std::string chosen;
   for (const auto& r : t.rows)
     if (!r.chosen.empty()) chosen += " `" + r.chosen + "`";

@@ -9,6 +9,11 @@
 // windows (metrics of eval/keypoint_metrics.hpp, averaged over windows), and on the point-frames
 // the noise swapped or missed alone ("affected MPJPE"). With `split` "validation" the rows are
 // measured on the validation windows instead (the tuned filters on their tuning windows).
+// On 3D tracks of a layout with legs (feet/foot_rig.hpp), each row also has the foot metrics of
+// docs/feet.md on the layout's ankles and toes, against the contacts detected on the clean window,
+// and the table the agreement of the contacts detected on the noisy windows with them. With
+// `keep_contacts`, each method has a second row, its estimate's feet pinned (feet/keep_contacts.hpp)
+// on the contacts detected on the noisy window.
 // With `dims` 2, each window's 3D track is first seen by `camera` (eval/camera_projection.hpp)
 // from an azimuth drawn for that window (uniform, seed seed * 1000003 + 29 + i), and the noise,
 // still given in mm at the subject, is imaged at the camera's scale (pixels_per_mm): the tables
@@ -21,6 +26,8 @@
 #include "mdn/denoise/registry.hpp"
 #include "mdn/eval/camera_projection.hpp"
 #include "mdn/eval/keypoint_metrics.hpp"
+#include "mdn/feet/contacts.hpp"
+#include "mdn/feet/foot_metrics.hpp"
 #include "mdn/noise/keypoint_noise.hpp"
 
 namespace mdn {
@@ -38,11 +45,13 @@ struct KeypointEvalOptions {
   const MethodRegistry* registry = nullptr;
   MethodContext context;
   bool quiet = false;
+  bool keep_contacts = false;  // each method also with its output's feet pinned (row METHOD +keep-contacts; 3D, a layout with legs)
 };
 
 struct KeypointRow {
   std::string method, chosen;
   KeypointMetrics metrics;
+  FootMetrics feet;  // 3D tracks of a layout with legs
   double affected_mpjpe = 0;
   long affected = 0;
 };
@@ -51,6 +60,9 @@ struct KeypointTable {
   std::string title;
   std::string unit = "mm";  // "px" for 2D
   std::vector<KeypointRow> rows;
+  bool has_feet = false;           // 3D, a layout with legs (feet/foot_rig.hpp): the rows' foot metrics
+  FootMetrics clean_feet;          // the clean test windows' own
+  ContactAgreement contacts;       // contacts detected on the noisy windows against the clean ones
 };
 
 KeypointTable run_keypoint_evaluation(const KeypointEvalOptions& options);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mdn/core/missing_points.hpp"
 #include "mdn/feet/contact_features.hpp"
 #include "mdn/filters/gaussian_filter.hpp"
 #include "mdn/util/runs.hpp"
@@ -139,6 +140,21 @@ FootContacts detect_contacts(const Motion& m, const FootRig& rig, const ContactO
   std::vector<int> legs;
   for (const FootPoint& p : rig.points) legs.push_back(p.leg);
   return detect_contacts(foot_point_positions_mm(m, rig), m.fps(), find_up_axis(m, rig), o, legs);
+}
+
+FootContacts detect_contacts(const Keypoints& k, const FootRig& rig, double unit_mm, const ContactOptions& o) {
+  if (rig.empty() || k.dims() != 3) {
+    FootContacts c;
+    c.frames = k.num_frames();
+    return c;
+  }
+  std::vector<double> filled;
+  fill_missing_points(k.data(), filled, k.num_frames(), k.num_points(), 3);
+  Keypoints seen = k;
+  std::copy(filled.begin(), filled.end(), seen.data());
+  std::vector<int> legs;
+  for (const FootPoint& p : rig.points) legs.push_back(p.leg);
+  return detect_contacts(foot_point_positions(seen, rig) * unit_mm, k.fps(), find_up_axis(seen, rig), o, legs);
 }
 
 std::vector<std::pair<int, int>> contact_runs(const FootContacts& c, int k) { return runs_of(c.on[k]); }

@@ -56,6 +56,10 @@ FootContacts detect_contacts(const Eigen::MatrixXd& positions, double fps, UpAxi
 /// The contacts of a motion's foot points (an empty result when the rig is empty).
 FootContacts detect_contacts(const Motion& motion, const FootRig& rig, const ContactOptions& options = {});
 
+/// The contacts of 3D keypoints' foot points (a rig of the layout; `unit_mm` millimetres per unit
+/// of the track), their missing points filled by interpolation; an empty result for 2D or no legs.
+FootContacts detect_contacts(const Keypoints& keypoints, const FootRig& rig, double unit_mm, const ContactOptions& options = {});
+
 /// Runs [begin, end) of contact of point k.
 std::vector<std::pair<int, int>> contact_runs(const FootContacts& c, int k);
 

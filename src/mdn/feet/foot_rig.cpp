@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
 #include "mdn/core/forward_kinematics.hpp"
 #include "mdn/io/input_error.hpp"
@@ -100,22 +101,95 @@ FootRig legs_to_pin(const Skeleton& s, const std::vector<std::string>& ankles, c
   return rig;
 }
 
-UpAxis find_up_axis(const Motion& m, const FootRig& rig) {
+namespace {
+
+// The world axis nearest to the mean direction from the ankles to the hips; `at(f, j)` is point
+// or joint j on frame f, a non-finite value where it is missing.
+template <class At>
+UpAxis up_axis_of(const FootRig& rig, int frames, At at) {
   UpAxis up;
-  if (rig.empty() || m.num_frames() == 0) return up;
-  const Eigen::MatrixX3d p = joint_positions(m);
-  const int J = m.num_joints();
   Vec3 sum = Vec3::Zero();
-  for (int f = 0; f < m.num_frames(); ++f)
+  for (int f = 0; f < frames; ++f)
     for (const Leg& l : rig.legs) {
-      const Vec3 d = (p.row(f * J + l.hip) - p.row(f * J + l.ankle)).transpose();
-      if (d.norm() > 0) sum += d / d.norm();
+      const Vec3 d = at(f, l.hip) - at(f, l.ankle);
+      if (d.allFinite() && d.norm() > 0) sum += d / d.norm();
     }
+  if (sum.norm() <= 0) return up;
   Eigen::Index axis = 1;
   sum.cwiseAbs().maxCoeff(&axis);
   up.axis = static_cast<int>(axis);
   up.sign = sum[axis] < 0 ? -1.0 : 1.0;
   return up;
+}
+
+}  // namespace
+
+UpAxis find_up_axis(const Motion& m, const FootRig& rig) {
+  if (rig.empty() || m.num_frames() == 0) return UpAxis{};
+  const Eigen::MatrixX3d p = joint_positions(m);
+  const int J = m.num_joints();
+  return up_axis_of(rig, m.num_frames(), [&](int f, int j) { return Vec3(p.row(f * J + j).transpose()); });
+}
+
+UpAxis find_up_axis(const Keypoints& k, const FootRig& rig) {
+  if (rig.empty() || k.num_frames() == 0 || k.dims() != 3) return UpAxis{};
+  return up_axis_of(rig, k.num_frames(), [&](int f, int j) { return Vec3(k.point(f, j)[0], k.point(f, j)[1], k.point(f, j)[2]); });
+}
+
+FootRig find_foot_rig(const KeypointLayout& layout) {
+  const int P = layout.num_points();
+  std::vector<int> parent(P, -1);
+  for (const auto& [a, b] : layout.bones())
+    if (b >= 0 && b < P && parent[b] < 0) parent[b] = a;
+  const auto& names = layout.point_names();
+  FootRig rig;
+  for (int a = 0; a < P; ++a) {
+    if (!foot_like(names[a]) || (parent[a] >= 0 && foot_like(names[parent[a]]))) continue;
+    const int knee = parent[a], hip = knee >= 0 ? parent[knee] : -1;
+    if (hip < 0) continue;
+    Leg leg;
+    leg.hip = hip, leg.knee = knee, leg.ankle = a;
+    for (const auto& [x, y] : layout.bones())
+      if (x == a && foot_like(names[y])) {
+        leg.toe = y;
+        break;
+      }
+    const int li = static_cast<int>(rig.legs.size());
+    rig.legs.push_back(leg);
+    rig.points.push_back({li, a, -1, names[a]});
+    if (leg.toe >= 0) rig.points.push_back({li, leg.toe, -1, names[leg.toe]});
+  }
+  return rig;
+}
+
+double keypoint_unit_mm(const Keypoints& k, const FootRig& rig) {
+  std::vector<double> len;
+  const auto at = [&](int f, int p) { return Vec3(k.point(f, p)[0], k.point(f, p)[1], k.point(f, p)[2]); };
+  if (k.dims() == 3)
+    for (int f = 0; f < k.num_frames(); f += std::max(1, k.num_frames() / 100))
+      for (const Leg& l : rig.legs) {
+        const double d = (at(f, l.knee) - at(f, l.hip)).norm() + (at(f, l.ankle) - at(f, l.knee)).norm();
+        if (std::isfinite(d)) len.push_back(d);
+      }
+  if (len.empty()) return 1.0;
+  std::nth_element(len.begin(), len.begin() + static_cast<long>(len.size() / 2), len.end());
+  const double median = len[len.size() / 2];
+  return median < 5 ? 1000.0 : median < 300 ? 10.0 : 1.0;
+}
+
+FootRig keypoint_legs_to_pin(const KeypointLayout& layout, const std::string& file) {
+  if (layout.dims() != 3) throw InputError(file, "--keep-contacts needs 3D keypoints: 2D points have no ground to pin the feet on");
+  FootRig rig = find_foot_rig(layout);
+  if (rig.empty()) throw InputError(file, "--keep-contacts: the layout " + layout.name() + " has no legs (points named like hip, knee and ankle)");
+  return rig;
+}
+
+Eigen::MatrixXd foot_point_positions(const Keypoints& k, const FootRig& rig) {
+  Eigen::MatrixXd out(k.num_frames(), 3 * static_cast<Eigen::Index>(rig.points.size()));
+  for (int f = 0; f < k.num_frames(); ++f)
+    for (size_t i = 0; i < rig.points.size(); ++i)
+      for (int c = 0; c < 3; ++c) out(f, 3 * static_cast<Eigen::Index>(i) + c) = c < k.dims() ? k.point(f, rig.points[i].joint)[c] : 0.0;
+  return out;
 }
 
 Eigen::MatrixXd foot_point_positions_mm(const Motion& m, const FootRig& rig) {

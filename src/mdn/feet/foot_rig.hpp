@@ -13,6 +13,7 @@
 //
 // The up axis of a motion is the world axis (0 x, 1 y, 2 z) nearest to the mean direction from the
 // ankles to the hips over its frames, with its sign: Y for BVH, Z for AMASS.
+// Keypoint layouts have legs by the same names over their bones (the overloads below).
 #pragma once
 
 #include <string>
@@ -20,6 +21,7 @@
 
 #include <Eigen/Core>
 
+#include "mdn/core/keypoints.hpp"
 #include "mdn/core/motion.hpp"
 
 namespace mdn {
@@ -55,6 +57,27 @@ struct UpAxis {
   int h1() const { return axis == 2 ? 1 : 2; }
 };
 UpAxis find_up_axis(const Motion& motion, const FootRig& rig);
+/// Of 3D keypoints (the default axis for 2D or without legs).
+UpAxis find_up_axis(const Keypoints& keypoints, const FootRig& rig);
+
+/// The legs of a keypoint layout by the same names, over its bones (a point's parent: the first
+/// bone that ends at it): an ankle is a foot-like point whose parent is not, with a knee and a hip
+/// above it; its toe the first foot-like point a bone leads to from it (a big toe, a heel, a foot
+/// index). Joints index the layout's points; keypoints have no End Sites, so no tips. Layouts
+/// without such names (coco-17 has ankles; a custom layout p0, p1, ... has none) have no legs.
+FootRig find_foot_rig(const KeypointLayout& layout);
+
+/// Foot point positions of keypoints, frames x (3 * points), in the track's own units (NaN where
+/// a point is missing).
+Eigen::MatrixXd foot_point_positions(const Keypoints& keypoints, const FootRig& rig);
+
+/// Millimetres per unit of a 3D keypoint track, from its legs' median length (hip to knee to
+/// ankle): under 5 units metres (1000), under 300 centimetres (10), else millimetres (1).
+double keypoint_unit_mm(const Keypoints& keypoints, const FootRig& rig);
+
+/// The rig `--keep-contacts` pins on keypoints: InputError naming `file` for 2D points (they have
+/// no ground) or a layout without legs.
+FootRig keypoint_legs_to_pin(const KeypointLayout& layout, const std::string& file);
 
 /// Foot point positions in mm (file units where the unit is unknown): frames x (3 * points).
 Eigen::MatrixXd foot_point_positions_mm(const Motion& motion, const FootRig& rig);

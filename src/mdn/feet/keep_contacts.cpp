@@ -63,18 +63,13 @@ Eigen::MatrixXd smooth_knee_changes(const Eigen::MatrixXd& change, const std::ve
   return out;
 }
 
-}  // namespace
-
-Motion keep_contacts(const Motion& est, const FootRig& rig, const FootContacts& c, double blend_s, KeepContactsReport* report,
-                     double knee_smooth_s) {
-  if (rig.empty()) return est;
-  if (c.frames != est.num_frames() || c.points() != static_cast<int>(rig.points.size()))
-    throw std::invalid_argument("keep_contacts: contacts do not match the motion's frames or foot points");
-  const Skeleton& s = est.skeleton();
-  const double unit = s.unit_mm() > 0 ? s.unit_mm() : 1.0;
-  const int T = est.num_frames();
-  const int blend = std::max(1, static_cast<int>(std::lround(blend_s * est.fps())));
-  const Eigen::MatrixXd pos = foot_point_positions_mm(est, rig);
+// The pins of either kind of clip: `pos` its foot points (mm), `unit` mm per unit of the clip,
+// `asked(f, weight, pin, now)` the knee changes frame f's targets ask for, `pin(out, f, weight,
+// pin, now, knee)` one frame pinned, `positions(out)` the result's foot points (mm).
+template <class Clip, class Asked, class PinFrame, class Positions>
+Clip pinned(const Clip& est, int T, double fps, const FootRig& rig, const FootContacts& c, const Eigen::MatrixXd& pos, double unit, double blend_s,
+            KeepContactsReport* report, double knee_smooth_s, Asked asked, PinFrame pin_frame, Positions positions) {
+  const int blend = std::max(1, static_cast<int>(std::lround(blend_s * fps)));
   std::vector<PinTrack> pins;
   for (int k = 0; k < c.points(); ++k) pins.push_back(pin_track(c, k, pos, unit, blend));
   std::vector<double> weight(c.points());
@@ -95,20 +90,20 @@ Motion keep_contacts(const Motion& est, const FootRig& rig, const FootContacts& 
   for (int f = 0; f < T; ++f) {
     if (!any_weight(f)) continue;
     pins_of(f);
-    const std::vector<double> asked = asked_knee_changes(est, f, rig, weight, pin, pos.row(f) / unit);
-    for (int l = 0; l < L; ++l) change(f, l) = asked[l];
+    const std::vector<double> a = asked(f, weight, pin, Eigen::RowVectorXd(pos.row(f) / unit));
+    for (int l = 0; l < L; ++l) change(f, l) = a[l];
   }
   for (int k = 0; k < c.points(); ++k)
     for (int f = 0; f < T; ++f) held[rig.points[k].leg][f] |= pins[k].weight[f] >= 1;
-  const Eigen::MatrixXd smooth = smooth_knee_changes(change, held, std::pow(knee_smooth_s * est.fps(), 4));
-  Motion out = est;
+  const Eigen::MatrixXd smooth = smooth_knee_changes(change, held, std::pow(knee_smooth_s * fps, 4));
+  Clip out = est;
   KeepContactsReport rep;
   std::vector<double> knee(L);
   for (int f = 0; f < T; ++f) {
     if (!any_weight(f) && smooth.row(f).cwiseAbs().maxCoeff() <= 1e-9) continue;
     pins_of(f);
     for (int l = 0; l < L; ++l) knee[l] = smooth(f, l);
-    const LegsPinned r = pin_legs(out, f, rig, weight, pin, pos.row(f) / unit, &knee);
+    const LegsPinned r = pin_frame(out, f, weight, pin, Eigen::RowVectorXd(pos.row(f) / unit), &knee);
     rep.frames_pinned += r.pinned;
     rep.unreachable += r.clamped;
     rep.held_short += r.shortfall * unit > 1.0;
@@ -119,11 +114,62 @@ Motion keep_contacts(const Motion& est, const FootRig& rig, const FootContacts& 
     rep.point_frames = static_cast<long>(c.points()) * T;
     for (const auto& on : c.on)
       for (std::uint8_t x : on) rep.contact_frames += x;
-    rep.skate_before_mm = measure_feet(pos, c, pos, est.fps()).skate_mm;
-    rep.skate_after_mm = measure_feet(pos, c, foot_point_positions_mm(out, rig), est.fps()).skate_mm;
+    rep.skate_before_mm = measure_feet(pos, c, pos, fps).skate_mm;
+    rep.skate_after_mm = measure_feet(pos, c, positions(out), fps).skate_mm;
     *report = rep;
   }
   return out;
+}
+
+// The points a bone path leads to from `root` in the layout (its foot: toes, heel), root excluded.
+std::vector<int> descendants(const KeypointLayout& layout, int root) {
+  std::vector<int> out, stack = {root};
+  std::vector<char> seen(layout.num_points(), 0);
+  seen[root] = 1;
+  while (!stack.empty()) {
+    const int p = stack.back();
+    stack.pop_back();
+    for (const auto& [a, b] : layout.bones())
+      if (a == p && !seen[b]) seen[b] = 1, out.push_back(b), stack.push_back(b);
+  }
+  return out;
+}
+
+void check_contacts(const FootContacts& c, int frames, const FootRig& rig) {
+  if (c.frames != frames || c.points() != static_cast<int>(rig.points.size()))
+    throw std::invalid_argument("keep_contacts: contacts do not match the clip's frames or foot points");
+}
+
+}  // namespace
+
+Motion keep_contacts(const Motion& est, const FootRig& rig, const FootContacts& c, double blend_s, KeepContactsReport* report,
+                     double knee_smooth_s) {
+  if (rig.empty()) return est;
+  check_contacts(c, est.num_frames(), rig);
+  const double unit = est.skeleton().unit_mm() > 0 ? est.skeleton().unit_mm() : 1.0;
+  return pinned(
+      est, est.num_frames(), est.fps(), rig, c, foot_point_positions_mm(est, rig), unit, blend_s, report, knee_smooth_s,
+      [&](int f, const std::vector<double>& w, const std::vector<Vec3>& p, const Eigen::RowVectorXd& now) { return asked_knee_changes(est, f, rig, w, p, now); },
+      [&](Motion& out, int f, const std::vector<double>& w, const std::vector<Vec3>& p, const Eigen::RowVectorXd& now, const std::vector<double>* knee) {
+        return pin_legs(out, f, rig, w, p, now, knee);
+      },
+      [&](const Motion& out) { return foot_point_positions_mm(out, rig); });
+}
+
+Keypoints keep_contacts(const Keypoints& est, const FootRig& rig, const FootContacts& c, double unit_mm, double blend_s, KeepContactsReport* report,
+                        double knee_smooth_s) {
+  if (rig.empty()) return est;
+  if (est.dims() != 3) throw std::invalid_argument("keep_contacts: keypoints must be 3D");
+  check_contacts(c, est.num_frames(), rig);
+  std::vector<std::vector<int>> foot_of_leg(rig.legs.size());
+  for (size_t l = 0; l < rig.legs.size(); ++l) foot_of_leg[l] = descendants(est.layout(), rig.legs[l].ankle);
+  return pinned(
+      est, est.num_frames(), est.fps(), rig, c, foot_point_positions(est, rig) * unit_mm, unit_mm, blend_s, report, knee_smooth_s,
+      [&](int f, const std::vector<double>& w, const std::vector<Vec3>& p, const Eigen::RowVectorXd& now) { return asked_knee_changes(est, f, rig, w, p, now); },
+      [&](Keypoints& out, int f, const std::vector<double>& w, const std::vector<Vec3>& p, const Eigen::RowVectorXd& now, const std::vector<double>* knee) {
+        return pin_keypoint_legs(out, f, rig, foot_of_leg, w, p, now, knee);
+      },
+      [&](const Keypoints& out) { return Eigen::MatrixXd(foot_point_positions(out, rig) * unit_mm); });
 }
 
 }  // namespace mdn

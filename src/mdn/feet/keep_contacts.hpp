@@ -12,7 +12,8 @@
 // time (a second-difference penalty of time scale `knee_smooth_s`, no smoothing at 0) except on
 // frames where a point of the leg is fully held, so that a held foot stays on its pin; frames
 // just outside a blend may then bend the knee slightly, aimed at the estimate's own ankle.
-// A stream pins by feet/foot_pin_stream.hpp instead, which needs no later frame.
+// A stream pins by feet/foot_pin_stream.hpp instead, which needs no later frame. 3D keypoints are
+// pinned alike (the overload below). With `report`, it also says what the pins did.
 #pragma once
 
 #include "mdn/feet/contacts.hpp"
@@ -36,5 +37,12 @@ struct KeepContactsReport {
 
 Motion keep_contacts(const Motion& estimate, const FootRig& rig, const FootContacts& contacts, double blend_s = 0.15,
                      KeepContactsReport* report = nullptr, double knee_smooth_s = 0.06);
+
+/// The same on 3D keypoints (no missing point) with a rig of the layout (feet/foot_rig.hpp),
+/// `unit_mm` millimetres per unit of the track: the knee and ankle points move where the leg IK
+/// puts them, the ankle's descendants in the layout (toes, heel) with the foot; every other
+/// point, and every bone's length on each frame, stays the estimate's.
+Keypoints keep_contacts(const Keypoints& estimate, const FootRig& rig, const FootContacts& contacts, double unit_mm, double blend_s = 0.15,
+                        KeepContactsReport* report = nullptr, double knee_smooth_s = 0.06);
 
 }  // namespace mdn

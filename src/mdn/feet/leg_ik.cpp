@@ -79,82 +79,147 @@ void pose(const Motion& m, int f, std::vector<Vec3>& wp, std::vector<Quat>& wr) 
 
 }  // namespace
 
-std::vector<double> asked_knee_changes(const Motion& m, int f, const FootRig& rig, const std::vector<double>& weight, const std::vector<Vec3>& pin,
-                                       const Eigen::Ref<const Eigen::RowVectorXd>& now) {
+namespace {
+
+std::vector<double> asked_changes(const FootRig& rig, const std::vector<Vec3>& wp, const std::vector<double>& weight, const std::vector<Vec3>& pin,
+                                  const Eigen::Ref<const Eigen::RowVectorXd>& now) {
   std::vector<double> asked(rig.legs.size(), 0.0);
-  std::vector<Vec3> wp;
-  std::vector<Quat> wr;
   for (int li = 0; li < static_cast<int>(rig.legs.size()); ++li) {
     if (weight_of(rig, li, weight) <= 0) continue;
-    if (wp.empty()) pose(m, f, wp, wr);
     const LegAim g = aim_leg(rig, li, wp, weight, pin, now);
-    if (g.d < 1e-12) continue;
+    if (!(g.d >= 1e-12)) continue;  // also where a point is missing (NaN)
     asked[li] = knee_angle(g.l1, g.l2, std::clamp(g.d, g.lo, g.hi)) - knee_angle(g.l1, g.l2, g.d_now);
   }
   return asked;
 }
 
+}  // namespace
+
+std::vector<double> asked_knee_changes(const Motion& m, int f, const FootRig& rig, const std::vector<double>& weight, const std::vector<Vec3>& pin,
+                                       const Eigen::Ref<const Eigen::RowVectorXd>& now) {
+  std::vector<Vec3> wp;
+  std::vector<Quat> wr;
+  pose(m, f, wp, wr);
+  return asked_changes(rig, wp, weight, pin, now);
+}
+
+namespace {
+
+// Where one aimed leg goes: the knee and ankle, and the world turns of thigh (R1), shin (R2,
+// after R1) and foot (the foot keeps its world orientation unless it aims at a held point).
+struct LegSolution {
+  Vec3 K2, A2;
+  Quat R1, R2, foot;
+  bool aimed = false, clamped = false;
+};
+
+bool solve_leg(const LegAim& g, const std::vector<Vec3>& pin, const double* knee_change, const KneeEase* ease, LegSolution* out) {
+  const Vec3 &A = g.A, &H = g.H, &K = g.K, &aim_now = g.aim_now;
+  const double l1 = g.l1, l2 = g.l2, lo = g.lo, hi = g.hi, wd = g.wd;
+  if (g.d < 1e-12) return false;
+  out->clamped = g.d > hi;
+  const Vec3 u = (g.target - H) / g.d;
+  double d = std::clamp(g.d, lo, hi);
+  if (knee_change || ease) {
+    // The knee angle: the estimate's plus the given change, or (a stream's ease) the one that
+    // holds the points fully, eased towards full extension, blended from the estimate's by the
+    // leg's weight (not by the reach, which bends a straight knee at once).
+    const double now_bend = knee_angle(l1, l2, g.d_now);
+    double bend = now_bend;
+    if (knee_change) {
+      bend += *knee_change;
+    } else {
+      const double W = g.wa + (1 - g.wa) * g.wd, soft = ease->soft * (l1 + l2), knee_at = l1 + l2 - soft;
+      double full = std::clamp((A + g.correction / W - H).norm(), lo, hi);
+      if (soft > 0 && full > knee_at) full = knee_at + soft * (1 - std::exp(-(full - knee_at) / soft));
+      bend = (1 - W) * now_bend + W * knee_angle(l1, l2, full);
+    }
+    d = std::clamp(leg_reach(l1, l2, std::clamp(bend, 0.0, M_PI)), lo, hi);
+  }
+  Vec3 v = (K - H) - (K - H).dot(u) * u;
+  if (v.norm() < 1e-9 * l1) v = u.unitOrthogonal();
+  v.normalize();
+  const double cos_a = std::clamp((l1 * l1 + d * d - l2 * l2) / (2 * l1 * d), -1.0, 1.0);
+  out->K2 = H + l1 * (cos_a * u + std::sqrt(1 - cos_a * cos_a) * v);
+  out->A2 = H + d * u;
+  out->R1 = between(K - H, out->K2 - H);
+  out->R2 = between(out->R1 * (A - K), out->A2 - out->K2);
+  out->foot = Quat::Identity();
+  out->aimed = g.kd >= 0 && wd > 0;
+  if (out->aimed) {
+    const Vec3 rel = aim_now - A;  // the foot's world vector, kept unless aimed
+    const Vec3 aim = out->A2 + rel + wd * (pin[g.kd] - (out->A2 + rel));
+    out->foot = between(rel, aim - out->A2);
+  }
+  return true;
+}
+
+// Pins every leg of one frame whose world positions `wp` holds (indexed as the rig's joints),
+// `apply` writing each solved leg back.
+template <class Apply>
+LegsPinned pin_frame(const FootRig& rig, const std::vector<Vec3>& wp, const std::vector<double>& weight, const std::vector<Vec3>& pin,
+                     const Eigen::Ref<const Eigen::RowVectorXd>& now, const std::vector<double>* knee_change, const KneeEase* ease, Apply apply) {
+  LegsPinned result;
+  for (int li = 0; li < static_cast<int>(rig.legs.size()); ++li) {
+    const bool bent = knee_change && std::abs((*knee_change)[li]) > 1e-9;
+    if (weight_of(rig, li, weight) <= 0 && !bent) continue;
+    const LegAim g = aim_leg(rig, li, wp, weight, pin, now);
+    LegSolution sol;
+    if (!solve_leg(g, pin, knee_change ? &(*knee_change)[li] : nullptr, ease, &sol)) continue;
+    apply(li, g, sol);
+    ++result.pinned;
+    result.clamped += g.held && sol.clamped;
+    if (sol.clamped && (g.wa >= 1 || g.wd >= 1)) result.shortfall = std::max(result.shortfall, g.d - g.hi);
+  }
+  return result;
+}
+
+}  // namespace
+
 LegsPinned pin_legs(Motion& m, int f, const FootRig& rig, const std::vector<double>& weight, const std::vector<Vec3>& pin,
                     const Eigen::Ref<const Eigen::RowVectorXd>& now, const std::vector<double>* knee_change, const KneeEase* ease) {
-  LegsPinned result;
   const Skeleton& s = m.skeleton();
   std::vector<Vec3> wp;
   std::vector<Quat> wr;
-  for (int li = 0; li < static_cast<int>(rig.legs.size()); ++li) {
+  bool any = false;
+  for (int li = 0; li < static_cast<int>(rig.legs.size()) && !any; ++li)
+    any = weight_of(rig, li, weight) > 0 || (knee_change && std::abs((*knee_change)[li]) > 1e-9);
+  if (!any) return {};
+  pose(m, f, wp, wr);
+  return pin_frame(rig, wp, weight, pin, now, knee_change, ease, [&](int li, const LegAim&, const LegSolution& sol) {
     const Leg& leg = rig.legs[li];
-    const bool bent = knee_change && std::abs((*knee_change)[li]) > 1e-9;
-    if (weight_of(rig, li, weight) <= 0 && !bent) continue;
-    if (wp.empty()) pose(m, f, wp, wr);
-    const LegAim g = aim_leg(rig, li, wp, weight, pin, now);
-    const Vec3 &A = g.A, &H = g.H, &K = g.K, &aim_now = g.aim_now;
-    const double l1 = g.l1, l2 = g.l2, lo = g.lo, hi = g.hi, wd = g.wd;
-    const int kd = g.kd;
-    const bool clamped = g.d > hi;
-    if (g.d < 1e-12) continue;
-    const Vec3 u = (g.target - H) / g.d;
-    double d = std::clamp(g.d, lo, hi);
-    if (knee_change || ease) {
-      // The knee angle: the estimate's plus the given change, or (a stream's ease) the one that
-      // holds the points fully, eased towards full extension, blended from the estimate's by the
-      // leg's weight (not by the reach, which bends a straight knee at once).
-      const double now_bend = knee_angle(l1, l2, g.d_now);
-      double bend = now_bend;
-      if (knee_change) {
-        bend += (*knee_change)[li];
-      } else {
-        const double W = g.wa + (1 - g.wa) * g.wd, soft = ease->soft * (l1 + l2), knee_at = l1 + l2 - soft;
-        double full = std::clamp((A + g.correction / W - H).norm(), lo, hi);
-        if (soft > 0 && full > knee_at) full = knee_at + soft * (1 - std::exp(-(full - knee_at) / soft));
-        bend = (1 - W) * now_bend + W * knee_angle(l1, l2, full);
-      }
-      d = std::clamp(leg_reach(l1, l2, std::clamp(bend, 0.0, M_PI)), lo, hi);
-    }
-    Vec3 v = (K - H) - (K - H).dot(u) * u;
-    if (v.norm() < 1e-9 * l1) v = u.unitOrthogonal();
-    v.normalize();
-    const double cos_a = std::clamp((l1 * l1 + d * d - l2 * l2) / (2 * l1 * d), -1.0, 1.0);
-    const Vec3 K2 = H + l1 * (cos_a * u + std::sqrt(1 - cos_a * cos_a) * v);
-    const Vec3 A2 = H + d * u;
-    const Quat R1 = between(K - H, K2 - H);
-    const Quat R2 = between(R1 * (A - K), A2 - K2);
     const int hp = s.parent(leg.hip);
     const Quat Wp = hp >= 0 ? wr[hp] : Quat::Identity();
-    const Quat Wh = (R1 * wr[leg.hip]).normalized();
-    const Quat Wk = (R2 * R1 * wr[leg.knee]).normalized();
-    Quat Wa = wr[leg.ankle];
-    if (kd >= 0 && wd > 0) {
-      const Vec3 rel = aim_now - A;  // the foot's world vector, kept unless aimed
-      const Vec3 aim = A2 + rel + wd * (pin[kd] - (A2 + rel));
-      Wa = (between(rel, aim - A2) * Wa).normalized();
-    }
+    const Quat Wh = (sol.R1 * wr[leg.hip]).normalized();
+    const Quat Wk = (sol.R2 * sol.R1 * wr[leg.knee]).normalized();
+    const Quat Wa = sol.aimed ? (sol.foot * wr[leg.ankle]).normalized() : wr[leg.ankle];
     m.rotation(f, leg.hip) = (Wp.conjugate() * Wh).normalized();
     m.rotation(f, leg.knee) = (Wh.conjugate() * Wk).normalized();
     m.rotation(f, leg.ankle) = (Wk.conjugate() * Wa).normalized();
-    ++result.pinned;
-    result.clamped += g.held && clamped;
-    if (clamped && (g.wa >= 1 || g.wd >= 1)) result.shortfall = std::max(result.shortfall, g.d - hi);
-  }
-  return result;
+  });
+}
+
+LegsPinned pin_keypoint_legs(Keypoints& k, int f, const FootRig& rig, const std::vector<std::vector<int>>& foot_of_leg,
+                             const std::vector<double>& weight, const std::vector<Vec3>& pin, const Eigen::Ref<const Eigen::RowVectorXd>& now,
+                             const std::vector<double>* knee_change) {
+  std::vector<Vec3> wp(k.num_points());
+  for (int p = 0; p < k.num_points(); ++p) wp[p] = Vec3(k.point(f, p)[0], k.point(f, p)[1], k.point(f, p)[2]);
+  return pin_frame(rig, wp, weight, pin, now, knee_change, nullptr, [&](int li, const LegAim& g, const LegSolution& sol) {
+    const Leg& leg = rig.legs[li];
+    if (!(wp[leg.hip].allFinite() && wp[leg.knee].allFinite() && wp[leg.ankle].allFinite())) return;
+    const auto set = [&](int p, const Vec3& x) { std::copy(x.data(), x.data() + 3, k.point(f, p)); };
+    set(leg.knee, sol.K2);
+    set(leg.ankle, sol.A2);
+    for (int p : foot_of_leg[li])
+      if (wp[p].allFinite()) set(p, sol.A2 + sol.foot * (wp[p] - g.A));
+  });
+}
+
+std::vector<double> asked_knee_changes(const Keypoints& k, int f, const FootRig& rig, const std::vector<double>& weight, const std::vector<Vec3>& pin,
+                                       const Eigen::Ref<const Eigen::RowVectorXd>& now) {
+  std::vector<Vec3> wp(k.num_points());
+  for (int p = 0; p < k.num_points(); ++p) wp[p] = Vec3(k.point(f, p)[0], k.point(f, p)[1], k.point(f, p)[2]);
+  return asked_changes(rig, wp, weight, pin, now);
 }
 
 }  // namespace mdn

@@ -9,7 +9,7 @@
 
 #include "mdn/core/forward_kinematics.hpp"
 #include "mdn/core/keypoint_layouts.hpp"
-#include "mdn/denoise/missing_points.hpp"
+#include "mdn/core/missing_points.hpp"
 #include "mdn/eval/camera_projection.hpp"
 #include "mdn/eval/evaluation.hpp"
 #include "mdn/eval/keypoints_from_motion.hpp"

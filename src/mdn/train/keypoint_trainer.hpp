@@ -16,7 +16,7 @@
 // its jitter and drift scaled by a log-uniform factor in [0.25, 2.5] and its outlier, swap and
 // missing rates by a uniform one in [0, 2], or, one window in five, Gaussian jitter alone (sigma
 // log-uniform in [2, 80] mm); missing points are filled as the clip driver fills them
-// (denoise/missing_points.hpp). The loss, in each window's own frame (nn/keypoint_windows.hpp):
+// (core/missing_points.hpp). The loss, in each window's own frame (nn/keypoint_windows.hpp):
 //   mean point distance + w_acc * mean squared error of the second differences.
 // After each epoch every folder's fixed validation set (100 windows, 3D, the estimator noise at
 // 1.5x: an input MPJPE near 60 mm) is measured; the objective is the mean MPJPE (mm) over the
