@@ -14,8 +14,7 @@
 #include "mdn/data/pose_vector.hpp"
 #include "mdn/eval/clip_comparison.hpp"
 #include "mdn/eval/seam_analysis.hpp"
-#include "mdn/feet/contacts.hpp"
-#include "mdn/feet/foot_metrics.hpp"
+#include "mdn/eval/keypoint_feet.hpp"
 #include "method_context.hpp"
 #include "read_options.hpp"
 
@@ -81,16 +80,9 @@ void add_eval(CLI::App& app, Cli& cli) {
       files.insert(files.end(), opt->denoised.begin(), opt->denoised.end());
       std::string md = fmt::format("### keypoint tracks measured against {} ({}, {} points, {}D, {} frames)\n\n", opt->clean, c.clip.layout().name(),
                                    c.clip.num_points(), c.clip.dims(), c.clip.num_frames());
-      // 3D tracks of a layout with legs: the foot metrics too, on the contacts of the clean track.
-      const FootRig rig = c.clip.dims() == 3 ? find_foot_rig(c.clip.layout()) : FootRig{};
-      Eigen::MatrixXd clean_feet;
-      FootContacts clean_contacts;
-      if (!rig.empty()) {
-        clean_feet = foot_point_positions(c.clip, rig) * keypoint_unit_mm(c.clip, rig);
-        clean_contacts = detect_contacts(clean_feet, c.clip.fps(), find_up_axis(c.clip, rig));
-      }
+      const KeypointFeet feet_of_clean = clean_feet_of(c.clip);  // 3D tracks of a layout with legs: the foot skate too
       md += fmt::format("| clip | MPJPE {0} | PA-MPJPE {0} | accel {0}/frame^2 | bone length std {0} |{1}\n|---|---|---|---|---|{2}\n", u,
-                        rig.empty() ? "" : " foot skate mm/frame |", rig.empty() ? "" : "---|");
+                        feet_of_clean.empty() ? "" : " foot skate mm/frame |", feet_of_clean.empty() ? "" : "---|");
       nlohmann::json rows = nlohmann::json::array();
       for (size_t i = 0; i < files.size(); ++i) {
         const KeypointFile e = read_keypoint_input(cli, files[i], opt->flags);
@@ -101,9 +93,8 @@ void add_eval(CLI::App& app, Cli& cli) {
         const KeypointMetrics m = measure_keypoints(c.clip, e.clip, unit);
         md += fmt::format("| {} | {:.1f} | {:.1f} | {:.2f} | {:.2f} |", label, m.mpjpe, m.pa_mpjpe, m.accel, m.bone_std);
         nlohmann::json row = {{"method", label}, {"mpjpe", m.mpjpe}, {"pa_mpjpe", m.pa_mpjpe}, {"accel", m.accel}, {"bone_std", m.bone_std}, {"unit", u}};
-        if (!rig.empty()) {
-          const FootMetrics feet =
-              measure_feet(clean_feet, clean_contacts, foot_point_positions(e.clip, rig) * keypoint_unit_mm(c.clip, rig), c.clip.fps());
+        if (!feet_of_clean.empty()) {
+          const FootMetrics feet = feet_of_clean.measure(e.clip);
           md += fmt::format(" {:.2f} |", feet.skate_mm);
           row["foot_skate_mm"] = feet.skate_mm;
         }

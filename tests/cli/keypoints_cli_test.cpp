@@ -280,7 +280,7 @@ TEST(KeypointsCli, ReportShowsTheNumbersOfEvalCleanAndEveryPart) {
   ASSERT_EQ(a.size(), 2u);
   ASSERT_EQ(b.size(), 2u);
   for (size_t i = 0; i < 2; ++i)
-    for (const char* k : {"mpjpe", "pa_mpjpe", "accel", "bone_std"}) EXPECT_EQ(a[i][k].get<double>(), b[i][k].get<double>()) << i << " " << k;
+    for (const char* k : {"mpjpe", "pa_mpjpe", "accel", "bone_std", "foot_skate_mm"}) EXPECT_EQ(a[i][k].get<double>(), b[i][k].get<double>()) << i << " " << k;
   EXPECT_LT(a[1]["accel"].get<double>(), a[0]["accel"].get<double>());
   for (const char* f : {"report.html", "report.md", "metrics.json", "render.gif", "filmstrip.png", "curves.png", "mpjpe_per_point.png"})
     EXPECT_TRUE(file_exists(d + "/rep/" + f)) << f;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <numeric>
 
+#include "mdn/eval/keypoint_feet.hpp"
 #include "mdn/eval/keypoint_metrics.hpp"
 #include "mdn/io/atomic_file.hpp"
 #include "mdn/io/skeleton_json.hpp"
@@ -94,13 +95,21 @@ std::string write_keypoint_report(const KeypointReportInput& in, const std::stri
 
   MetricTable table;
   table.columns = {{"MPJPE " + u, {}, 1}, {"PA-MPJPE " + u, {}, 1}, {"accel " + u + "/frame²", {}, 2}, {"bone length std " + u, {}, 2}};
+  const KeypointFeet feet = clean_feet_of(in.clean);  // 3D, a layout with legs: the foot skate (docs/feet.md)
+  if (!feet.empty()) table.columns.push_back({"foot skate mm/frame", {}, 2});
   nlohmann::json jrows = nlohmann::json::array();
   for (size_t i = 0; i < rows.size(); ++i) {
     const KeypointMetrics& m = metrics[i];
     table.rows.push_back(names[i]);
     const double v[4] = {m.mpjpe, m.pa_mpjpe, m.accel, m.bone_std};
     for (int k = 0; k < 4; ++k) table.columns[k].values.push_back(v[k]);
-    jrows.push_back({{"method", names[i]}, {"mpjpe", m.mpjpe}, {"pa_mpjpe", m.pa_mpjpe}, {"accel", m.accel}, {"bone_std", m.bone_std}, {"unit", u}});
+    nlohmann::json row = {{"method", names[i]}, {"mpjpe", m.mpjpe}, {"pa_mpjpe", m.pa_mpjpe}, {"accel", m.accel}, {"bone_std", m.bone_std}, {"unit", u}};
+    if (!feet.empty()) {
+      const double skate = feet.measure(*rows[i]).skate_mm;
+      table.columns[4].values.push_back(skate);
+      row["foot_skate_mm"] = skate;
+    }
+    jrows.push_back(row);
   }
   const std::string recommendation = rows.size() > 1 ? "Recommended: " + recommend(table, 0, 2).why : "";
   write_json_file(folder + "/metrics.json", {{"frames", in.clean.num_frames()}, {"fps", in.clean.fps()}, {"layout", in.clean.layout().name()}, {"rows", jrows}});
