@@ -44,6 +44,32 @@ double left_ankle_spread(const Motion& m, const FootRig& rig, int from, int to) 
   return spread;
 }
 
+// What a pose stream with translations hands out for every frame of `m` (its arrays `in`).
+Motion run_pose_stream(const Method& method, const Motion& m, const Arrays& in, const PoseStreamOptions& o) {
+  const int J = m.num_joints();
+  RotationStream poses(method, m.shared_skeleton(), m.fps(), "walker", o);
+  EXPECT_EQ(poses.channels(), 7 * J);
+  Motion out(m.shared_skeleton(), m.fps(), m.num_frames());
+  std::vector<double> frame(7 * J), est(7 * J);
+  int handed = 0;
+  for (int f = 0; f <= m.num_frames(); ++f) {
+    bool ready;
+    if (f < m.num_frames()) {
+      std::copy_n(in.rotations.data() + 4 * J * f, 4 * J, frame.data());
+      std::copy_n(in.translations.data() + 3 * J * f, 3 * J, frame.data() + 4 * J);
+      ready = poses.push(frame.data(), est.data());
+    } else {
+      ready = poses.flush(est.data());
+    }
+    for (; ready; ready = f == m.num_frames() && poses.flush(est.data())) {
+      read_pose(out, handed, est.data(), est.data() + 4 * J, "out", handed);
+      ++handed;
+    }
+  }
+  EXPECT_EQ(handed, m.num_frames());
+  return out;
+}
+
 template <class F>
 void expect_input_error(F&& call, const std::string& name, const std::string& what) {
   try {
@@ -92,35 +118,19 @@ TEST(PoseStream, WithTranslationsAndKeepContactsHandsOutWhatMotionStreamDoes) {
   const FootRig rig = find_foot_rig(noisy.skeleton());
   const MethodRegistry reg = classical_registry();
   const auto method = reg.make("kalman:lookahead=2");
-  const int J = noisy.num_joints();
   PoseStreamOptions o;
   o.translations = true;
   o.keep_contacts = true;
-  RotationStream poses(*method, noisy.shared_skeleton(), 30, "walker", o);
-  ASSERT_EQ(poses.channels(), 7 * J);
+  const Arrays in = arrays_of(noisy);
+  const Motion got = run_pose_stream(*method, noisy, in, o);
   MotionStream frames(*method, noisy.shared_skeleton(), 30, {}, false, "walker");
   frames.keep_contacts();
-  const Arrays in = arrays_of(noisy);
   std::vector<Motion> want;
-  Motion got(noisy.shared_skeleton(), 30, kFrames);
-  std::vector<double> frame(7 * J), out(7 * J);
-  int handed = 0;
-  auto take = [&] {
-    read_pose(got, handed, out.data(), out.data() + 4 * J, "out", handed);
-    ++handed;
-  };
-  for (int f = 0; f < kFrames; ++f) {
-    std::copy_n(in.rotations.data() + 4 * J * f, 4 * J, frame.data());
-    std::copy_n(in.translations.data() + 3 * J * f, 3 * J, frame.data() + 4 * J);
-    if (poses.push(frame.data(), out.data())) take();
-    frames.push(noisy.slice(f, f + 1), want);
-  }
-  while (poses.flush(out.data())) take();
+  for (int f = 0; f < kFrames; ++f) frames.push(noisy.slice(f, f + 1), want);
   frames.flush(want);
-  ASSERT_EQ(handed, kFrames);
   ASSERT_EQ(static_cast<int>(want.size()), kFrames);
   for (int f = 0; f < kFrames; ++f)
-    for (int j = 0; j < J; ++j) {
+    for (int j = 0; j < noisy.num_joints(); ++j) {
       EXPECT_LT((got.rotation(f, j).coeffs() - want[f].rotation(0, j).coeffs()).norm(), 1e-12);
       EXPECT_LT((got.translation(f, j) - want[f].translation(0, j)).norm(), 1e-9);
     }
@@ -129,16 +139,7 @@ TEST(PoseStream, WithTranslationsAndKeepContactsHandsOutWhatMotionStreamDoes) {
   // (feet/foot_pin_stream.hpp).
   const int from = kPlantBegin + 16, to = kPlantEnd - 6;
   EXPECT_LT(left_ankle_spread(got, rig, from, to), 1.0);
-  RotationStream loose(*method, noisy.shared_skeleton(), 30, "walker", PoseStreamOptions{true, false, false, {}});
-  Motion free_run(noisy.shared_skeleton(), 30, kFrames);
-  handed = 0;
-  for (int f = 0; f < kFrames + 3; ++f) {
-    const bool ready = f < kFrames ? (std::copy_n(in.rotations.data() + 4 * J * f, 4 * J, frame.data()),
-                                      std::copy_n(in.translations.data() + 3 * J * f, 3 * J, frame.data() + 4 * J), loose.push(frame.data(), out.data()))
-                                   : loose.flush(out.data());
-    if (ready) read_pose(free_run, handed, out.data(), out.data() + 4 * J, "out", handed), ++handed;
-  }
-  ASSERT_EQ(handed, kFrames);
+  const Motion free_run = run_pose_stream(*method, noisy, in, PoseStreamOptions{true, false, false, {}});
   EXPECT_GT(left_ankle_spread(free_run, rig, from, to), 5.0);
 }
 
