@@ -8,6 +8,7 @@
 #include "mdn/data/dataset.hpp"
 #include "mdn/denoise/clip_denoise.hpp"
 #include "mdn/eval/evaluation.hpp"
+#include "mdn/eval/keypoint_feet.hpp"
 #include "mdn/eval/keypoints_from_motion.hpp"
 #include "mdn/feet/contacts.hpp"
 #include "mdn/feet/foot_metrics.hpp"
@@ -23,19 +24,9 @@ namespace {
 struct KeypointWindow {
   Keypoints clean, noisy;
   std::vector<std::uint8_t> affected;
-  Eigen::MatrixXd clean_feet;  // 3D: the foot points' positions (mm)
-  FootContacts clean_contacts, noisy_contacts;
+  KeypointFeet feet;            // 3D, a layout with legs: the clean window's foot points and contacts
+  FootContacts noisy_contacts;  // detected on the noisy window (its missing points filled)
 };
-
-// The foot points of 3D windows (eval/keypoints_from_motion.hpp makes them in mm): the clean
-// contacts, as the rotation tables detect them, and those detected on the noisy window (its
-// missing points filled as a method gets them).
-void detect_window_feet(KeypointWindow& w, const FootRig& rig) {
-  const UpAxis up = find_up_axis(w.clean, rig);
-  w.clean_feet = foot_point_positions(w.clean, rig);
-  w.clean_contacts = detect_contacts(w.clean_feet, w.clean.fps(), up);
-  w.noisy_contacts = detect_contacts(w.noisy, rig, 1.0);
-}
 
 std::vector<KeypointWindow> windows_of(const std::vector<DatasetClip>& clips, const KeypointEvalOptions& o) {
   std::vector<Keypoints> tracks;
@@ -60,18 +51,11 @@ std::vector<KeypointWindow> windows_of(const std::vector<DatasetClip>& clips, co
       unit = 1.0 / camera.pixels_per_mm();
     }
     w.noisy = noisy_keypoints(w.clean, o.noise, unit, o.seed * 1000003ull + 17ull + i, &w.affected);
-    if (o.dims == 3) {
-      const FootRig rig = find_foot_rig(w.clean.layout());
-      if (!rig.empty()) detect_window_feet(w, rig);
-    }
+    w.feet = clean_feet_of(w.clean);
+    if (!w.feet.empty()) w.noisy_contacts = detect_contacts(w.noisy, w.feet.rig, w.feet.unit_mm);
     out.push_back(std::move(w));
   }
   return out;
-}
-
-// The estimate's feet pinned on the contacts detected on the noisy window (tracks in mm).
-Keypoints keep_contacts_of(const Keypoints& est, const FootContacts& contacts) {
-  return keep_contacts(est, find_foot_rig(est.layout()), contacts, 1.0);
 }
 
 KeypointRow measure(const Method& m, const std::vector<KeypointWindow>& set, bool keep_contacts = false) {
@@ -82,10 +66,9 @@ KeypointRow measure(const Method& m, const std::vector<KeypointWindow>& set, boo
     ClipDenoiseOptions fill;
     fill.fill_missing = true;  // missed detections are measured on the estimate the method makes of them
     Keypoints est = denoise_clip(m, Clip(w.noisy), {}, fill, "evaluation window").keypoints();
-    if (keep_contacts && w.clean_feet.size()) est = keep_contacts_of(est, w.noisy_contacts);
+    if (keep_contacts && !w.feet.empty()) est = mdn::keep_contacts(est, w.feet.rig, w.noisy_contacts, w.feet.unit_mm);
     const KeypointMetrics k = measure_keypoints(w.clean, est, 1.0);
-    if (w.clean_feet.size())
-      r.feet.add(measure_feet(w.clean_feet, w.clean_contacts, foot_point_positions(est, find_foot_rig(est.layout())), w.clean.fps()));
+    if (!w.feet.empty()) r.feet.add(w.feet.measure(est));
     r.metrics.mpjpe += k.mpjpe / set.size();
     r.metrics.pa_mpjpe += k.pa_mpjpe / set.size();
     r.metrics.accel += k.accel / set.size();
@@ -113,10 +96,10 @@ KeypointTable run_keypoint_evaluation(const KeypointEvalOptions& o) {
   KeypointTable t;
   t.unit = o.dims == 2 ? "px" : "mm";
   for (const auto& w : test)
-    if (w.clean_feet.size()) {
+    if (!w.feet.empty()) {
       t.has_feet = true;
-      t.clean_feet.add(measure_feet(w.clean_feet, w.clean_contacts, w.clean_feet, w.clean.fps()));
-      t.contacts.add(compare_contacts(w.noisy_contacts, w.clean_contacts));
+      t.clean_feet.add(w.feet.measure(w.clean));
+      t.contacts.add(compare_contacts(w.noisy_contacts, w.feet.contacts));
     }
   const std::string seen = o.dims == 2 ? fmt::format("2D, px: a {:.0f} px camera {:.0f} m away at a random azimuth, the noise in mm at the subject x {:.3f} px/mm",
                                                       o.camera.focal_px, o.camera.distance_mm / 1000, o.camera.pixels_per_mm())

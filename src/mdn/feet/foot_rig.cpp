@@ -133,7 +133,7 @@ UpAxis find_up_axis(const Motion& m, const FootRig& rig) {
 
 UpAxis find_up_axis(const Keypoints& k, const FootRig& rig) {
   if (rig.empty() || k.num_frames() == 0 || k.dims() != 3) return UpAxis{};
-  return up_axis_of(rig, k.num_frames(), [&](int f, int j) { return Vec3(k.point(f, j)[0], k.point(f, j)[1], k.point(f, j)[2]); });
+  return up_axis_of(rig, k.num_frames(), [&](int f, int j) { return keypoint_at(k, f, j); });
 }
 
 FootRig find_foot_rig(const KeypointLayout& layout) {
@@ -164,11 +164,10 @@ FootRig find_foot_rig(const KeypointLayout& layout) {
 
 double keypoint_unit_mm(const Keypoints& k, const FootRig& rig) {
   std::vector<double> len;
-  const auto at = [&](int f, int p) { return Vec3(k.point(f, p)[0], k.point(f, p)[1], k.point(f, p)[2]); };
   if (k.dims() == 3)
     for (int f = 0; f < k.num_frames(); f += std::max(1, k.num_frames() / 100))
       for (const Leg& l : rig.legs) {
-        const double d = (at(f, l.knee) - at(f, l.hip)).norm() + (at(f, l.ankle) - at(f, l.knee)).norm();
+        const double d = (keypoint_at(k, f, l.knee) - keypoint_at(k, f, l.hip)).norm() + (keypoint_at(k, f, l.ankle) - keypoint_at(k, f, l.knee)).norm();
         if (std::isfinite(d)) len.push_back(d);
       }
   if (len.empty()) return 1.0;

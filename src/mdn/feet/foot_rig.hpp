@@ -57,6 +57,9 @@ struct UpAxis {
   int h1() const { return axis == 2 ? 1 : 2; }
 };
 UpAxis find_up_axis(const Motion& motion, const FootRig& rig);
+/// Point p of frame f of 3D keypoints.
+inline Vec3 keypoint_at(const Keypoints& k, int f, int p) { return Vec3(k.point(f, p)[0], k.point(f, p)[1], k.point(f, p)[2]); }
+
 /// Of 3D keypoints (the default axis for 2D or without legs).
 UpAxis find_up_axis(const Keypoints& keypoints, const FootRig& rig);
 

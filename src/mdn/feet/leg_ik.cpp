@@ -71,6 +71,13 @@ LegAim aim_leg(const FootRig& rig, int li, const std::vector<Vec3>& wp, const st
   return g;
 }
 
+// Frame f's points of 3D keypoints.
+std::vector<Vec3> points_of(const Keypoints& k, int f) {
+  std::vector<Vec3> wp(k.num_points());
+  for (int p = 0; p < k.num_points(); ++p) wp[p] = keypoint_at(k, f, p);
+  return wp;
+}
+
 void pose(const Motion& m, int f, std::vector<Vec3>& wp, std::vector<Quat>& wr) {
   wp.resize(m.num_joints());
   wr.resize(m.num_joints());
@@ -154,16 +161,16 @@ bool solve_leg(const LegAim& g, const std::vector<Vec3>& pin, const double* knee
   return true;
 }
 
-// Pins every leg of one frame whose world positions `wp` holds (indexed as the rig's joints),
-// `apply` writing each solved leg back.
-template <class Apply>
-LegsPinned pin_frame(const FootRig& rig, const std::vector<Vec3>& wp, const std::vector<double>& weight, const std::vector<Vec3>& pin,
+// Pins every leg of one frame, `positions()` its world positions (indexed as the rig's joints;
+// asked for only when a leg is to be pinned), `apply` writing each solved leg back.
+template <class Positions, class Apply>
+LegsPinned pin_frame(const FootRig& rig, Positions positions, const std::vector<double>& weight, const std::vector<Vec3>& pin,
                      const Eigen::Ref<const Eigen::RowVectorXd>& now, const std::vector<double>* knee_change, const KneeEase* ease, Apply apply) {
   LegsPinned result;
   for (int li = 0; li < static_cast<int>(rig.legs.size()); ++li) {
     const bool bent = knee_change && std::abs((*knee_change)[li]) > 1e-9;
     if (weight_of(rig, li, weight) <= 0 && !bent) continue;
-    const LegAim g = aim_leg(rig, li, wp, weight, pin, now);
+    const LegAim g = aim_leg(rig, li, positions(), weight, pin, now);
     LegSolution sol;
     if (!solve_leg(g, pin, knee_change ? &(*knee_change)[li] : nullptr, ease, &sol)) continue;
     apply(li, g, sol);
@@ -181,12 +188,11 @@ LegsPinned pin_legs(Motion& m, int f, const FootRig& rig, const std::vector<doub
   const Skeleton& s = m.skeleton();
   std::vector<Vec3> wp;
   std::vector<Quat> wr;
-  bool any = false;
-  for (int li = 0; li < static_cast<int>(rig.legs.size()) && !any; ++li)
-    any = weight_of(rig, li, weight) > 0 || (knee_change && std::abs((*knee_change)[li]) > 1e-9);
-  if (!any) return {};
-  pose(m, f, wp, wr);
-  return pin_frame(rig, wp, weight, pin, now, knee_change, ease, [&](int li, const LegAim&, const LegSolution& sol) {
+  const auto positions = [&]() -> const std::vector<Vec3>& {
+    if (wp.empty()) pose(m, f, wp, wr);
+    return wp;
+  };
+  return pin_frame(rig, positions, weight, pin, now, knee_change, ease, [&](int li, const LegAim&, const LegSolution& sol) {
     const Leg& leg = rig.legs[li];
     const int hp = s.parent(leg.hip);
     const Quat Wp = hp >= 0 ? wr[hp] : Quat::Identity();
@@ -202,9 +208,8 @@ LegsPinned pin_legs(Motion& m, int f, const FootRig& rig, const std::vector<doub
 LegsPinned pin_keypoint_legs(Keypoints& k, int f, const FootRig& rig, const std::vector<std::vector<int>>& foot_of_leg,
                              const std::vector<double>& weight, const std::vector<Vec3>& pin, const Eigen::Ref<const Eigen::RowVectorXd>& now,
                              const std::vector<double>* knee_change) {
-  std::vector<Vec3> wp(k.num_points());
-  for (int p = 0; p < k.num_points(); ++p) wp[p] = Vec3(k.point(f, p)[0], k.point(f, p)[1], k.point(f, p)[2]);
-  return pin_frame(rig, wp, weight, pin, now, knee_change, nullptr, [&](int li, const LegAim& g, const LegSolution& sol) {
+  const std::vector<Vec3> wp = points_of(k, f);
+  return pin_frame(rig, [&]() -> const std::vector<Vec3>& { return wp; }, weight, pin, now, knee_change, nullptr, [&](int li, const LegAim& g, const LegSolution& sol) {
     const Leg& leg = rig.legs[li];
     if (!(wp[leg.hip].allFinite() && wp[leg.knee].allFinite() && wp[leg.ankle].allFinite())) return;
     const auto set = [&](int p, const Vec3& x) { std::copy(x.data(), x.data() + 3, k.point(f, p)); };
@@ -217,9 +222,7 @@ LegsPinned pin_keypoint_legs(Keypoints& k, int f, const FootRig& rig, const std:
 
 std::vector<double> asked_knee_changes(const Keypoints& k, int f, const FootRig& rig, const std::vector<double>& weight, const std::vector<Vec3>& pin,
                                        const Eigen::Ref<const Eigen::RowVectorXd>& now) {
-  std::vector<Vec3> wp(k.num_points());
-  for (int p = 0; p < k.num_points(); ++p) wp[p] = Vec3(k.point(f, p)[0], k.point(f, p)[1], k.point(f, p)[2]);
-  return asked_changes(rig, wp, weight, pin, now);
+  return asked_changes(rig, points_of(k, f), weight, pin, now);
 }
 
 }  // namespace mdn
