@@ -76,6 +76,12 @@ if want keypoints; then
       echo >> "$out/keypoints.md"
     done
   done
+  # A stream's pins on 3D keypoints (feet/foot_pin_stream.hpp), lookahead 2: the classical streams (no learned keypoint stream ships).
+  rm -f "$out/keypoints_stream.md"
+  for d in "$data" "$bandai"; do
+    "$mdn" -q eval --data "$d" --keypoints h36m-17 --streaming 2 --keep-contacts --methods "one-euro,kalman,savgol-online,butterworth-online" >> "$out/keypoints_stream.md"
+    echo >> "$out/keypoints_stream.md"
+  done
   rm -f "$out/keypoints_levels.md"
   for d in "$data" "$bandai"; do
     for scale in 0.5 1.5 2.5; do
@@ -235,6 +241,12 @@ streaming_tables() {  # PREFIX: the summary over the lookaheads, then each table
   echo "its feet pinned on the contacts detected on the noisy window (the keypoint leg IK of docs/feet.md)."
   echo
   show keypoints
+  echo
+  echo "In a stream (\`mdn stream --keep-contacts\` on JSON lines of 3D points, \`mdn eval --keypoints h36m-17 --streaming 2 --keep-contacts\`):"
+  echo "every method runs as its stream at lookahead 2, and its +keep-contacts row pins the feet as a stream does, on contacts decided"
+  echo "on the noisy points already in (docs/feet.md, \"in a stream\")."
+  echo
+  show keypoints_stream
   echo
   echo "Noise levels (h36m-17): the estimator noise's jitter and drift at 0.5x, 1.5x and 2.5x (\`--keypoint-scale\`), inputs of about 20, 60 and 100 mm."
   echo

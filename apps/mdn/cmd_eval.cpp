@@ -158,6 +158,7 @@ void add_eval(CLI::App& app, Cli& cli) {
       k.noise = scaled_keypoint_noise(k.noise, opt->keypoint_scale);
       k.dims = opt->keypoint_dims;
       k.keep_contacts = opt->o.keep_contacts;
+      k.lookahead = opt->o.lookahead;
       const KeypointTable table = run_keypoint_evaluation(k);
       const std::string md = keypoint_markdown(table);
       fmt::print("{}", md);

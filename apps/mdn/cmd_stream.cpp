@@ -4,8 +4,9 @@
 // out as a BVH, through the clip driver for streams (denoise/motion_stream.hpp); keypoints come as
 // JSON lines, one frame per line: an array of points, each [x, y] or [x, y, z] with an optional
 // confidence after, or null for a missing point (or an object holding that array as "keypoints"
-// or "points"), and go out the same way. The input is never held whole. With --keep-contacts a
-// BVH stream's feet are pinned on contacts decided as frames arrive (feet/foot_pin_stream.hpp).
+// or "points"), and go out the same way. The input is never held whole. With --keep-contacts the
+// feet of a BVH stream or of 3D keypoints of a layout with legs are pinned on contacts decided as
+// frames arrive (feet/foot_pin_stream.hpp).
 #include <fmt/format.h>
 
 #include <cctype>
@@ -23,6 +24,7 @@
 #include "commands.hpp"
 #include "mdn/data/pose_vector.hpp"
 #include "mdn/denoise/default_method.hpp"
+#include "mdn/denoise/keypoint_stream.hpp"
 #include "mdn/denoise/motion_stream.hpp"
 #include "mdn/denoise/registry.hpp"
 #include "mdn/io/bvh.hpp"
@@ -162,7 +164,6 @@ struct KeypointLine {
 };
 
 void stream_keypoints(const Cli& cli, const StreamOptions& o, std::istream& in, const std::string& name, long lines_before) {
-  if (o.keep_contacts) throw InputError(name, "--keep-contacts in a stream works on rotations on a skeleton, not on keypoint lines (mdn denoise --keep-contacts pins 3D keypoint files)");
   std::shared_ptr<const KeypointLayout> layout;
   std::unique_ptr<const Method> method;
   std::unique_ptr<Stream> stream;
@@ -228,15 +229,7 @@ void stream_keypoints(const Cli& cli, const StreamOptions& o, std::istream& in, 
       desc.fps = fps;
       desc.layout = layout;
       method = stream_method(cli, o, desc);
-      method->requirements().require(desc, name);
-      if (method->requirements().fps > 0 && !same_fps(method->requirements().fps, fps))
-        throw InputError(name, method->name() + " runs at " + format_number(method->requirements().fps) + " fps; a stream is not resampled");
-      TrackInfo info;
-      info.kind = TrackKind::Coordinates;
-      info.fps = fps;
-      info.layout = layout;
-      info.name = name;
-      stream = method->open_stream(info, P * D);
+      stream = std::make_unique<KeypointStream>(*method, layout, fps, name, o.keep_contacts);  // refuses what it cannot serve before a frame goes out
       frame.assign(static_cast<size_t>(P) * D, 0);
       out.assign(frame.size(), 0);
     }

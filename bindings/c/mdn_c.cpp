@@ -334,6 +334,19 @@ mdn_status mdn_stream_open(const mdn_denoiser* denoiser, int channels, double fp
   });
 }
 
+mdn_status mdn_stream_open_keypoints(const mdn_denoiser* denoiser, const char* layout, int dims, double fps, int options, mdn_stream** out) {
+  return guarded("mdn_stream_open_keypoints", [&] {
+    need(denoiser, "denoiser");
+    need(layout, "layout");
+    need(out, "out");
+    if (dims != 2 && dims != 3) throw ArgumentError("dims is " + std::to_string(dims) + ", not 2 or 3");
+    if (options & ~MDN_KEEP_CONTACTS) throw ArgumentError("unknown option bits " + std::to_string(options));
+    auto named = mdn::named_layout(layout, dims);
+    if (!named) throw mdn::InputError("layout", std::string("unknown layout '") + layout + "'");
+    *out = new mdn_stream{std::make_unique<mdn::KeypointStream>(*denoiser->method, named, mdn::check_fps(fps), "keypoints", options & MDN_KEEP_CONTACTS)};
+  });
+}
+
 mdn_status mdn_stream_open_rotations_with(const mdn_denoiser* denoiser, const mdn_clip* skeleton, double fps, int options, mdn_stream** out) {
   return guarded("mdn_stream_open_rotations_with", [&] {
     need(denoiser, "denoiser");

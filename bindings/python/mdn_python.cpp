@@ -289,8 +289,18 @@ PYBIND11_MODULE(mdn, m) {
         "position, the other joints' offsets, file units: clip.translations), the result is (rotations, translations). "
         "keep_contacts=True pins the feet (rotations, or 3D keypoints of a layout with legs) as `mdn denoise --keep-contacts`");
   m.def("stream", [](const std::string& method, std::optional<int> channels, double fps, const mdn::ClipFile* skeleton, bool translations,
-                     bool keep_root, bool keep_contacts) {
+                     bool keep_root, bool keep_contacts, std::optional<std::string> layout, int dims) {
     std::shared_ptr<const mdn::Method> meth = make_method(method);
+    if (layout) {
+      if (skeleton || translations || keep_root) throw mdn::InputError("stream", "layout= streams keypoints: skeleton=, translations= and keep_root= go with poses");
+      if (dims != 2 && dims != 3) throw mdn::InputError("stream", "dims is " + std::to_string(dims) + ", not 2 or 3");
+      auto named = mdn::named_layout(*layout, dims);
+      if (!named) throw mdn::InputError("layout", "unknown layout '" + *layout + "'");
+      auto s = std::make_unique<mdn::KeypointStream>(*meth, named, mdn::check_fps(fps), "stream", keep_contacts);
+      if (channels && *channels != s->channels())
+        throw mdn::InputError("stream", "channels is " + std::to_string(*channels) + ", the layout's points have " + std::to_string(s->channels()));
+      return PyStream{meth, std::move(s)};
+    }
     if (skeleton) {
       if (skeleton->clip.kind() != mdn::ClipKind::Rotations) throw mdn::InputError("skeleton", "a keypoint clip, not rotations on a skeleton");
       mdn::PoseStreamOptions o;
@@ -303,7 +313,7 @@ PYBIND11_MODULE(mdn, m) {
       return PyStream{meth, std::move(s)};
     }
     if (translations || keep_root || keep_contacts)
-      throw mdn::InputError("stream", "translations=, keep_root= and keep_contacts= go with a stream of poses (skeleton=)");
+      throw mdn::InputError("stream", "translations=, keep_root= and keep_contacts= go with a stream of poses (skeleton=), keep_contacts= also with layout=");
     if (!channels) throw mdn::InputError("stream", "give channels (values per frame), or skeleton= a clip whose poses to stream");
     mdn::TrackInfo info;
     info.kind = mdn::TrackKind::Coordinates;
@@ -312,8 +322,10 @@ PYBIND11_MODULE(mdn, m) {
     auto s = meth->open_stream(info, *channels);
     return PyStream{meth, std::move(s)};
   }, py::arg("method"), py::arg("channels") = py::none(), py::arg("fps") = 30.0, py::arg("skeleton") = nullptr,
-        py::arg("translations") = false, py::arg("keep_root") = false, py::arg("keep_contacts") = false,
+        py::arg("translations") = false, py::arg("keep_root") = false, py::arg("keep_contacts") = false, py::arg("layout") = py::none(),
+        py::arg("dims") = 3,
         "A stream of `channels` values per frame, or with skeleton= a clip, of its poses: every joint's local rotation, "
         "(joints * 4) values w, x, y, z per frame, as denoise(..., skeleton=) takes them, followed with translations=True by "
-        "every joint's local translation (joints * 3 values); keep_contacts=True pins the feet as `mdn stream --keep-contacts`");
+        "every joint's local translation (joints * 3 values), or with layout= (h36m-17, coco-17, ...) and dims= of that layout's "
+        "keypoints (points * dims values, NaN: missing); keep_contacts=True pins the feet (poses, or 3D keypoints) as `mdn stream --keep-contacts`");
 }

@@ -122,6 +122,13 @@ MDN_API mdn_status mdn_denoise_rotations_with(const mdn_denoiser* denoiser, cons
 
 /* A stream of `channels` values per frame (keypoint coordinates, any signal) at `fps`. */
 MDN_API mdn_status mdn_stream_open(const mdn_denoiser* denoiser, int channels, double fps, mdn_stream** out);
+/* A stream of keypoints of a named layout ("h36m-17", "coco-17", "body_25", "body_25b", "smpl-24",
+ * "mediapipe-33") with `dims` (2 or 3) coordinates a point: channels = points x dims, point-major,
+ * NaN for a missing point. Options: MDN_KEEP_CONTACTS (3D: the ankles and toes pinned on the
+ * contacts decided on the frames pushed so far, as `mdn stream --keep-contacts` on keypoint lines;
+ * 2D points are refused). The stream uses the denoiser: free it before the denoiser. */
+MDN_API mdn_status mdn_stream_open_keypoints(const mdn_denoiser* denoiser, const char* layout, int dims, double fps, int options,
+                                             mdn_stream** out);
 /* A stream of poses of `skeleton`'s skeleton (a clip of rotations) at `fps`: each frame holds every
  * joint's local rotation, joints x 4 values (w, x, y, z, the clip's joint order: channels =
  * 4 * joints), as mdn_denoise_rotations takes them, and the stream hands out what that call gives

@@ -38,6 +38,7 @@
 #include "mdn/denoise/default_method.hpp"
 #include "mdn/denoise/method.hpp"
 #include "mdn/denoise/method_spec.hpp"
+#include "mdn/denoise/keypoint_stream.hpp"
 #include "mdn/denoise/model_cache.hpp"
 #include "mdn/denoise/outlier_repair.hpp"
 #include "mdn/denoise/pose_arrays.hpp"

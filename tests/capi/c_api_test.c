@@ -345,6 +345,39 @@ int main(int argc, char** argv) {
   mdn_stream_free(poses);
   free(expected), free(streamed), free(expected_translations), free(translations), free(smooth_translations), free(denoised_translations);
 
+  /* a stream of 3D keypoints with the feet pinned: h36m-17 standing still (mm, Y up), the points
+   * jittering by up to 8 mm; with MDN_KEEP_CONTACTS the ankles hold still once the contact is decided */
+  mdn_stream* point_stream = NULL;
+  refused(mdn_stream_open_keypoints(euro, "h36m-17", 2, 30, MDN_KEEP_CONTACTS, &point_stream), MDN_ERROR_INPUT, "3D keypoints", "pinned 2D points");
+  refused(mdn_stream_open_keypoints(euro, "no-such-layout", 3, 30, 0, &point_stream), MDN_ERROR_INPUT, "no-such-layout", "an unknown layout");
+  refused(mdn_stream_open_keypoints(euro, "h36m-17", 3, 30, MDN_TRANSLATIONS, &point_stream), MDN_ERROR_ARGUMENT, "option", "a keypoint stream with translations");
+  refused(mdn_stream_open_keypoints(euro, "h36m-17", 4, 30, 0, &point_stream), MDN_ERROR_ARGUMENT, "dims", "4 coordinates a point");
+  check(point_stream == NULL, "no stream from refused calls");
+  double stand[51] = {0};
+  for (int p = 0; p < 17; ++p) stand[3 * p + 1] = 1000;
+  for (int side = 1; side <= 4; side += 3)
+    for (int k = 0; k < 3; ++k) {
+      stand[3 * (side + k)] = side == 1 ? -100 : 100;
+      stand[3 * (side + k) + 1] = k == 0 ? 900 : k == 1 ? 480 : 80;
+    }
+  stand[3 * 2 + 2] = stand[3 * 5 + 2] = 80; /* the knees a little bent */
+  stand[1] = 900;
+  double spread[2];
+  for (int pinned = 0; pinned < 2; ++pinned) {
+    check(mdn_stream_open_keypoints(euro, "h36m-17", 3, 30, pinned ? MDN_KEEP_CONTACTS : 0, &point_stream) == MDN_OK && point_stream, "a keypoint stream");
+    double in51[51], out51[51], lo = 1e300, hi = -1e300;
+    int out_frames = 0;
+    for (int t = 0; t < 90; ++t) {
+      for (int i = 0; i < 51; ++i) in51[i] = stand[i] + 8 * sin(12.9898 * (t * 51 + i) + 78.233 * i);
+      check(mdn_stream_push(point_stream, in51, out51, 51, &ready) == MDN_OK, "push keypoints");
+      if (ready && ++out_frames > 30) lo = fmin(lo, out51[3 * 3]), hi = fmax(hi, out51[3 * 3]); /* the right ankle's x */
+    }
+    spread[pinned] = hi - lo;
+    mdn_stream_free(point_stream);
+    point_stream = NULL;
+  }
+  check(spread[0] > 5 && spread[1] < 1, "the pinned stream holds the standing ankle within a millimetre");
+
   mdn_stream_free(stream);
   mdn_denoiser_free(euro);
   mdn_denoiser_free(gaussian);

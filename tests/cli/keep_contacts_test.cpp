@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -144,7 +145,7 @@ TEST(KeepContactsCli, PinsTheAnklesOf3DKeypoints) {
 
 // `mdn stream --keep-contacts`: the stream pins the feet on contacts it decides as frames arrive;
 // against the same stream without it, skating falls by more than half, no frame pops, and only the
-// legs' rotation channels change. Keypoint lines are refused in one line, exit 2.
+// legs' rotation channels change.
 TEST(KeepContactsCli, TheStreamPinsTheFeetAsFramesArrive) {
   MDN_REQUIRE_DATA(data);
   const std::string d = temp_dir("keepcontacts_stream"), clean = data + "/other/bandai_namco/dataset-1_walk_normal_001.bvh";
@@ -167,12 +168,97 @@ TEST(KeepContactsCli, TheStreamPinsTheFeetAsFramesArrive) {
   // 2 cm of the plain stream's worst).
   EXPECT_LT(rows[2]["mpjpe_max_mm"].get<double>(), rows[1]["mpjpe_max_mm"].get<double>() + 20);
   EXPECT_GT(changed_leg_values(clean, plain.out, kept.out), 100);
-  write_text(d + "/points.jsonl", "[[0,0,0],[1,1,1]]\n[[0,0,0],[1,1,1]]\n");
-  r = run_mdn({"stream", d + "/points.jsonl", "--method", "one-euro", "--keep-contacts"});
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find(d + "/points.jsonl: --keep-contacts in a stream works on rotations"), std::string::npos) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+namespace {
+
+// Keypoints as `mdn stream` reads them: one JSON array of points a line, null for a missing point.
+std::string json_lines(const Keypoints& k) {
+  std::string out;
+  for (int f = 0; f < k.num_frames(); ++f) {
+    nlohmann::json frame = nlohmann::json::array();
+    for (int p = 0; p < k.num_points(); ++p)
+      frame.push_back(k.missing(f, p) ? nlohmann::json(nullptr) : nlohmann::json(std::vector<double>(k.point(f, p), k.point(f, p) + k.dims())));
+    out += frame.dump() + "\n";
+  }
+  return out;
+}
+
+Keypoints from_json_lines(const std::string& text, std::shared_ptr<const KeypointLayout> layout) {
+  std::vector<std::string> lines;
+  for (size_t at = 0, end; (end = text.find('\n', at)) != std::string::npos; at = end + 1) lines.push_back(text.substr(at, end - at));
+  Keypoints k(layout, 30, static_cast<int>(lines.size()));
+  for (size_t f = 0; f < lines.size(); ++f) {
+    const auto frame = nlohmann::json::parse(lines[f]);
+    for (int p = 0; p < k.num_points(); ++p)
+      for (int c = 0; c < k.dims(); ++c) k.point(static_cast<int>(f), p)[c] = frame[p][c].get<double>();
+  }
+  return k;
+}
+
+}  // namespace
+
+// The same on 3D keypoint lines with a pose estimator's noise: skating falls, no frame pops, only
+// the knees and ankles move; 2D points and a layout without legs are refused in one line, exit 2,
+// before any frame is written.
+TEST(KeepContactsCli, TheStreamPinsTheFeetOf3DKeypointLines) {
+  MDN_REQUIRE_DATA(data);
+  const std::string d = temp_dir("keepcontacts_stream_keypoints");
+  const Keypoints clean = keypoints_from_motion(read_bvh(data + "/other/bandai_namco/dataset-1_walk_normal_001.bvh"), "h36m-17");
+  const Keypoints noisy = noisy_keypoints(clean, keypoint_noise_preset("estimator"), 1.0, 5);
+  write_text(d + "/noisy.jsonl", json_lines(noisy));
+  const std::vector<std::string> args = {"-q", "stream", d + "/noisy.jsonl", "--layout", "h36m-17", "--method", "kalman", "--lookahead", "2", "--fill"};
+  RunResult plain = run_mdn(args);
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  std::vector<std::string> pinning = args;
+  pinning.push_back("--keep-contacts");
+  RunResult kept = run_mdn(pinning);
+  ASSERT_EQ(kept.exit_code, 0) << kept.err;
+  const Keypoints p = from_json_lines(plain.out, clean.shared_layout()), k = from_json_lines(kept.out, clean.shared_layout());
+  ASSERT_EQ(k.num_frames(), clean.num_frames());
+  write_keypoints(clean, keypoint_file_of(clean, KeypointFormat::Npy), d + "/clean.npy");
+  write_keypoints(noisy, keypoint_file_of(noisy, KeypointFormat::Npy), d + "/noisy.npy");
+  write_keypoints(p, keypoint_file_of(p, KeypointFormat::Npy), d + "/plain.npy");
+  write_keypoints(k, keypoint_file_of(k, KeypointFormat::Npy), d + "/kept.npy");
+  RunResult r = run_mdn({"-q", "eval", "--clean", d + "/clean.npy", "--noisy", d + "/noisy.npy", "--denoised", d + "/plain.npy", d + "/kept.npy", "--labels",
+                         "plain,kept", "--layout", "h36m-17", "--json", d + "/eval.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = nlohmann::json::parse(read_text(d + "/eval.json"))["rows"];
+  ASSERT_EQ(rows.size(), 3u);
+  // Measured 8.02 -> 6.05 mm/frame (0.75x; the offline pins on this clip: 0.4x): the stream's
+  // contacts, decided with two frames of future on drifting points, find fewer plants (docs/feet.md).
+  EXPECT_LT(rows[2]["foot_skate_mm"].get<double>(), 0.85 * rows[1]["foot_skate_mm"].get<double>());
+  const auto worst_frame = [&](const Keypoints& e) {
+    double worst = 0;
+    for (int f = 0; f < e.num_frames(); ++f) {
+      double sum = 0;
+      for (int q = 0; q < e.num_points(); ++q)
+        sum += (Eigen::Map<const Eigen::Vector3d>(e.point(f, q)) - Eigen::Map<const Eigen::Vector3d>(clean.point(f, q))).norm();
+      worst = std::max(worst, sum / e.num_points());
+    }
+    return worst;
+  };
+  EXPECT_LT(worst_frame(k), worst_frame(p) + 20);  // no pop: the worst frame within 2 cm of the plain stream's
+  long moved = 0;
+  for (int f = 0; f < k.num_frames(); ++f)
+    for (int q = 0; q < k.num_points(); ++q)
+      for (int c = 0; c < 3; ++c) {
+        const bool leg = q == 2 || q == 3 || q == 5 || q == 6;  // the knees and ankles
+        if (!leg) EXPECT_EQ(p.point(f, q)[c], k.point(f, q)[c]) << "frame " << f << " point " << q;
+        moved += p.point(f, q)[c] != k.point(f, q)[c];
+      }
+  EXPECT_GT(moved, 100);
+  write_text(d + "/flat.jsonl", "[[0,0],[1,1]]\n[[0,0],[1,1]]\n");
+  write_text(d + "/legless.jsonl", "[[0,0,0],[1,1,1]]\n[[0,0,0],[1,1,1]]\n");
+  for (const auto& [file, says] : std::vector<std::pair<std::string, std::string>>{{d + "/flat.jsonl", "--keep-contacts needs 3D keypoints"},
+                                                                                  {d + "/legless.jsonl", "has no legs"}}) {
+    r = run_mdn({"stream", file, "--method", "one-euro", "--keep-contacts"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find(file + ": " + (says == "has no legs" ? "--keep-contacts: the layout" : says)), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
 }
 
 TEST(KeepContactsCli, AFigureWithoutLegsOrAnUnknownAnkleIsRefused) {
@@ -200,4 +286,43 @@ TEST(KeepContactsCli, AFigureWithoutLegsOrAnUnknownAnkleIsRefused) {
   r = run_mdn({"plot", walk, "--out", d + "/p.png"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--joints NAMES or --feet"), std::string::npos) << r.err;
+}
+
+// `mdn eval --keypoints LAYOUT --streaming L --keep-contacts`: the methods run as streams, their
+// +keep-contacts rows are pinned as a stream pins (not as the offline pins), the table says how the
+// stream's contacts agree with the clean ones, and a method that does not stream is refused.
+TEST(KeepContactsCli, TheKeypointTablesMeasureTheStreamsPins) {
+  MDN_REQUIRE_DATA(data);
+  const std::string cmu = small_cmu_data(data);
+  const auto row_of = [](const std::string& out, const std::string& method) {
+    const size_t at = out.find("| " + method + " |");
+    std::vector<double> v;
+    if (at == std::string::npos) return v;
+    std::istringstream in(out.substr(at + method.size() + 4, out.find('\n', at) - at - method.size() - 4));
+    double x;
+    char bar;
+    while (in >> x >> bar) v.push_back(x);
+    return v;
+  };
+  const std::vector<std::string> base = {"-q", "eval", "--data", cmu, "--keypoints", "h36m-17", "--methods", "kalman:lookahead=2", "--windows", "30", "--keep-contacts"};
+  RunResult offline = run_mdn(base);
+  ASSERT_EQ(offline.exit_code, 0) << offline.err;
+  std::vector<std::string> args = base;
+  args.insert(args.end(), {"--streaming", "2"});
+  RunResult streamed = run_mdn(args);
+  ASSERT_EQ(streamed.exit_code, 0) << streamed.err;
+  EXPECT_NE(streamed.out.find("streaming at lookahead 2"), std::string::npos) << streamed.out;
+  EXPECT_NE(streamed.out.find("With --keep-contacts at lookahead 2, the contacts a stream decides"), std::string::npos) << streamed.out;
+  const auto plain = row_of(streamed.out, "kalman:model=cv:q=3000:lookahead=2"), pinned = row_of(streamed.out, "kalman:model=cv:q=3000:lookahead=2 +keep-contacts"),
+             pinned_offline = row_of(offline.out, "kalman:model=cv:q=3000:lookahead=2 +keep-contacts");
+  ASSERT_EQ(plain.size(), 9u) << streamed.out;
+  ASSERT_EQ(pinned.size(), 9u) << streamed.out;
+  ASSERT_EQ(pinned_offline.size(), 9u) << offline.out;
+  EXPECT_EQ(plain, row_of(offline.out, "kalman:model=cv:q=3000:lookahead=2"));  // the method itself: its offline run is its stream run
+  EXPECT_LT(pinned[5], plain[5]);                                                 // foot skate
+  EXPECT_NE(pinned[5], pinned_offline[5]);
+  args[7] = "gaussian:sigma=2";
+  RunResult r = run_mdn(args);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("does not stream"), std::string::npos) << r.err;
 }

@@ -4,6 +4,8 @@ standard input one at a time, its standard output read as it comes.
  - each denoised frame must appear within lookahead + 1 frames of its input;
  - what comes out equals, byte for byte, the offline run (`mdn denoise`) of the same method on
    the same file (the same joints), and for keypoints the offline run's float64 values;
+ - with --keep-contacts (a BVH, or 3D keypoint lines) the frames come out as early, and only the
+   legs change;
  - a malformed line stops it with a message naming the line, exit 2, every frame written before
    it as the full run writes it; a closed input flushes the frames held.
 Usage: stream_pipe_test.py MDN WORK_DIR [DATA_DIR]. Exit 0 on success; 77 (skipped) without data."""
@@ -80,8 +82,9 @@ def piped(header, motion, args, lookahead, close_after=None):
         return True
 
     head_lines = len(header)
-    p.stdin.write(("\n".join(header) + "\n").encode())
-    p.stdin.flush()
+    if header:  # keypoint lines have none
+        p.stdin.write(("\n".join(header) + "\n").encode())
+        p.stdin.flush()
     frames = motion if close_after is None else motion[:close_after]
     for t, line in enumerate(frames):
         p.stdin.write((line + "\n").encode())
@@ -151,6 +154,26 @@ class Stream(unittest.TestCase):
                     self.assertEqual(x, y, f"{joint} {channel}")
                 changed += x != y
         self.assertGreater(changed, 100)
+
+    def test_keep_contacts_on_keypoint_lines_keeps_the_stream_in_time_and_moves_only_knees_and_ankles(self):
+        kp = work("walk_kp.npy")
+        subprocess.run([MDN, "-q", "convert", BANDAI, kp, "--to-keypoints", "h36m-17"], check=True)
+        pts = np.load(kp)  # the clean walk's points, mm
+        pts = pts + np.random.default_rng(4).normal(0, 15, pts.shape)
+        lines = [json.dumps(f.tolist()) for f in pts]
+        args = ["--method", "kalman:lookahead=2", "--layout", "h36m-17", "--fps", "30"]
+        rc, plain, _, err = piped([], lines, args, 2)
+        self.assertEqual(rc, 0, err)
+        rc, kept, seen_at, err = piped([], lines, args + ["--keep-contacts"], 2)
+        self.assertEqual(rc, 0, err)
+        self.assertEqual(len(seen_at), len(lines))
+        for t, n in enumerate(seen_at[: len(lines) - 2]):
+            self.assertLessEqual(n, t + 4, f"frame {t} came out after input frame {n - 1}")
+        a, b = np.array([json.loads(l) for l in plain]), np.array([json.loads(l) for l in kept])
+        legs = [2, 3, 5, 6]  # h36m-17's knees and ankles
+        others = [p for p in range(17) if p not in legs]
+        self.assertEqual(a[:, others].tolist(), b[:, others].tolist())
+        self.assertGreater(int((a[:, legs] != b[:, legs]).sum()), 100)
 
     def test_a_file_on_stdin_equals_the_offline_run(self):
         # The CMU skeleton at 120 fps with its cgspeed reference T-pose frame, the root included.

@@ -2,8 +2,10 @@
 // hand-made walker's joints as keypoints of a layout with legs (in cm, as the walker is), whose
 // left ankle is planted for a known span. The layout's legs and units are found by name, the
 // plant is detected within one frame, and on a noisy copy the pins hold the ankle within 1 mm
-// while every bone keeps the frame's length and no point off the legs moves. 2D points and a
-// layout without legs are refused.
+// while every bone keeps the frame's length and no point off the legs moves. A stream of them
+// (feet/foot_pin_stream.hpp) holds the ankle too once eased on, reads no input beyond its
+// lookahead, carries missing input points and hands back the frames before its legs are seen.
+// 2D points and a layout without legs are refused.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +13,7 @@
 #include "mdn/core/forward_kinematics.hpp"
 #include "mdn/core/keypoint_layouts.hpp"
 #include "mdn/feet/contacts.hpp"
+#include "mdn/feet/foot_pin_stream.hpp"
 #include "mdn/feet/keep_contacts.hpp"
 #include "mdn/io/input_error.hpp"
 #include "mdn/noise/noise_model.hpp"
@@ -43,6 +46,14 @@ Keypoints keypoints_of(const Motion& m) {
 }
 
 Vec3 at(const Keypoints& k, int f, int p) { return Vec3(k.point(f, p)[0], k.point(f, p)[1], k.point(f, p)[2]); }
+
+void expect_same_bones_and_unpinned_points(const Keypoints& held, const Keypoints& est) {
+  for (int f = 0; f < kFrames; ++f) {
+    for (const auto& [a, b] : est.layout().bones())
+      EXPECT_NEAR((at(held, f, a) - at(held, f, b)).norm(), (at(est, f, a) - at(est, f, b)).norm(), 1e-9) << "frame " << f;
+    for (int p : {0, 1, 4, 7, 8}) EXPECT_EQ(at(held, f, p), at(est, f, p));  // pelvis, hips, spine, head
+  }
+}
 
 }  // namespace
 
@@ -93,11 +104,72 @@ TEST(KeypointFeet, KeepContactsHoldsTheNoisyAnkleAndKeepsEveryBone) {
   }
   EXPECT_GT(before, 20.0);  // the noise moves the ankle by centimetres
   EXPECT_LT(after, 1.0);    // held within a millimetre
-  for (int f = 0; f < kFrames; ++f) {
-    for (const auto& [a, b] : noisy.layout().bones())
-      EXPECT_NEAR((at(held, f, a) - at(held, f, b)).norm(), (at(noisy, f, a) - at(noisy, f, b)).norm(), 1e-9) << "frame " << f;
-    for (int p : {0, 1, 4, 7, 8}) EXPECT_EQ(at(held, f, p), at(noisy, f, p));  // pelvis, hips, spine, head
+  expect_same_bones_and_unpinned_points(held, noisy);
+}
+
+TEST(KeypointFeet, AStreamHoldsTheAnkleOnceEasedOnAndReadsNoFurtherThanItsLookahead) {
+  const Motion clean = walk();
+  const Keypoints noisy = keypoints_of(noisy_motion(clean, {1, 2, 3, 4, 5, 6}, NoiseSpec{}, 7));
+  NoiseSpec mild;  // the estimate a stream pins: a copy with a third of the input's noise
+  mild.sigma = 0.03;
+  const Keypoints estimate = keypoints_of(noisy_motion(clean, {1, 2, 3, 4, 5, 6}, mild, 9));
+  const FootRig rig = find_foot_rig(noisy.layout());
+  for (int lookahead : {0, 2}) {
+    SCOPED_TRACE("lookahead " + std::to_string(lookahead));
+    FootContacts decided;
+    const Keypoints held = keep_contacts_streaming(estimate, noisy, rig, lookahead, &decided);
+    int a = -1, b = -1;  // the decided run of the left ankle that overlaps the plant
+    for (const auto& [x, y] : contact_runs(decided, 0))
+      if (x < kPlantBegin + 20 && y > kPlantBegin) a = x, b = y;
+    ASSERT_GE(a, 0);
+    EXPECT_GE(a, kPlantBegin - 3);  // decided late, as for rotations (foot_pin_stream_test.cpp)
+    EXPECT_LE(a, kPlantBegin + 10);
+    EXPECT_GE(b, kPlantEnd - 3);
+    EXPECT_LE(b, kPlantEnd + 6);
+    const int from = std::max(a, kPlantBegin) + 6, to = std::min(b, kPlantEnd);  // fully on after the 5-frame blend
+    ASSERT_GT(to - from, 10);
+    double before = 0, after = 0;
+    for (int f = from; f < to; ++f) {
+      before = std::max(before, 10 * (at(estimate, f, 3) - at(estimate, from, 3)).norm());
+      after = std::max(after, 10 * (at(held, f, 3) - at(held, from, 3)).norm());
+    }
+    EXPECT_GT(before, 10.0);
+    EXPECT_LT(after, 1.0);
+    expect_same_bones_and_unpinned_points(held, estimate);
+    // The same input up to frame cut, another noisy copy after it: frames before cut - lookahead are the same.
+    const Keypoints other = keypoints_of(noisy_motion(clean, {1, 2, 3, 4, 5, 6}, NoiseSpec{}, 8));
+    const int cut = 60;
+    Keypoints mixed = noisy;
+    std::copy(other.point(cut, 0), other.point(kFrames - 1, 0) + 3 * other.num_points(), mixed.point(cut, 0));
+    const Keypoints held_mixed = keep_contacts_streaming(estimate, mixed, rig, lookahead);
+    for (int f = 0; f < cut - lookahead; ++f)
+      for (int p = 0; p < noisy.num_points(); ++p) ASSERT_EQ(at(held_mixed, f, p), at(held, f, p)) << "frame " << f;
   }
+}
+
+TEST(KeypointFeet, AStreamCarriesMissingInputPointsAndWaitsForWholeLegs) {
+  const Motion clean = walk();
+  const Keypoints input = keypoints_of(clean);
+  const FootRig rig = find_foot_rig(input.layout());
+  Keypoints gappy = input;
+  const double nan = std::nan("");
+  for (int f = 0; f < 10; ++f) std::fill(gappy.point(f, 4), gappy.point(f, 4) + 3, nan);  // no right hip on the first 10 frames
+  for (int f = kPlantBegin + 12; f < kPlantBegin + 15; ++f) std::fill(gappy.point(f, 3), gappy.point(f, 3) + 3, nan);  // the planted ankle missed
+  NoiseSpec mild;
+  mild.sigma = 0.03;
+  const Keypoints estimate = keypoints_of(noisy_motion(clean, {1, 2, 3, 4, 5, 6}, mild, 9));
+  FootContacts decided;
+  const Keypoints held = keep_contacts_streaming(estimate, gappy, rig, 2, &decided);
+  for (int f = 0; f < 10; ++f)
+    for (int p = 0; p < input.num_points(); ++p) EXPECT_EQ(at(held, f, p), at(estimate, f, p)) << "frame " << f;  // handed back
+  const auto runs = contact_runs(decided, 0);
+  int a = -1, b = -1;  // the run that holds the frames the ankle is missed
+  for (const auto& [x, y] : runs)
+    if (x <= kPlantBegin + 12 && y >= kPlantBegin + 15) a = x, b = y;
+  ASSERT_GE(a, 0) << "the plant does not go on through the missed frames";
+  for (int f = a + 6; f < b; ++f) EXPECT_LT(10 * (at(held, f, 3) - at(held, a + 6, 3)).norm(), 1.0) << "frame " << f;
+  for (int f = 0; f < kFrames; ++f)
+    for (int p = 0; p < input.num_points(); ++p) EXPECT_TRUE(at(held, f, p).allFinite()) << "frame " << f << " point " << p;
 }
 
 TEST(KeypointFeet, TwoDimensionalPointsAndLayoutsWithoutLegsAreRefused) {

@@ -3,6 +3,7 @@
 same numbers (to 1e-6; the command writes float64 .npy and BVH text), the same files byte for
 byte, the same one-line messages. Usage: test_mdn.py MDN_BINARY WORK_DIR [DATA_DIR]; `import mdn`
 must resolve (PYTHONPATH: the build's python/ folder or an install prefix's). Exit 0 on success."""
+import json
 import math
 import os
 import subprocess
@@ -160,6 +161,24 @@ class Keypoints(unittest.TestCase):
         self.assertLess(float(np.ptp(py[10:80, 3], axis=0).max()), 1.0, "the right ankle held within a millimetre")
         with self.assertRaisesRegex(mdn.InputError, "3D keypoints"):
             mdn.denoise(a[:, :, :2], method="gaussian:sigma=2", layout="h36m-17", keep_contacts=True)
+        # A stream of the same points, frame by frame, is `mdn stream --keep-contacts` on their JSON lines.
+        p = subprocess.run([MDN, "-q", "stream", "--method", "kalman:lookahead=2", "--layout", "h36m-17", "--keep-contacts"],
+                           input="".join(json.dumps(f.tolist()) + "\n" for f in a), capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        want = np.array([json.loads(l) for l in p.stdout.splitlines()])
+
+        def run_stream(keep_contacts):
+            s = mdn.stream("kalman:lookahead=2", fps=30, layout="h36m-17", keep_contacts=keep_contacts)
+            self.assertEqual(s.channels, 51)
+            got = [out for f in a if (out := s.push(f.ravel())) is not None]
+            while (out := s.flush()) is not None:
+                got.append(out)
+            return np.array(got).reshape(a.shape)
+        got = run_stream(True)
+        np.testing.assert_allclose(got, want, atol=1e-9)
+        self.assertGreater(float(np.abs(run_stream(False)[:, [3, 6]] - got[:, [3, 6]]).max()), 0.1, "the stream pinned the ankles")
+        with self.assertRaisesRegex(mdn.InputError, "3D keypoints"):
+            mdn.stream("one-euro", layout="h36m-17", dims=2, keep_contacts=True)
 
     def test_read_denoise_write_is_the_command(self):
         a = jittery_points(240, 17, 3)

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "mdn/eval/streaming_methods.hpp"
 #include "mdn/io/input_error.hpp"
 #include "mdn/util/progress.hpp"
 
@@ -134,20 +135,7 @@ std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
       if (!info) reg.make(ms, o.context);  // the InputError naming the unknown method
       const bool grid_search = ms.params.empty() && !info->grid.empty();
       // Streaming: a method with a lookahead parameter runs at the table's lookahead.
-      const auto at_lookahead = [&](MethodSpec spec) {
-        const auto has = [](const auto& list) { return std::any_of(list.begin(), list.end(), [](const auto& kv) { return kv.first == "lookahead"; }); };
-        if (o.lookahead >= 0 && !has(spec.params) && has(info->parameters)) spec.params.emplace_back("lookahead", std::to_string(o.lookahead));
-        return spec;
-      };
-      const auto make = [&](const MethodSpec& spec) {
-        auto d = reg.make(at_lookahead(spec), o.context);
-        if (o.lookahead >= 0 && !d->requirements().streams())
-          throw InputError("--streaming", d->name() + " does not stream: it needs the whole window at once");
-        if (o.lookahead >= 0 && d->requirements().lookahead > o.lookahead)
-          throw InputError("--lookahead", d->name() + " reads " + std::to_string(d->requirements().lookahead) + " frames ahead, more than " +
-                                              std::to_string(o.lookahead));
-        return d;
-      };
+      const auto make = [&](const MethodSpec& spec) { return make_at_lookahead(reg, spec, *info, o.lookahead, o.context); };
       const MethodRunOptions run{false, o.lookahead >= 0};
       std::string chosen;
       std::vector<std::pair<std::string, double>> scores;
@@ -177,7 +165,7 @@ std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
           bar.update(++step, ms.name + " " + g);
         }
         if (scores.empty()) throw InputError("--streaming", "no " + ms.name + " candidate runs at lookahead " + std::to_string(o.lookahead) + ": " + refused);
-        chosen = at_lookahead(use).text();
+        chosen = at_lookahead(use, *info, o.lookahead).text();
       }
       const auto d = make(use);
       for (bool keep : {false, true}) {
@@ -243,12 +231,13 @@ std::string markdown_table(const EvalTable& t) {
   for (const auto& r : t.rows)
     if (!r.chosen_on_validation.empty()) any = true;
   if (any) {
+    // A +keep-contacts row is its method's, chosen once.
     s += "\nParameters chosen on the validation split (lowest " + std::string(t.tune_metric == "mpjpe" ? "MPJPE" : "MSE") + "):";
     for (const auto& r : t.rows)
-      if (!r.chosen_on_validation.empty()) s += " `" + r.chosen_on_validation + "`";
+      if (!r.chosen_on_validation.empty() && !is_pinned_row(r.method)) s += " `" + r.chosen_on_validation + "`";
     s += "\n\nValidation grid:\n\n";
     for (const auto& r : t.rows) {
-      if (r.validation_scores.empty()) continue;
+      if (r.validation_scores.empty() || is_pinned_row(r.method)) continue;
       std::string line;
       for (const auto& [g, v] : r.validation_scores) line += fmt::format("{}`{}` {:.5g}", line.empty() ? "" : ", ", g, v);
       s += "- " + r.method.substr(0, r.method.find(':')) + ": " + line + "\n";

@@ -10,8 +10,10 @@
 #include "mdn/eval/evaluation.hpp"
 #include "mdn/eval/keypoint_feet.hpp"
 #include "mdn/eval/keypoints_from_motion.hpp"
+#include "mdn/eval/streaming_methods.hpp"
 #include "mdn/feet/contacts.hpp"
 #include "mdn/feet/foot_metrics.hpp"
+#include "mdn/feet/foot_pin_stream.hpp"
 #include "mdn/feet/foot_rig.hpp"
 #include "mdn/feet/keep_contacts.hpp"
 #include "mdn/io/input_error.hpp"
@@ -58,15 +60,23 @@ std::vector<KeypointWindow> windows_of(const std::vector<DatasetClip>& clips, co
   return out;
 }
 
-KeypointRow measure(const Method& m, const std::vector<KeypointWindow>& set, bool keep_contacts = false) {
+// With `keep_contacts`, the feet pinned: offline, or where `stream_contacts` is given as a stream
+// at the method's lookahead pins them, with the contacts it decided against the clean ones.
+KeypointRow measure(const Method& m, const std::vector<KeypointWindow>& set, bool keep_contacts = false, ContactAgreement* stream_contacts = nullptr) {
   KeypointRow r;
-  r.method = m.name() + (keep_contacts ? " +keep-contacts" : "");
+  r.method = m.name() + (keep_contacts ? kPinnedRowSuffix : "");
   double aff = 0;
   for (const auto& w : set) {
     ClipDenoiseOptions fill;
     fill.fill_missing = true;  // missed detections are measured on the estimate the method makes of them
     Keypoints est = denoise_clip(m, Clip(w.noisy), {}, fill, "evaluation window").keypoints();
-    if (keep_contacts && !w.feet.empty()) est = mdn::keep_contacts(est, w.feet.rig, w.noisy_contacts, w.feet.unit_mm);
+    if (keep_contacts && !w.feet.empty() && stream_contacts) {
+      FootContacts decided;
+      est = keep_contacts_streaming(est, w.noisy, w.feet.rig, m.requirements().lookahead, &decided);
+      stream_contacts->add(compare_contacts(decided, w.feet.contacts));
+    } else if (keep_contacts && !w.feet.empty()) {
+      est = mdn::keep_contacts(est, w.feet.rig, w.noisy_contacts, w.feet.unit_mm);
+    }
     const KeypointMetrics k = measure_keypoints(w.clean, est, 1.0);
     if (!w.feet.empty()) r.feet.add(w.feet.measure(est));
     r.metrics.mpjpe += k.mpjpe / set.size();
@@ -104,8 +114,9 @@ KeypointTable run_keypoint_evaluation(const KeypointEvalOptions& o) {
   const std::string seen = o.dims == 2 ? fmt::format("2D, px: a {:.0f} px camera {:.0f} m away at a random azimuth, the noise in mm at the subject x {:.3f} px/mm",
                                                       o.camera.focal_px, o.camera.distance_mm / 1000, o.camera.pixels_per_mm())
                                        : std::string("3D, mm");
-  t.title = fmt::format("{} keypoints from {} ({}), {}: {} ({} {}windows of {} frames, seed {})", o.layout, o.data, seen, o.noise_name, describe(o.noise),
-                        test.size(), o.split == "validation" ? "validation " : "", o.length, o.seed);
+  t.title = fmt::format("{} keypoints from {} ({}), {}: {} ({} {}windows of {} frames, seed {}){}", o.layout, o.data, seen, o.noise_name, describe(o.noise),
+                        test.size(), o.split == "validation" ? "validation " : "", o.length, o.seed,
+                        o.lookahead >= 0 ? ", streaming at lookahead " + std::to_string(o.lookahead) : "");
   Progress bar("eval keypoints", static_cast<long>(o.methods.size()), o.quiet);
   long step = 0;
   for (const auto& name : o.methods) {
@@ -119,22 +130,35 @@ KeypointTable run_keypoint_evaluation(const KeypointEvalOptions& o) {
     if (!info) o.registry->make(spec, o.context);  // the InputError naming the method
     MethodSpec use = spec;
     std::string chosen;
+    const auto make = [&](const MethodSpec& s) { return make_at_lookahead(*o.registry, s, *info, o.lookahead, o.context); };
     if (spec.params.empty() && !info->grid.empty()) {
       double best = 1e300;
+      std::string refused;
       for (const auto& g : info->grid) {
         const MethodSpec cand = MethodSpec::parse(spec.name + ":" + g);
-        const double v = measure(*o.registry->make(cand, o.context), val).metrics.mpjpe;
+        std::unique_ptr<const Method> m;
+        try {
+          m = make(cand);
+        } catch (const InputError& e) {
+          if (o.lookahead < 0) throw;  // streaming: a candidate that cannot run at this lookahead is left out
+          if (refused.empty()) refused = e.what();
+          continue;
+        }
+        const double v = measure(*m, val).metrics.mpjpe;
         if (v < best) best = v, use = cand;
       }
-      chosen = use.text();
+      if (best == 1e300) throw InputError("--streaming", "no " + spec.name + " candidate runs at lookahead " + std::to_string(o.lookahead) + ": " + refused);
+      chosen = at_lookahead(use, *info, o.lookahead).text();
     }
-    const auto method = o.registry->make(use, o.context);
+    const auto method = make(use);
     KeypointRow row = measure(*method, test);
     row.chosen = chosen;
     t.rows.push_back(row);
     if (o.keep_contacts && t.has_feet) {
-      KeypointRow pinned = measure(*method, test, true);
+      ContactAgreement decided;
+      KeypointRow pinned = measure(*method, test, true, o.lookahead >= 0 ? &decided : nullptr);
       pinned.chosen = chosen;
+      if (o.lookahead >= 0) t.stream_contacts.emplace(method->requirements().lookahead, decided);
       t.rows.push_back(pinned);
     }
     bar.update(++step, spec.name);
@@ -163,9 +187,13 @@ std::string keypoint_markdown(const KeypointTable& t) {
                      "{:.1f}%, precision {:.1f}%).\n",
                      t.clean_feet.skate_mm, 100 * t.clean_feet.skate_ratio, 100 * t.contacts.prevalence(), 100 * t.contacts.agreement(),
                      100 * t.contacts.recall(), 100 * t.contacts.precision());
+  for (const auto& [l, a] : t.stream_contacts)
+    s += fmt::format("\nWith --keep-contacts at lookahead {}, the contacts a stream decides as frames arrive (feet/foot_pin_stream.hpp) agree with the clean "
+                     "ones on {:.1f}% of point-frames (recall {:.1f}%, precision {:.1f}%).\n",
+                     l, 100 * a.agreement(), 100 * a.recall(), 100 * a.precision());
   std::string chosen;
   for (const auto& r : t.rows)
-    if (!r.chosen.empty()) chosen += " `" + r.chosen + "`";
+    if (!r.chosen.empty() && !is_pinned_row(r.method)) chosen += " `" + r.chosen + "`";
   if (!chosen.empty()) s += "\nChosen on the validation split (lowest MPJPE):" + chosen + "\n";
   return s;
 }

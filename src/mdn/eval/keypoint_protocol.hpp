@@ -14,12 +14,18 @@
 // and the table the agreement of the contacts detected on the noisy windows with them. With
 // `keep_contacts`, each method has a second row, its estimate's feet pinned (feet/keep_contacts.hpp)
 // on the contacts detected on the noisy window.
+// With `lookahead` 0 or more, the streaming evaluation: every method must stream, one with a
+// lookahead parameter runs at this one (eval/streaming_methods.hpp), and the +keep-contacts rows
+// pin the feet as a stream does (feet/foot_pin_stream.hpp), frame t on contacts decided on the
+// noisy frames up to t + the method's lookahead; the table also says how those contacts agree
+// with the clean ones.
 // With `dims` 2, each window's 3D track is first seen by `camera` (eval/camera_projection.hpp)
 // from an azimuth drawn for that window (uniform, seed seed * 1000003 + 29 + i), and the noise,
 // still given in mm at the subject, is imaged at the camera's scale (pixels_per_mm): the tables
 // are in pixels.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -46,6 +52,7 @@ struct KeypointEvalOptions {
   MethodContext context;
   bool quiet = false;
   bool keep_contacts = false;  // each method also with its output's feet pinned (row METHOD +keep-contacts; 3D, a layout with legs)
+  int lookahead = -1;          // >= 0: the streaming evaluation at this lookahead
 };
 
 struct KeypointRow {
@@ -63,6 +70,9 @@ struct KeypointTable {
   bool has_feet = false;           // 3D, a layout with legs (feet/foot_rig.hpp): the rows' foot metrics
   FootMetrics clean_feet;          // the clean test windows' own
   ContactAgreement contacts;       // contacts detected on the noisy windows against the clean ones
+  /// Streaming +keep-contacts rows, by the method's lookahead: the contacts its streams decided
+  /// against the clean ones (the same for every method of that lookahead).
+  std::map<int, ContactAgreement> stream_contacts;
 };
 
 KeypointTable run_keypoint_evaluation(const KeypointEvalOptions& options);

@@ -85,7 +85,7 @@ void add_edge_accel(const Eigen::MatrixX3d& pe, const Eigen::MatrixX3d& pc, int 
 
 MethodRow evaluate_method(const Method& method, const WindowSet& set, const MethodRunOptions& options) {
   MethodRow row;
-  row.method = method.name() + (options.keep_contacts ? " +keep-contacts" : "");
+  row.method = method.name() + (options.keep_contacts ? kPinnedRowSuffix : "");
   if (options.streaming && !method.requirements().streams())
     throw InputError("--streaming", method.name() + " does not stream: it needs the whole window at once");
   const std::vector<int> legs = leg_joints(set.feet);

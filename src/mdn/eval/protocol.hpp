@@ -24,6 +24,13 @@
 
 namespace mdn {
 
+/// The name of a row with its method's feet pinned (`--keep-contacts`) is the method's plus this.
+inline constexpr const char* kPinnedRowSuffix = " +keep-contacts";
+inline bool is_pinned_row(const std::string& method) {
+  const std::string suffix = kPinnedRowSuffix;
+  return method.size() >= suffix.size() && method.compare(method.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 struct WindowSetSpec {
   int windows = 100;
   int length = 60;

@@ -22,7 +22,14 @@
 // feet/leg_ik.hpp with its KneeEase (the knee angle blended by the weight, a soft IK near full
 // extension), since a stream cannot smooth the knee over later frames as keep_contacts does. The
 // up axis is the first input frame's (feet/foot_rig.hpp). State is bounded by the window.
-// `keep_contacts_streaming` runs a whole motion through it as a stream of that lookahead would
+// 3D keypoints (a rig of the layout, feet/foot_rig.hpp) stream alike through the keypoint
+// overloads, one-frame tracks: the knee and ankle points move where the IK puts them and the
+// foot's points with the foot (feet/leg_ik.hpp's pin_keypoint_legs). Their up axis and unit
+// (keypoint_unit_mm) are those of the first frame whose legs' hip, knee and ankle are all seen;
+// frames before it are handed back as they are. A foot point missing from an input frame is
+// taken where it was last seen (a toe not seen yet: at its ankle), and a point whose estimate is
+// missing is not held on that frame. One stream serves one kind of clip.
+// `keep_contacts_streaming` runs a whole clip through it as a stream of that lookahead would
 // (the streaming evaluation). Choices measured on the validation splits: docs/feet.md.
 #pragma once
 
@@ -41,6 +48,8 @@ class FootPinStream {
                 double min_window_s = 0.5, double lock_radius_mm = 120);
   void push_input(const Motion& frame);
   Motion pin(Motion estimate);
+  void push_input(const Keypoints& frame);
+  Keypoints pin(Keypoints estimate);
   /// Per foot point: decided in contact on the frame last pinned (held or let go by the radius).
   const std::vector<std::uint8_t>& last_contacts() const { return decided_; }
 
@@ -66,11 +75,24 @@ class FootPinStream {
   std::vector<Point> points_;
   std::vector<std::uint8_t> on_;       // held (decided and not let go)
   std::vector<std::uint8_t> decided_;
+  // Keypoints: frames pushed and pinned before the first with whole legs, the track's unit, the
+  // foot points last seen (mm), the points each leg's foot carries.
+  long lead_ = 0, lead_pinned_ = 0;
+  bool keypoints_started_ = false;
+  double keypoint_unit_mm_ = 1;
+  Eigen::RowVectorXd last_seen_;
+  std::vector<std::vector<int>> foot_of_leg_;
+
+  void push_points(const Eigen::RowVectorXd& mm);
+  /// The next frame to pin: each point's weight and pin (file units), its estimate at `now` (file units).
+  void decide(const Eigen::RowVectorXd& now, double unit, std::vector<double>& weight, std::vector<Vec3>& pins);
 };
 
 /// `estimate` pinned frame by frame by a FootPinStream that has been pushed `input`'s frames up to
 /// f + lookahead when frame f is pinned; with `contacts`, the contacts it decided.
 Motion keep_contacts_streaming(const Motion& estimate, const Motion& input, const FootRig& rig, int lookahead,
                                FootContacts* contacts = nullptr);
+Keypoints keep_contacts_streaming(const Keypoints& estimate, const Keypoints& input, const FootRig& rig, int lookahead,
+                                  FootContacts* contacts = nullptr);
 
 }  // namespace mdn

@@ -183,6 +183,23 @@ FootRig keypoint_legs_to_pin(const KeypointLayout& layout, const std::string& fi
   return rig;
 }
 
+std::vector<std::vector<int>> feet_of_legs(const KeypointLayout& layout, const FootRig& rig) {
+  std::vector<std::vector<int>> feet;
+  for (const Leg& leg : rig.legs) {
+    std::vector<int> out, stack = {leg.ankle};
+    std::vector<char> seen(layout.num_points(), 0);
+    seen[leg.ankle] = 1;
+    while (!stack.empty()) {
+      const int p = stack.back();
+      stack.pop_back();
+      for (const auto& [a, b] : layout.bones())
+        if (a == p && !seen[b]) seen[b] = 1, out.push_back(b), stack.push_back(b);
+    }
+    feet.push_back(std::move(out));
+  }
+  return feet;
+}
+
 Eigen::MatrixXd foot_point_positions(const Keypoints& k, const FootRig& rig) {
   Eigen::MatrixXd out(k.num_frames(), 3 * static_cast<Eigen::Index>(rig.points.size()));
   for (int f = 0; f < k.num_frames(); ++f)

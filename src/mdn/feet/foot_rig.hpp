@@ -70,6 +70,10 @@ UpAxis find_up_axis(const Keypoints& keypoints, const FootRig& rig);
 /// without such names (coco-17 has ankles; a custom layout p0, p1, ... has none) have no legs.
 FootRig find_foot_rig(const KeypointLayout& layout);
 
+/// Per leg of a keypoint rig, the points a bone path leads to from its ankle in the layout (its
+/// foot: toes, heel; the ankle excluded): what the leg IK carries with the foot.
+std::vector<std::vector<int>> feet_of_legs(const KeypointLayout& layout, const FootRig& rig);
+
 /// Foot point positions of keypoints, frames x (3 * points), in the track's own units (NaN where
 /// a point is missing).
 Eigen::MatrixXd foot_point_positions(const Keypoints& keypoints, const FootRig& rig);

@@ -121,20 +121,6 @@ Clip pinned(const Clip& est, int T, double fps, const FootRig& rig, const FootCo
   return out;
 }
 
-// The points a bone path leads to from `root` in the layout (its foot: toes, heel), root excluded.
-std::vector<int> descendants(const KeypointLayout& layout, int root) {
-  std::vector<int> out, stack = {root};
-  std::vector<char> seen(layout.num_points(), 0);
-  seen[root] = 1;
-  while (!stack.empty()) {
-    const int p = stack.back();
-    stack.pop_back();
-    for (const auto& [a, b] : layout.bones())
-      if (a == p && !seen[b]) seen[b] = 1, out.push_back(b), stack.push_back(b);
-  }
-  return out;
-}
-
 void check_contacts(const FootContacts& c, int frames, const FootRig& rig) {
   if (c.frames != frames || c.points() != static_cast<int>(rig.points.size()))
     throw std::invalid_argument("keep_contacts: contacts do not match the clip's frames or foot points");
@@ -161,8 +147,7 @@ Keypoints keep_contacts(const Keypoints& est, const FootRig& rig, const FootCont
   if (rig.empty()) return est;
   if (est.dims() != 3) throw std::invalid_argument("keep_contacts: keypoints must be 3D");
   check_contacts(c, est.num_frames(), rig);
-  std::vector<std::vector<int>> foot_of_leg(rig.legs.size());
-  for (size_t l = 0; l < rig.legs.size(); ++l) foot_of_leg[l] = descendants(est.layout(), rig.legs[l].ankle);
+  const std::vector<std::vector<int>> foot_of_leg = feet_of_legs(est.layout(), rig);
   return pinned(
       est, est.num_frames(), est.fps(), rig, c, foot_point_positions(est, rig) * unit_mm, unit_mm, blend_s, report, knee_smooth_s,
       [&](int f, const std::vector<double>& w, const std::vector<Vec3>& p, const Eigen::RowVectorXd& now) { return asked_knee_changes(est, f, rig, w, p, now); },

@@ -207,9 +207,9 @@ LegsPinned pin_legs(Motion& m, int f, const FootRig& rig, const std::vector<doub
 
 LegsPinned pin_keypoint_legs(Keypoints& k, int f, const FootRig& rig, const std::vector<std::vector<int>>& foot_of_leg,
                              const std::vector<double>& weight, const std::vector<Vec3>& pin, const Eigen::Ref<const Eigen::RowVectorXd>& now,
-                             const std::vector<double>* knee_change) {
+                             const std::vector<double>* knee_change, const KneeEase* ease) {
   const std::vector<Vec3> wp = points_of(k, f);
-  return pin_frame(rig, [&]() -> const std::vector<Vec3>& { return wp; }, weight, pin, now, knee_change, nullptr, [&](int li, const LegAim& g, const LegSolution& sol) {
+  return pin_frame(rig, [&]() -> const std::vector<Vec3>& { return wp; }, weight, pin, now, knee_change, ease, [&](int li, const LegAim& g, const LegSolution& sol) {
     const Leg& leg = rig.legs[li];
     if (!(wp[leg.hip].allFinite() && wp[leg.knee].allFinite() && wp[leg.ankle].allFinite())) return;
     const auto set = [&](int p, const Vec3& x) { std::copy(x.data(), x.data() + 3, k.point(f, p)); };

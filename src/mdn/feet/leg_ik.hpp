@@ -56,10 +56,10 @@ std::vector<double> asked_knee_changes(const Motion& m, int f, const FootRig& ri
 /// units): the knee and ankle points move where the IK puts them, and the points of
 /// `foot_of_leg[leg]` (the ankle's descendants in the layout: toes, heel) move with the foot,
 /// rigidly about the ankle. Bones keep the frame's own lengths. A leg with a missing hip, knee or
-/// ankle on frame f is left as it is.
+/// ankle on frame f is left as it is. `knee_change` and `ease` as for pin_legs.
 LegsPinned pin_keypoint_legs(Keypoints& k, int f, const FootRig& rig, const std::vector<std::vector<int>>& foot_of_leg,
                              const std::vector<double>& weight, const std::vector<Vec3>& pin, const Eigen::Ref<const Eigen::RowVectorXd>& points_now,
-                             const std::vector<double>* knee_change = nullptr);
+                             const std::vector<double>* knee_change = nullptr, const KneeEase* ease = nullptr);
 std::vector<double> asked_knee_changes(const Keypoints& k, int f, const FootRig& rig, const std::vector<double>& weight,
                                        const std::vector<Vec3>& pin, const Eigen::Ref<const Eigen::RowVectorXd>& points_now);
 
