@@ -1,7 +1,8 @@
 // Training the learned foot-contact detector end to end on a few real clips: the same seed gives
 // the same curve; a run stopped after its first epoch and resumed continues exactly as the
 // uninterrupted one; the detector it writes
-// reads back and detects contacts on a noisy clip; bad options and folders exit 2.
+// reads back and detects contacts on a noisy clip; with keypoint windows it trains on them and
+// validates on them too; bad options and folders exit 2.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -57,6 +58,27 @@ TEST(ContactTraining, AStoppedRunResumesToTheUninterruptedCurveAndItsDetectorDet
   const FootContacts rule = detect_contacts(noisy, rig, o);
   ASSERT_EQ(learned.points(), 4);
   EXPECT_NE(learned.on, rule.on);
+}
+
+TEST(ContactTraining, KeypointWindowsAreTrainedAndValidatedOn) {
+  MDN_REQUIRE_DATA(data);
+  const std::string d = small_cmu_data(data), out = temp_dir("contacts_keypoints");
+  ASSERT_EQ(run_mdn(contact_args(d, out + "/plain.json", 1)).exit_code, 0);
+  auto args = contact_args(d, out + "/kp.json", 1);
+  args.insert(args.end(), {"--keypoint-scales", "1"});
+  const RunResult r = run_mdn(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json plain = nlohmann::json::parse(read_text(out + "/plain.json")), kp = nlohmann::json::parse(read_text(out + "/kp.json"));
+  const auto& validation = kp.at("training").at("validation");
+  ASSERT_EQ(validation.size(), 2u);
+  EXPECT_EQ(validation[1].at("folder").get<std::string>(), d + " keypoints");
+  EXPECT_GT(validation[1].at("val_agreement").get<double>(), 0.5);
+  EXPECT_EQ(kp.at("training").at("keypoint_scales"), nlohmann::json::array({1.0}));
+  EXPECT_NE(kp.at("in_w"), plain.at("in_w"));  // the same seed: the keypoint windows changed what it learned
+  args.back() = "0";
+  const RunResult bad = run_mdn(args);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--keypoint-scales"), std::string::npos) << bad.err;
 }
 
 TEST(ContactTraining, BadOptionsExitWithCode2) {

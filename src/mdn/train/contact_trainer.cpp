@@ -8,9 +8,13 @@
 #include <filesystem>
 #include <random>
 
+#include "mdn/core/missing_points.hpp"
 #include "mdn/eval/evaluation.hpp"
+#include "mdn/eval/keypoint_feet.hpp"
+#include "mdn/eval/keypoints_from_motion.hpp"
 #include "mdn/eval/protocol.hpp"
 #include "mdn/feet/contact_features.hpp"
+#include "mdn/noise/keypoint_noise.hpp"
 #include "mdn/io/atomic_file.hpp"
 #include "mdn/io/input_error.hpp"
 #include "mdn/nn/torch_threads.hpp"
@@ -111,6 +115,32 @@ void add_windows(Batch& b, const Folder& folder, const std::vector<DatasetClip>&
   }
 }
 
+// The same from keypoint tracks: h36m-17 (mm) with the estimator noise at `scale`.
+void add_keypoint_windows(Batch& b, const std::vector<DatasetClip>& clips, int windows, double scale, unsigned long long seed, bool with_clean) {
+  std::vector<Keypoints> tracks;
+  std::vector<int> lengths;
+  for (const auto& c : clips) {
+    tracks.push_back(keypoints_from_motion(c.motion, "h36m-17", c.ref.path));
+    lengths.push_back(c.motion.num_frames());
+  }
+  const KeypointNoiseSpec noise = scaled_keypoint_noise(keypoint_noise_preset("estimator"), scale);
+  const auto refs = draw_windows(lengths, 60, windows, seed);
+  for (size_t i = 0; i < refs.size(); ++i) {
+    const Keypoints clean = tracks[refs[i].clip].slice(refs[i].start, refs[i].start + 60);
+    const KeypointFeet feet = clean_feet_of(clean);
+    if (feet.empty()) continue;
+    Keypoints noisy = noisy_keypoints(clean, noise, 1.0, seed * 1000003ull + 17ull + i);
+    std::vector<double> filled;
+    fill_missing_points(noisy.data(), filled, noisy.num_frames(), noisy.num_points(), 3);
+    std::copy(filled.begin(), filled.end(), noisy.data());
+    std::vector<int> legs;
+    for (const FootPoint& p : feet.rig.points) legs.push_back(p.leg);
+    const UpAxis up = feet.contacts.up;
+    b.add(contact_features(foot_point_positions(noisy, feet.rig) * feet.unit_mm, legs, up), feet.contacts);
+    if (with_clean) b.add(contact_features(feet.clean_mm, legs, up), feet.contacts);
+  }
+}
+
 double disagreement(ContactTcn& net, const Batch& b) {
   torch::NoGradGuard ng;
   net->eval();
@@ -127,6 +157,8 @@ ContactTrainResult train_contact_detector(const ContactTrainOptions& o) {
   if (o.data.empty()) throw InputError("--data", "give at least one folder of clips");
   if (o.out.empty()) throw InputError("--out", "give the file to write the detector to");
   if (o.epochs < 1 || o.windows < 1 || o.batch < 1 || o.hidden < 1) throw InputError("--epochs", "epochs, windows, batch and hidden must be positive");
+  for (double k : o.keypoint_scales)
+    if (!(k > 0)) throw InputError("--keypoint-scales", fmt::format("expected scales above 0, found {}", k));
   set_torch_threads(o.threads);
   torch::manual_seed(o.seed);
   std::vector<Folder> folders;
@@ -139,8 +171,17 @@ ContactTrainResult train_contact_detector(const ContactTrainOptions& o) {
     folders.push_back(std::move(f));
   }
   std::vector<Batch> validation(folders.size());
-  for (size_t i = 0; i < folders.size(); ++i)
+  std::vector<std::string> validation_names;
+  for (size_t i = 0; i < folders.size(); ++i) {
     add_windows(validation[i], folders[i], folders[i].clips.validation, o.validation_windows, o.validation_sigma, o.seed * 7919 + 5, false);
+    validation_names.push_back(folders[i].path);
+  }
+  if (!o.keypoint_scales.empty())
+    for (size_t i = 0; i < folders.size(); ++i) {
+      validation.emplace_back();
+      add_keypoint_windows(validation.back(), folders[i].clips.validation, o.validation_windows, 1.0, o.seed * 7919 + 11, false);
+      validation_names.push_back(folders[i].path + " keypoints");
+    }
 
   ContactTcn net(o.hidden);
   torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(o.lr));
@@ -161,6 +202,9 @@ ContactTrainResult train_contact_detector(const ContactTrainOptions& o) {
     for (size_t i = 0; i < folders.size(); ++i)
       for (size_t s = 0; s < o.sigmas.size(); ++s)
         add_windows(train, folders[i], folders[i].clips.train, o.windows, o.sigmas[s], (o.seed * 1000 + epoch) * 1000 + i * 31 + s, true);
+    for (size_t i = 0; i < folders.size(); ++i)
+      for (size_t s = 0; s < o.keypoint_scales.size(); ++s)
+        add_keypoint_windows(train, folders[i].clips.train, o.windows, o.keypoint_scales[s], (o.seed * 1000 + epoch) * 1000 + i * 31 + 500 + s, true);
     const torch::Tensor X = train.inputs(), Y = train.targets();
     const int64_t N = X.size(0), steps = (N + o.batch - 1) / o.batch;
     const torch::Tensor perm = torch::randperm(N, torch::kLong);
@@ -179,11 +223,11 @@ ContactTrainResult train_contact_detector(const ContactTrainOptions& o) {
     double objective = 0;
     nlohmann::json per_folder = nlohmann::json::array();
     std::string line;
-    for (size_t i = 0; i < folders.size(); ++i) {
+    for (size_t i = 0; i < validation.size(); ++i) {
       const double d = disagreement(net, validation[i]);
-      objective += d / static_cast<double>(folders.size());
-      per_folder.push_back({{"folder", folders[i].path}, {"val_agreement", 1 - d}});
-      line += fmt::format("  {} {:.2f}%", std::filesystem::path(folders[i].path).filename().string(), 100 * (1 - d));
+      objective += d / static_cast<double>(validation.size());
+      per_folder.push_back({{"folder", validation_names[i]}, {"val_agreement", 1 - d}});
+      line += fmt::format("  {} {:.2f}%", std::filesystem::path(validation_names[i]).filename().string(), 100 * (1 - d));
     }
     const bool improved = run.record(epoch, objective);
     const double seconds = run.seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -192,7 +236,7 @@ ContactTrainResult train_contact_detector(const ContactTrainOptions& o) {
     bar.log(fmt::format("epoch {:3d}  loss {:.4f}  | val agreement{}{}", epoch + 1, loss_sum / steps, line, improved ? " *" : ""));
     if (improved) {
       nlohmann::json j = net_json(net, o.hidden);
-      j["training"] = {{"command", o.command_line}, {"epochs", o.epochs}, {"best_epoch", run.best_epoch}, {"windows", o.windows}, {"sigmas", o.sigmas},
+      j["training"] = {{"command", o.command_line}, {"epochs", o.epochs}, {"best_epoch", run.best_epoch}, {"windows", o.windows}, {"sigmas", o.sigmas}, {"keypoint_scales", o.keypoint_scales},
                        {"batch", o.batch}, {"lr", o.lr}, {"seed", o.seed}, {"data", o.data}, {"validation", per_folder},
                        {"validation_sigma", o.validation_sigma}, {"validation_windows", o.validation_windows}, {"training_seconds", seconds}};
       write_file_atomically(o.out, j.dump() + "\n");

@@ -9,7 +9,12 @@
 // (feet/contacts.hpp), binary cross-entropy, Adam, a cosine schedule from `lr`, in batches of
 // `batch` foot points. Validation: `validation_windows` windows of each folder's validation
 // clips at `validation_sigma` (fixed seed); the objective is the mean over folders of the share
-// of point-frames where the detector and the clean detection disagree. The best epoch's network
+// of point-frames where the detector and the clean detection disagree. With `keypoint_scales`,
+// each epoch also draws, per folder and scale, `windows` windows of the training clips as h36m-17
+// keypoint tracks (eval/keypoints_from_motion.hpp) with the estimator noise at that scale
+// (noise/keypoint_noise.hpp; missing points filled as detect_contacts fills them), labelled by the
+// thresholds on the clean track, and the objective's mean also takes each folder's validation
+// keypoint windows at scale 1. The best epoch's network
 // is written to `out` (JSON, atomically); checkpoints go to `checkpoints` (default: out with
 // .ckpt), `resume` continues from the newest good one (train/checkpoint.hpp).
 #pragma once
@@ -27,6 +32,7 @@ struct ContactTrainOptions {
   std::string checkpoints;
   int epochs = 12, hidden = 48, windows = 2000, batch = 256;
   std::vector<double> sigmas = {0.03, 0.06, 0.1, 0.15, 0.2};
+  std::vector<double> keypoint_scales;  // estimator keypoint noise levels also trained on (none by default)
   double lr = 3e-3;
   int validation_windows = 500;
   double validation_sigma = 0.1;
