@@ -42,10 +42,24 @@ void add_plot(CLI::App& app, Cli& cli) {
     if (ext != ".png" && ext != ".svg") throw InputError(opt->out, "plot writes .png or .svg");
     ensure_writable_output(opt->out, opt->inputs, opt->force);
     if (!opt->feet && opt->joints.empty()) throw InputError("plot", "give --joints NAMES or --feet");
+    std::vector<std::string> labels;
+    for (const auto& in : opt->inputs) labels.push_back(std::filesystem::path(in).filename().string());
+    // --feet: each clip's foot points (of rotations on a skeleton, or of 3D keypoints) over time.
+    const auto plot_feet = [&](const auto& clips, const FootRig& rig, const char* kind) {
+      Figure fig = foot_figure(clips, labels, rig);
+      fig.panel_width = opt->width;
+      fig.panel_height = opt->height;
+      save_figure(fig, opt->out);
+      if (!cli.quiet) fmt::print(stderr, "plot: {} foot points of {} {}(s), contacts of {} shaded -> {}\n", rig.points.size(), clips.size(), kind, labels[0], opt->out);
+    };
     if (is_keypoint_path(opt->inputs[0])) {  // keypoints: each named point's coordinates over time
-      if (opt->feet) throw InputError(opt->inputs[0], "--feet plots rotations on a skeleton, not keypoints");
       std::vector<KeypointFile> files;
       for (const auto& in : opt->inputs) files.push_back(read_keypoint_input(cli, in, opt->flags));
+      if (opt->feet) {  // 3D points of a layout with legs
+        std::vector<Keypoints> clips;
+        for (const auto& f : files) clips.push_back(f.clip);
+        return plot_feet(clips, keypoint_legs_to_pin(files[0].clip.layout(), opt->inputs[0]), "keypoint clip");
+      }
       Figure fig;
       fig.columns = files[0].clip.dims();
       fig.panel_width = opt->width;
@@ -80,14 +94,7 @@ void add_plot(CLI::App& app, Cli& cli) {
     if (opt->feet) {
       const FootRig rig = find_foot_rig(clips[0].skeleton(), opt->ankles, opt->inputs[0]);
       if (rig.empty()) throw InputError(opt->inputs[0], "no legs found (no joint named like a foot or ankle); name the ankles with --ankles");
-      std::vector<std::string> labels;
-      for (const auto& in : opt->inputs) labels.push_back(std::filesystem::path(in).filename().string());
-      Figure fig = foot_figure(clips, labels, rig);
-      fig.panel_width = opt->width;
-      fig.panel_height = opt->height;
-      save_figure(fig, opt->out);
-      if (!cli.quiet) fmt::print(stderr, "plot: {} foot points of {} clip(s), contacts of {} shaded -> {}\n", rig.points.size(), clips.size(), labels[0], opt->out);
-      return;
+      return plot_feet(clips, rig, "clip");
     }
     Figure fig;
     fig.columns = 3;

@@ -134,6 +134,11 @@ TEST(KeepContactsCli, PinsTheAnklesOf3DKeypoints) {
         moved += plain.point(f, p)[c] != kept.point(f, p)[c];
       }
   EXPECT_GT(moved, 100);
+  // The plot's panels are checked against the rotation path in tests/feet/keypoint_pins_test.cpp.
+  r = run_mdn({"plot", "--feet", d + "/clean.npy", d + "/kept.npy", "--layout", "h36m-17", "--out", d + "/feet.png"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("plot: 2 foot points of 2 keypoint clip(s), contacts of clean.npy shaded"), std::string::npos) << r.err;
+  EXPECT_TRUE(file_exists(d + "/feet.png"));
   Keypoints flat(named_layout("h36m-17", 2), 30, 10);
   write_keypoints(flat, keypoint_file_of(flat, KeypointFormat::Npy), d + "/flat.npy");
   r = run_mdn({"denoise", d + "/flat.npy", d + "/flat_out.npy", "--layout", "h36m-17", "--keep-contacts"});
@@ -141,6 +146,10 @@ TEST(KeepContactsCli, PinsTheAnklesOf3DKeypoints) {
   EXPECT_NE(r.err.find(d + "/flat.npy: --keep-contacts needs 3D keypoints"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_FALSE(file_exists(d + "/flat_out.npy"));
+  r = run_mdn({"plot", "--feet", d + "/flat.npy", "--layout", "h36m-17", "--out", d + "/flat.svg"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(d + "/flat.npy: --keep-contacts needs 3D keypoints"), std::string::npos) << r.err;
+  EXPECT_FALSE(file_exists(d + "/flat.svg"));
 }
 
 // `mdn stream --keep-contacts`: the stream pins the feet on contacts it decides as frames arrive;

@@ -282,8 +282,9 @@ TEST(KeypointsCli, ReportShowsTheNumbersOfEvalCleanAndEveryPart) {
   for (size_t i = 0; i < 2; ++i)
     for (const char* k : {"mpjpe", "pa_mpjpe", "accel", "bone_std", "foot_skate_mm"}) EXPECT_EQ(a[i][k].get<double>(), b[i][k].get<double>()) << i << " " << k;
   EXPECT_LT(a[1]["accel"].get<double>(), a[0]["accel"].get<double>());
-  for (const char* f : {"report.html", "report.md", "metrics.json", "render.gif", "filmstrip.png", "curves.png", "mpjpe_per_point.png"})
+  for (const char* f : {"report.html", "report.md", "metrics.json", "render.gif", "filmstrip.png", "curves.png", "mpjpe_per_point.png", "feet.png"})
     EXPECT_TRUE(file_exists(d + "/rep/" + f)) << f;
+  EXPECT_NE(read_text(d + "/rep/report.md").find("(feet.png)"), std::string::npos);
   EXPECT_NE(read_text(d + "/rep/report.html").find("data:image/gif;base64,"), std::string::npos);
 }
 

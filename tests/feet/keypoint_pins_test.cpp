@@ -5,7 +5,8 @@
 // while every bone keeps the frame's length and no point off the legs moves. A stream of them
 // (feet/foot_pin_stream.hpp) holds the ankle too once eased on, reads no input beyond its
 // lookahead, carries missing input points and hands back the frames before its legs are seen.
-// 2D points and a layout without legs are refused.
+// The feet plot of the keypoints is the walker's own (viz/foot_plot.hpp). 2D points and a layout
+// without legs are refused.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,6 +18,7 @@
 #include "mdn/feet/keep_contacts.hpp"
 #include "mdn/io/input_error.hpp"
 #include "mdn/noise/noise_model.hpp"
+#include "mdn/viz/foot_plot.hpp"
 #include "support/planted_walker.hpp"
 
 using namespace mdn;
@@ -170,6 +172,35 @@ TEST(KeypointFeet, AStreamCarriesMissingInputPointsAndWaitsForWholeLegs) {
   for (int f = a + 6; f < b; ++f) EXPECT_LT(10 * (at(held, f, 3) - at(held, a + 6, 3)).norm(), 1.0) << "frame " << f;
   for (int f = 0; f < kFrames; ++f)
     for (int p = 0; p < input.num_points(); ++p) EXPECT_TRUE(at(held, f, p).allFinite()) << "frame " << f << " point " << p;
+}
+
+TEST(KeypointFeet, TheFeetPlotOfTheKeypointsIsTheWalkersOwn) {
+  // The walker's keypoints are its joints' and foot tips' positions: the keypoint figure (heights
+  // and speeds of the ankles and toes, in mm) is the rotation figure of the same walk, and the
+  // plant is shaded where it is.
+  const Motion m = walk();
+  const Keypoints k = keypoints_of(m);
+  const Figure from_rotations = foot_figure(std::vector<Motion>{m}, {"walk.bvh"}, find_foot_rig(m.skeleton()));
+  const Figure from_points = foot_figure(std::vector<Keypoints>{k}, {"walk.npy"}, find_foot_rig(k.layout()));
+  ASSERT_EQ(from_points.panels.size(), 8u);
+  ASSERT_EQ(from_rotations.panels.size(), 8u);
+  EXPECT_EQ(from_points.panels[0].title, "left_ankle height");
+  EXPECT_EQ(from_points.panels[3].title, "left_big_toe speed");
+  for (size_t p = 0; p < 8; ++p) {
+    SCOPED_TRACE(from_points.panels[p].title);
+    const auto &a = from_points.panels[p].series.at(0).y, &b = from_rotations.panels[p].series.at(0).y;
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t f = 0; f < a.size(); ++f) ASSERT_NEAR(a[f], b[f], 1e-6) << "frame " << f;
+    EXPECT_EQ(from_points.panels[p].shaded, from_rotations.panels[p].shaded);
+  }
+  const auto& shaded = from_points.panels[0].shaded;  // the left ankle's contacts
+  ASSERT_EQ(shaded.size(), 1u);
+  EXPECT_NEAR(shaded[0].first * 30, kPlantBegin, 1.0 + 1e-9);
+  EXPECT_NEAR(shaded[0].second * 30, kPlantEnd, 1.0 + 1e-9);
+  std::vector<std::string> names;
+  for (int p = 0; p < 11; ++p) names.push_back("p" + std::to_string(p));
+  Keypoints other(std::make_shared<const KeypointLayout>("other", names, 3), 30, kFrames);
+  EXPECT_THROW(foot_figure(std::vector<Keypoints>{k, other}, {"walk.npy", "other.npy"}, find_foot_rig(k.layout())), InputError);
 }
 
 TEST(KeypointFeet, TwoDimensionalPointsAndLayoutsWithoutLegsAreRefused) {

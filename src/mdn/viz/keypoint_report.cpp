@@ -11,6 +11,7 @@
 #include "mdn/eval/keypoint_metrics.hpp"
 #include "mdn/io/atomic_file.hpp"
 #include "mdn/io/skeleton_json.hpp"
+#include "mdn/viz/foot_plot.hpp"
 #include "mdn/viz/metric_table.hpp"
 #include "mdn/viz/plot.hpp"
 #include "mdn/viz/report.hpp"
@@ -113,10 +114,20 @@ std::string write_keypoint_report(const KeypointReportInput& in, const std::stri
   }
   const std::string recommendation = rows.size() > 1 ? "Recommended: " + recommend(table, 0, 2).why : "";
   write_json_file(folder + "/metrics.json", {{"frames", in.clean.num_frames()}, {"fps", in.clean.fps()}, {"layout", in.clean.layout().name()}, {"rows", jrows}});
-  const std::vector<std::pair<std::string, std::string>> images = {{"Render (clean | noisy | denoised)", "render.gif"},
-                                                                   {"Filmstrip", "filmstrip.png"},
-                                                                   {"Coordinates of the points the noise moves most", "curves.png"},
-                                                                   {"MPJPE per point", "mpjpe_per_point.png"}};
+  std::vector<std::pair<std::string, std::string>> images = {{"Render (clean | noisy | denoised)", "render.gif"},
+                                                             {"Filmstrip", "filmstrip.png"},
+                                                             {"Coordinates of the points the noise moves most", "curves.png"},
+                                                             {"MPJPE per point", "mpjpe_per_point.png"}};
+  if (!feet.empty()) {  // the feet over time, the clean track's contacts shaded
+    std::vector<Keypoints> tracks = {in.clean};
+    std::vector<std::string> feet_labels = {"clean"};
+    for (size_t i = 0; i < rows.size(); ++i) tracks.push_back(*rows[i]), feet_labels.push_back(names[i]);
+    Figure fig = foot_figure(tracks, feet_labels, feet.rig);
+    fig.panel_width = 560;
+    fig.panel_height = 220;
+    save_figure(fig, folder + "/feet.png");
+    images.emplace_back("Feet: height and speed, the clean track's contacts shaded", "feet.png");
+  }
   const std::string about = fmt::format("{} frames at {:g} fps, {} {}D points ({}); the clean track's own bone length std {:.2f} {}.",
                                         in.clean.num_frames(), in.clean.fps(), in.clean.num_points(), in.clean.dims(), in.clean.layout().name(),
                                         measure_keypoints(in.clean, in.clean, unit).clean_bone_std, u);

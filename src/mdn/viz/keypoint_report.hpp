@@ -4,7 +4,8 @@
 // Contract. The clean, noisy and denoised tracks have one layout, dimension and frame count. The
 // page shows the metric table (eval/keypoint_metrics.hpp, and the foot skate of eval/keypoint_feet.hpp
 // on 3D tracks of a layout with legs: the numbers `mdn eval --clean` prints for the same files), per-point MPJPE bars, the coordinates over time of the three points the
-// noise moves most, a filmstrip and the render GIF (clean | noisy | denoised...).
+// noise moves most, the feet over time (viz/foot_plot.hpp, on 3D tracks of a layout with legs), a
+// filmstrip and the render GIF (clean | noisy | denoised...).
 #pragma once
 
 #include <string>
