@@ -124,13 +124,17 @@ TEST(KeepContactsCli, PinsTheAnklesOf3DKeypoints) {
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_LT(rows[2]["foot_skate_mm"].get<double>(), 0.5 * rows[1]["foot_skate_mm"].get<double>());
   EXPECT_LT(rows[2]["mpjpe"].get<double>(), 1.03 * rows[1]["mpjpe"].get<double>());
-  const Keypoints plain = read_keypoints(d + "/plain.npy", {"h36m-17"}).clip, kept = read_keypoints(d + "/kept.npy", {"h36m-17"}).clip;
+  KeypointReadOptions h36m;
+  h36m.layout = "h36m-17";
+  const Keypoints plain = read_keypoints(d + "/plain.npy", h36m).clip, kept = read_keypoints(d + "/kept.npy", h36m).clip;
   long moved = 0;
   for (int f = 0; f < plain.num_frames(); ++f)
     for (int p = 0; p < plain.num_points(); ++p)
       for (int c = 0; c < 3; ++c) {
         const bool leg = p == 2 || p == 3 || p == 5 || p == 6;  // the knees and ankles
-        if (!leg) EXPECT_EQ(plain.point(f, p)[c], kept.point(f, p)[c]) << "frame " << f << " point " << p;
+        if (!leg) {
+          EXPECT_EQ(plain.point(f, p)[c], kept.point(f, p)[c]) << "frame " << f << " point " << p;
+        }
         moved += plain.point(f, p)[c] != kept.point(f, p)[c];
       }
   EXPECT_GT(moved, 100);
@@ -253,7 +257,9 @@ TEST(KeepContactsCli, TheStreamPinsTheFeetOf3DKeypointLines) {
     for (int q = 0; q < k.num_points(); ++q)
       for (int c = 0; c < 3; ++c) {
         const bool leg = q == 2 || q == 3 || q == 5 || q == 6;  // the knees and ankles
-        if (!leg) EXPECT_EQ(p.point(f, q)[c], k.point(f, q)[c]) << "frame " << f << " point " << q;
+        if (!leg) {
+          EXPECT_EQ(p.point(f, q)[c], k.point(f, q)[c]) << "frame " << f << " point " << q;
+        }
         moved += p.point(f, q)[c] != k.point(f, q)[c];
       }
   EXPECT_GT(moved, 100);

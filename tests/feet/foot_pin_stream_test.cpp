@@ -59,7 +59,9 @@ TEST(FootPinStream, HoldsThePlantedFootOfANoisyCopyOnceEasedOn) {
     for (int f = 0; f < kFrames; ++f)
       for (int j = 0; j < clean.num_joints(); ++j) {
         EXPECT_EQ(held.translation(f, j), estimate.translation(f, j));
-        if (j == 0 || j > 6) EXPECT_EQ(held.rotation(f, j).coeffs(), estimate.rotation(f, j).coeffs());
+        if (j == 0 || j > 6) {
+          EXPECT_EQ(held.rotation(f, j).coeffs(), estimate.rotation(f, j).coeffs());
+        }
       }
   }
 }

@@ -76,7 +76,7 @@ TEST(KeypointFeet, FindsTheLegsTheUnitAndThePlant) {
   ASSERT_EQ(runs.size(), 1u);
   EXPECT_LE(std::abs(runs[0].first - kPlantBegin), 1);
   EXPECT_LE(std::abs(runs[0].second - kPlantEnd), 1);
-  for (const std::string& name : {"h36m-17", "coco-17", "body_25", "smpl-24", "mediapipe-33"}) {
+  for (const char* name : {"h36m-17", "coco-17", "body_25", "smpl-24", "mediapipe-33"}) {
     SCOPED_TRACE(name);
     const FootRig r = find_foot_rig(*named_layout(name, 3));
     EXPECT_EQ(r.legs.size(), 2u);
