@@ -1,5 +1,6 @@
 // The viewer's scene (viz/viewer_page.hpp) decodes, as its header says, to the forward-kinematics
-// positions in mm with +Y up; missing keypoints become runs; a real clip's feet carry contacts;
+// positions in mm with +Y up; missing keypoints become runs; a real clip's feet carry contacts, as
+// rotations and as 3D keypoints;
 // and the report tables mark the best value and recommend a method (viz/metric_table.hpp).
 #include <gtest/gtest.h>
 #include <zlib.h>
@@ -10,6 +11,8 @@
 #include "mdn/core/forward_kinematics.hpp"
 #include "mdn/core/keypoint_layouts.hpp"
 #include "mdn/core/rotation.hpp"
+#include "mdn/eval/keypoints_from_motion.hpp"
+#include "mdn/feet/contacts.hpp"
 #include "mdn/io/bvh.hpp"
 #include "mdn/viz/metric_table.hpp"
 #include "mdn/viz/viewer_page.hpp"
@@ -163,6 +166,32 @@ TEST(ViewerScene, ARealClipCarriesItsFootContacts) {
       EXPECT_EQ(c["names"][p], k["name"]);
     }
   }
+}
+
+TEST(ViewerScene, ThreeDimensionalKeypointsCarryTheirFootContacts) {
+  // The same walk as h36m-17 keypoints: its ankles carry the contacts the keypoint detection finds.
+  MDN_REQUIRE_DATA(data);
+  const Keypoints k = keypoints_from_motion(read_bvh(data + "/cmu/02/02_01.bvh"), "h36m-17");
+  ViewerScene scene;
+  scene.clips.push_back({"walk", Clip(k), {}});
+  const auto c = nlohmann::json::parse(viewer_scene_json(scene))["clips"][0];
+  const FootRig rig = find_foot_rig(k.layout());
+  const FootContacts expected = detect_contacts(k, rig, keypoint_unit_mm(k, rig));
+  ASSERT_EQ(c["contacts"].size(), 2u);
+  for (int p = 0; p < 2; ++p) {
+    const auto& shown = c["contacts"][p];
+    EXPECT_EQ(shown["point"], rig.points[p].joint);
+    EXPECT_EQ(c["names"][rig.points[p].joint], shown["name"]);
+    const auto runs = contact_runs(expected, p);
+    ASSERT_FALSE(runs.empty());  // a walk plants each foot
+    ASSERT_EQ(shown["runs"].size(), runs.size());
+    EXPECT_EQ(shown["runs"][0][0], runs[0].first);
+    EXPECT_EQ(shown["runs"][0][1], runs[0].second);
+  }
+  Keypoints flat(named_layout("h36m-17", 2), 30.0, 20);
+  ViewerScene two;
+  two.clips.push_back({"flat", Clip(flat), {}});
+  EXPECT_TRUE(nlohmann::json::parse(viewer_scene_json(two))["clips"][0]["contacts"].empty());
 }
 
 TEST(MetricTable, MarksTheLowestOrTheNearestToTheTargetAndRecommendsTheLowestPrimary) {

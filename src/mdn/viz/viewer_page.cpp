@@ -75,6 +75,11 @@ Shown shown_of(const Clip& clip) {
     unit = keypoint_unit(k);
     s.unit = k.dims() == 2 ? "px" : unit == 1000 ? "mm" : "units";
     s.names = k.layout().point_names();
+    const FootRig rig = k.dims() == 3 ? find_foot_rig(k.layout()) : FootRig();
+    if (!rig.empty() && k.num_frames() > 2) {
+      const FootContacts fc = detect_contacts(k, rig, keypoint_unit_mm(k, rig));
+      for (int p = 0; p < fc.points(); ++p) s.contacts.push_back({rig.points[p].joint, rig.points[p].name, fc.on[p]});
+    }
   }
   s.fps = clip.fps();
   const Eigen::Vector3d depth = right.cross(up);

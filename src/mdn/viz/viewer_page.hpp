@@ -19,8 +19,8 @@
 // series colour (viz/plot.hpp) and `metrics` (name -> one value per frame, shown beside the
 // figure). With `reference` >= 0, joints of the clips with as many points are coloured by their
 // distance to that clip's (0 green, 25 yellow, 50+ red, in the scene's unit). Motions whose
-// skeleton has legs (feet/foot_rig.hpp) carry their foot contacts (feet/contacts.hpp, detected on
-// that clip) as [begin, end) runs per foot point. A scene whose JSON would pass `max_bytes` keeps
+// skeleton has legs, and 3D keypoints of a layout with legs (feet/foot_rig.hpp), carry their foot
+// contacts (feet/contacts.hpp, detected on that clip) as [begin, end) runs per foot point. A scene whose JSON would pass `max_bytes` keeps
 // every k-th frame (the smallest k that fits; `frame_step` says which, `fps` is the kept rate),
 // so that a long clip at a high rate still makes a page that loads.
 //
