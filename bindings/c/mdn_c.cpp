@@ -341,9 +341,8 @@ mdn_status mdn_stream_open_keypoints(const mdn_denoiser* denoiser, const char* l
     need(out, "out");
     if (dims != 2 && dims != 3) throw ArgumentError("dims is " + std::to_string(dims) + ", not 2 or 3");
     if (options & ~MDN_KEEP_CONTACTS) throw ArgumentError("unknown option bits " + std::to_string(options));
-    auto named = mdn::named_layout(layout, dims);
-    if (!named) throw mdn::InputError("layout", std::string("unknown layout '") + layout + "'");
-    *out = new mdn_stream{std::make_unique<mdn::KeypointStream>(*denoiser->method, named, mdn::check_fps(fps), "keypoints", options & MDN_KEEP_CONTACTS)};
+    *out = new mdn_stream{std::make_unique<mdn::KeypointStream>(*denoiser->method, mdn::layout_named(layout, dims, "layout"), mdn::check_fps(fps),
+                                                                "keypoints", options & MDN_KEEP_CONTACTS)};
   });
 }
 

@@ -294,9 +294,7 @@ PYBIND11_MODULE(mdn, m) {
     if (layout) {
       if (skeleton || translations || keep_root) throw mdn::InputError("stream", "layout= streams keypoints: skeleton=, translations= and keep_root= go with poses");
       if (dims != 2 && dims != 3) throw mdn::InputError("stream", "dims is " + std::to_string(dims) + ", not 2 or 3");
-      auto named = mdn::named_layout(*layout, dims);
-      if (!named) throw mdn::InputError("layout", "unknown layout '" + *layout + "'");
-      auto s = std::make_unique<mdn::KeypointStream>(*meth, named, mdn::check_fps(fps), "stream", keep_contacts);
+      auto s = std::make_unique<mdn::KeypointStream>(*meth, mdn::layout_named(*layout, dims, "layout"), mdn::check_fps(fps), "stream", keep_contacts);
       if (channels && *channels != s->channels())
         throw mdn::InputError("stream", "channels is " + std::to_string(*channels) + ", the layout's points have " + std::to_string(s->channels()));
       return PyStream{meth, std::move(s)};

@@ -23,6 +23,22 @@ using namespace mdn::test;
 
 namespace {
 
+// Checks that two h36m-17 tracks of the same clip differ only at the knees and ankles (points 2, 3,
+// 5 and 6); returns how many values differ.
+long changed_h36m_leg_values(const Keypoints& plain, const Keypoints& kept) {
+  long changed = 0;
+  for (int f = 0; f < plain.num_frames(); ++f)
+    for (int p = 0; p < plain.num_points(); ++p)
+      for (int c = 0; c < 3; ++c) {
+        const bool leg = p == 2 || p == 3 || p == 5 || p == 6;
+        if (!leg) {
+          EXPECT_EQ(plain.point(f, p)[c], kept.point(f, p)[c]) << "frame " << f << " point " << p;
+        }
+        changed += plain.point(f, p)[c] != kept.point(f, p)[c];
+      }
+  return changed;
+}
+
 // Checks that the BVH texts `plain` and `kept` of the same clip differ only in the legs' hip, knee
 // and ankle rotation channels of `clean`'s skeleton; returns how many values differ.
 long changed_leg_values(const std::string& clean, const std::string& plain, const std::string& kept) {
@@ -127,17 +143,7 @@ TEST(KeepContactsCli, PinsTheAnklesOf3DKeypoints) {
   KeypointReadOptions h36m;
   h36m.layout = "h36m-17";
   const Keypoints plain = read_keypoints(d + "/plain.npy", h36m).clip, kept = read_keypoints(d + "/kept.npy", h36m).clip;
-  long moved = 0;
-  for (int f = 0; f < plain.num_frames(); ++f)
-    for (int p = 0; p < plain.num_points(); ++p)
-      for (int c = 0; c < 3; ++c) {
-        const bool leg = p == 2 || p == 3 || p == 5 || p == 6;  // the knees and ankles
-        if (!leg) {
-          EXPECT_EQ(plain.point(f, p)[c], kept.point(f, p)[c]) << "frame " << f << " point " << p;
-        }
-        moved += plain.point(f, p)[c] != kept.point(f, p)[c];
-      }
-  EXPECT_GT(moved, 100);
+  EXPECT_GT(changed_h36m_leg_values(plain, kept), 100);
   // The plot's panels are checked against the rotation path in tests/feet/keypoint_pins_test.cpp.
   r = run_mdn({"plot", "--feet", d + "/clean.npy", d + "/kept.npy", "--layout", "h36m-17", "--out", d + "/feet.png"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -252,17 +258,7 @@ TEST(KeepContactsCli, TheStreamPinsTheFeetOf3DKeypointLines) {
     return worst;
   };
   EXPECT_LT(worst_frame(k), worst_frame(p) + 20);  // no pop: the worst frame within 2 cm of the plain stream's
-  long moved = 0;
-  for (int f = 0; f < k.num_frames(); ++f)
-    for (int q = 0; q < k.num_points(); ++q)
-      for (int c = 0; c < 3; ++c) {
-        const bool leg = q == 2 || q == 3 || q == 5 || q == 6;  // the knees and ankles
-        if (!leg) {
-          EXPECT_EQ(p.point(f, q)[c], k.point(f, q)[c]) << "frame " << f << " point " << q;
-        }
-        moved += p.point(f, q)[c] != k.point(f, q)[c];
-      }
-  EXPECT_GT(moved, 100);
+  EXPECT_GT(changed_h36m_leg_values(p, k), 100);
   write_text(d + "/flat.jsonl", "[[0,0],[1,1]]\n[[0,0],[1,1]]\n");
   write_text(d + "/legless.jsonl", "[[0,0,0],[1,1,1]]\n[[0,0,0],[1,1,1]]\n");
   for (const auto& [file, says] : std::vector<std::pair<std::string, std::string>>{{d + "/flat.jsonl", "--keep-contacts needs 3D keypoints"},

@@ -4,22 +4,18 @@
 
 #include "mdn/core/clip_description.hpp"
 #include "mdn/feet/foot_pin_stream.hpp"
-#include "mdn/feet/foot_rig.hpp"
-#include "mdn/io/input_error.hpp"
-#include "mdn/io/number_format.hpp"
 
 namespace mdn {
 
 KeypointStream::KeypointStream(const Method& method, std::shared_ptr<const KeypointLayout> layout, double fps, std::string name, bool keep_contacts)
-    : method_(method), layout_(std::move(layout)), fps_(fps), name_(std::move(name)), keep_contacts_(keep_contacts), frame_(layout_, fps_, 1) {
+    : method_(method), layout_(std::move(layout)), fps_(fps), name_(std::move(name)), frame_(layout_, fps_, 1) {
+  method_.require_stream(fps_, name_);
   ClipDescription desc;
   desc.kind = ClipKind::Keypoints;
   desc.fps = fps_;
   desc.layout = layout_;
   method_.requirements().require(desc, name_);
-  if (method_.requirements().fps > 0 && !same_fps(method_.requirements().fps, fps_))
-    throw InputError(name_, method_.name() + " runs at " + format_number(method_.requirements().fps) + " fps; a stream is not resampled");
-  if (keep_contacts_) keypoint_legs_to_pin(*layout_, name_);  // 3D with legs, or the InputError
+  if (keep_contacts) rig_ = keypoint_legs_to_pin(*layout_, name_);  // 3D with legs, or the InputError
   reset();
 }
 
@@ -32,7 +28,7 @@ void KeypointStream::reset() {
   info.layout = layout_;
   info.name = name_;
   stream_ = method_.open_stream(info, channels());
-  if (keep_contacts_) pins_ = std::make_unique<FootPinStream>(keypoint_legs_to_pin(*layout_, name_), fps_);
+  if (!rig_.empty()) pins_ = std::make_unique<FootPinStream>(rig_, fps_);
 }
 
 void KeypointStream::pin(double* out) {

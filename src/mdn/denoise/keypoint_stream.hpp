@@ -16,6 +16,7 @@
 
 #include "mdn/core/keypoints.hpp"
 #include "mdn/denoise/method.hpp"
+#include "mdn/feet/foot_rig.hpp"
 
 namespace mdn {
 
@@ -37,7 +38,7 @@ class KeypointStream : public Stream {
   std::shared_ptr<const KeypointLayout> layout_;
   double fps_;
   std::string name_;
-  bool keep_contacts_;
+  FootRig rig_;  // the legs pinned (empty: no pins)
   std::unique_ptr<Stream> stream_;
   std::unique_ptr<FootPinStream> pins_;
   Keypoints frame_;  // one frame, for the pins

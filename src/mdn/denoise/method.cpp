@@ -1,7 +1,9 @@
 #include "mdn/denoise/method.hpp"
 
+#include <cstdio>
 #include <vector>
 
+#include "mdn/core/clip_description.hpp"
 #include "mdn/denoise/stream_run.hpp"
 #include "mdn/io/input_error.hpp"
 
@@ -47,6 +49,24 @@ Track Method::run_track(const Track& in, const TrackInfo& info) const {
   Track out(in.rows(), in.cols());
   run(view_of(in), span_of(out), info);
   return out;
+}
+
+namespace {
+
+std::string fps_text(double fps) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", fps);
+  return b;
+}
+
+}  // namespace
+
+void Method::require_stream(double fps, const std::string& stream) const {
+  const MethodRequirements& req = requirements();
+  if (!req.streams()) throw InputError(stream, name() + " does not stream (it needs the whole clip); `mdn methods` lists the streaming ones");
+  if (req.fps > 0 && !same_fps(req.fps, fps))
+    throw InputError(stream, name() + " runs at " + fps_text(req.fps) + " fps and this stream is at " + fps_text(fps) +
+                                 " fps; a stream is not resampled: give one at its rate, or a classical method");
 }
 
 std::unique_ptr<Stream> Method::open_stream(const TrackInfo& info, int channels) const {

@@ -69,6 +69,9 @@ class Method {
   Track denoise(const Track& in, const TrackInfo& info) const;
   /// InputError for a method that does not stream or a track it cannot serve.
   std::unique_ptr<Stream> open_stream(const TrackInfo& info, int channels) const;
+  /// InputError naming `stream` where the method does not stream, or runs at another rate than
+  /// a stream at `fps` (a stream is not resampled): what every clip-level stream checks first.
+  void require_stream(double fps, const std::string& stream) const;
 
  protected:
   /// The offline run on a checked track; the default runs the method's stream over it.

@@ -1,6 +1,5 @@
 #include "mdn/denoise/motion_stream.hpp"
 
-#include <cstdio>
 #include <stdexcept>
 
 #include "mdn/core/motion_analysis.hpp"
@@ -45,22 +44,12 @@ Motion stacked(const std::vector<Motion>& frames, size_t begin, size_t end) {
   return m;
 }
 
-std::string fps_text(double fps) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", fps);
-  return b;
-}
-
 }  // namespace
 
 MotionStream::MotionStream(const Method& method, std::shared_ptr<const Skeleton> skeleton, double fps, std::vector<std::string> joint_names,
                            bool keep_root, std::string name)
     : method_(method), skeleton_(std::move(skeleton)), fps_(fps), names_(std::move(joint_names)), keep_root_(keep_root), name_(std::move(name)) {
-  const MethodRequirements& req = method_.requirements();
-  if (!req.streams()) throw InputError(name_, method_.name() + " does not stream (it needs the whole clip); `mdn methods` lists the streaming ones");
-  if (req.fps > 0 && !same_fps(req.fps, fps_))
-    throw InputError(name_, method_.name() + " runs at " + fps_text(req.fps) + " fps and this stream is at " + fps_text(fps_) +
-                                " fps; a stream is not resampled: give one at its rate, or a classical method");
+  method_.require_stream(fps_, name_);
 }
 
 MotionStream::~MotionStream() = default;

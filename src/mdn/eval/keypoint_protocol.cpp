@@ -60,37 +60,50 @@ std::vector<KeypointWindow> windows_of(const std::vector<DatasetClip>& clips, co
   return out;
 }
 
-// With `keep_contacts`, the feet pinned: offline, or where `stream_contacts` is given as a stream
-// at the method's lookahead pins them, with the contacts it decided against the clean ones.
-KeypointRow measure(const Method& m, const std::vector<KeypointWindow>& set, bool keep_contacts = false, ContactAgreement* stream_contacts = nullptr) {
-  KeypointRow r;
-  r.method = m.name() + (keep_contacts ? kPinnedRowSuffix : "");
-  double aff = 0;
+// One window's estimate added to a row's means over `windows` windows.
+void add_window(KeypointRow& r, const KeypointWindow& w, const Keypoints& est, size_t windows, double* affected_sum) {
+  const KeypointMetrics k = measure_keypoints(w.clean, est, 1.0);
+  if (!w.feet.empty()) r.feet.add(w.feet.measure(est));
+  r.metrics.mpjpe += k.mpjpe / windows;
+  r.metrics.pa_mpjpe += k.pa_mpjpe / windows;
+  r.metrics.accel += k.accel / windows;
+  r.metrics.bone_std += k.bone_std / windows;
+  r.metrics.clean_bone_std += k.clean_bone_std / windows;
+  long n = 0;
+  const double a = masked_mpjpe(w.clean, est, w.affected, 1.0, &n);
+  *affected_sum += a * n;
+  r.affected += n;
+}
+
+enum class Pins { None, Offline, Streamed };
+
+// The method's row and, with pins, the row of its estimates with the feet pinned (offline, or as a
+// stream at the method's lookahead pins them, with the contacts it decided against the clean ones
+// added to `stream_contacts`): one run of the method per window serves both.
+std::vector<KeypointRow> measure(const Method& m, const std::vector<KeypointWindow>& set, Pins pins = Pins::None,
+                                 ContactAgreement* stream_contacts = nullptr) {
+  std::vector<KeypointRow> rows(pins == Pins::None ? 1 : 2);
+  rows[0].method = m.name();
+  if (rows.size() > 1) rows[1].method = m.name() + kPinnedRowSuffix;
+  std::vector<double> affected_sum(rows.size(), 0.0);
   for (const auto& w : set) {
     ClipDenoiseOptions fill;
     fill.fill_missing = true;  // missed detections are measured on the estimate the method makes of them
-    Keypoints est = denoise_clip(m, Clip(w.noisy), {}, fill, "evaluation window").keypoints();
-    if (keep_contacts && !w.feet.empty() && stream_contacts) {
+    const Keypoints est = denoise_clip(m, Clip(w.noisy), {}, fill, "evaluation window").keypoints();
+    add_window(rows[0], w, est, set.size(), &affected_sum[0]);
+    if (pins == Pins::None) continue;
+    Keypoints pinned = est;
+    if (!w.feet.empty() && pins == Pins::Streamed) {
       FootContacts decided;
-      est = keep_contacts_streaming(est, w.noisy, w.feet.rig, m.requirements().lookahead, &decided);
-      stream_contacts->add(compare_contacts(decided, w.feet.contacts));
-    } else if (keep_contacts && !w.feet.empty()) {
-      est = mdn::keep_contacts(est, w.feet.rig, w.noisy_contacts, w.feet.unit_mm);
+      pinned = keep_contacts_streaming(est, w.noisy, w.feet.rig, m.requirements().lookahead, &decided);
+      if (stream_contacts) stream_contacts->add(compare_contacts(decided, w.feet.contacts));
+    } else if (!w.feet.empty()) {
+      pinned = mdn::keep_contacts(est, w.feet.rig, w.noisy_contacts, w.feet.unit_mm);
     }
-    const KeypointMetrics k = measure_keypoints(w.clean, est, 1.0);
-    if (!w.feet.empty()) r.feet.add(w.feet.measure(est));
-    r.metrics.mpjpe += k.mpjpe / set.size();
-    r.metrics.pa_mpjpe += k.pa_mpjpe / set.size();
-    r.metrics.accel += k.accel / set.size();
-    r.metrics.bone_std += k.bone_std / set.size();
-    r.metrics.clean_bone_std += k.clean_bone_std / set.size();
-    long n = 0;
-    const double a = masked_mpjpe(w.clean, est, w.affected, 1.0, &n);
-    aff += a * n;
-    r.affected += n;
+    add_window(rows[1], w, pinned, set.size(), &affected_sum[1]);
   }
-  r.affected_mpjpe = r.affected ? aff / r.affected : 0;
-  return r;
+  for (size_t i = 0; i < rows.size(); ++i) rows[i].affected_mpjpe = rows[i].affected ? affected_sum[i] / rows[i].affected : 0;
+  return rows;
 }
 
 }  // namespace
@@ -144,23 +157,20 @@ KeypointTable run_keypoint_evaluation(const KeypointEvalOptions& o) {
           if (refused.empty()) refused = e.what();
           continue;
         }
-        const double v = measure(*m, val).metrics.mpjpe;
+        const double v = measure(*m, val)[0].metrics.mpjpe;
         if (v < best) best = v, use = cand;
       }
       if (best == 1e300) throw InputError("--streaming", "no " + spec.name + " candidate runs at lookahead " + std::to_string(o.lookahead) + ": " + refused);
       chosen = at_lookahead(use, *info, o.lookahead).text();
     }
     const auto method = make(use);
-    KeypointRow row = measure(*method, test);
-    row.chosen = chosen;
-    t.rows.push_back(row);
-    if (o.keep_contacts && t.has_feet) {
-      ContactAgreement decided;
-      KeypointRow pinned = measure(*method, test, true, o.lookahead >= 0 ? &decided : nullptr);
-      pinned.chosen = chosen;
-      if (o.lookahead >= 0) t.stream_contacts.emplace(method->requirements().lookahead, decided);
-      t.rows.push_back(pinned);
+    const Pins pins = !(o.keep_contacts && t.has_feet) ? Pins::None : o.lookahead >= 0 ? Pins::Streamed : Pins::Offline;
+    ContactAgreement decided;
+    for (KeypointRow& row : measure(*method, test, pins, &decided)) {
+      row.chosen = chosen;
+      t.rows.push_back(row);
     }
+    if (pins == Pins::Streamed) t.stream_contacts.emplace(method->requirements().lookahead, decided);
     bar.update(++step, spec.name);
   }
   bar.finish();

@@ -26,14 +26,19 @@ bool ends_with(const std::string& s, const std::string& e) { return s.size() >= 
 
 }  // namespace
 
+std::shared_ptr<const KeypointLayout> layout_named(const std::string& name, int dims, const std::string& file) {
+  auto l = named_layout(name, dims);
+  if (!l) {
+    std::string known;
+    for (const auto& n : layout_names()) known += (known.empty() ? "" : ", ") + n;
+    throw InputError(file, "unknown layout '" + name + "' (known: " + known + ")");
+  }
+  return l;
+}
+
 std::shared_ptr<const KeypointLayout> resolve_layout(const std::string& name, int points, int dims, const std::string& file) {
   if (!name.empty()) {
-    auto l = named_layout(name, dims);
-    if (!l) {
-      std::string known;
-      for (const auto& n : layout_names()) known += (known.empty() ? "" : ", ") + n;
-      throw InputError(file, "unknown layout '" + name + "' (known: " + known + ")");
-    }
+    auto l = layout_named(name, dims, file);
     if (l->num_points() != points)
       throw InputError(file, fmt::format("has {} points per frame, layout {} has {}", points, l->name(), l->num_points()));
     return l;

@@ -64,6 +64,9 @@ struct KeypointFile {
   std::vector<std::string> warnings;
 };
 
+/// The layout named `name` (core/keypoint_layouts.hpp), or an InputError naming `file` that lists
+/// the known names.
+std::shared_ptr<const KeypointLayout> layout_named(const std::string& name, int dims, const std::string& file);
 /// The layout of a clip of `points` points: the one named (InputError naming `file` for an unknown
 /// name or another point count), else the named layout with that many points when exactly one has
 /// it, else (none has it) "custom" with points p0, p1, ...
