@@ -49,6 +49,21 @@ TEST(FootContacts, FindTheKnownPlantWithinOneFrame) {
   }
 }
 
+// A running foot stands still for a quarter of a second between swings at 4.5 m/s; smoothing
+// a clean clip as much as a noisy one blurred the swings' speed into the stance and lost it.
+TEST(FootContacts, FindAShortRunningStanceWithinOneFrame) {
+  const Motion m = walk(45, 53);
+  const FootRig rig = find_foot_rig(m.skeleton());
+  const FootContacts c = detect_contacts(m, rig);
+  for (int k : {0, 1}) {
+    SCOPED_TRACE(rig.points[k].name);
+    const auto runs = contact_runs(c, k);
+    ASSERT_EQ(runs.size(), 1u);
+    EXPECT_LE(std::abs(runs[0].first - 45), 1);
+    EXPECT_LE(std::abs(runs[0].second - 53), 1);
+  }
+}
+
 TEST(KeepContacts, HoldsThePlantedFootOfANoisyCopyWithinOneMillimetre) {
   const Motion clean = walk();
   const FootRig rig = find_foot_rig(clean.skeleton());

@@ -1,8 +1,10 @@
 // Foot contacts: which foot points touch the ground, frame by frame, from their heights and speeds.
 //
 // Contract. `positions` is frames x (3 * points) in mm (feet/foot_rig.hpp). Each coordinate is
-// first smoothed by a Gaussian of `smooth_s` seconds (filters/gaussian_filter.hpp), so that the
-// detection reads a noisy clip as it reads a clean one. A point's floor is the `floor_quantile`
+// first smoothed by a Gaussian (filters/gaussian_filter.hpp) of `smooth_s` seconds on a noisy
+// clip and of `clean_smooth_s` on a clean one (white-noise level at most `noisy_jitter_mm`, see
+// below): enough to read a noisy clip, and little enough on a clean one that a running foot's
+// short stance is not blurred into the swing around it. A point's floor is the `floor_quantile`
 // of its smoothed height over the clip (its height when it stands on the ground: an ankle stands
 // higher than a toe tip); the ground is the lowest floor. A point is in contact on frame f when
 // its smoothed height is within `height_mm` of its floor and its speed (3D, central
@@ -29,7 +31,8 @@
 namespace mdn {
 
 struct ContactOptions {
-  double smooth_s = 0.15;
+  double smooth_s = 0.15;        // on a noisy clip
+  double clean_smooth_s = 0.03;  // on a clean one
   double height_mm = 80;
   double speed_mm_s = 400;
   double min_run_s = 0.1;

@@ -12,7 +12,9 @@
 // than `min_window_s` seconds (a stream's first frames: a floor read on a few frames finds every
 // foot on it). Per foot point, a level rises by 1 / (blend + 1) per frame in contact and falls by
 // as much otherwise, and already while a frame decided after it is out of contact (blend =
-// `blend_s` x fps frames; the level within [0, 1]); the point's weight is its smoothstep, so the
+// `blend_s` x fps frames; the level within [0, 1]; a point still easing on, whose level has not
+// reached 1 since its contact started, keeps rising while frames decided after it are out of
+// contact: the newest frames' decisions, made with the least future, are tentative); the point's weight is its smoothstep, so the
 // foot eases onto its pin inside a contact and off it around its end, with no jump. The pin is
 // where the point is shown when the contact starts (the estimate, or its pinned position while a
 // release still eases), then the mean of that and the estimate's positions while the level rises,
@@ -60,6 +62,7 @@ class FootPinStream {
     Vec3 sum = Vec3::Zero();  // of the positions the pin is the mean of
     int n = 0;
     bool released = false;  // let go before the contact's decided end
+    bool eased_on = false;  // fully on its pin since the contact started
   };
   FootRig rig_;
   double fps_;
