@@ -168,9 +168,7 @@ std::vector<EvalTable> run_evaluation(const EvalOptions& o) {
         chosen = at_lookahead(use, *info, o.lookahead).text();
       }
       const auto d = make(use);
-      for (bool keep : {false, true}) {
-        if (keep && !o.keep_contacts) break;
-        MethodRow row = evaluate_method(*d, tset, MethodRunOptions{keep, run.streaming});
+      for (MethodRow& row : evaluate_method_rows(*d, tset, MethodRunOptions{o.keep_contacts, run.streaming})) {
         row.chosen_on_validation = chosen;
         row.validation_scores = scores;
         table.rows.push_back(row);

@@ -83,42 +83,16 @@ void add_edge_accel(const Eigen::MatrixX3d& pe, const Eigen::MatrixX3d& pc, int 
 
 }  // namespace
 
-MethodRow evaluate_method(const Method& method, const WindowSet& set, const MethodRunOptions& options) {
+namespace {
+
+// One row's sums over the windows, then its means.
+struct RowSums {
   MethodRow row;
-  row.method = method.name() + (options.keep_contacts ? kPinnedRowSuffix : "");
-  if (options.streaming && !method.requirements().streams())
-    throw InputError("--streaming", method.name() + " does not stream: it needs the whole window at once");
-  const std::vector<int> legs = leg_joints(set.feet);
-  double edge_near = 0, edge_away = 0;
+  double edge_near = 0, edge_away = 0, seconds = 0;
   long n_near = 0, n_away = 0;
   std::vector<double> frames;
-  double seconds = 0;
-  TrackInfo info;
-  info.kind = TrackKind::BodyPose;
-  info.fps = set.fps;
-  info.joints = set.joints;
-  info.name = "evaluation window";
-  for (const auto& w : set.windows) {
-    info.skeleton = w.clean_motion.shared_skeleton();
-    const auto t0 = std::chrono::steady_clock::now();
-    PoseMatrix est = options.streaming ? run_as_stream(method, view_of(w.noisy), info) : method.denoise(w.noisy, info);
-    const auto t1 = std::chrono::steady_clock::now();
-    if (options.keep_contacts && !set.feet.empty()) {
-      Motion m = w.clean_motion;
-      set_body_pose(m, set.joints, est);
-      if (options.streaming) {
-        Motion noisy = w.clean_motion;
-        set_body_pose(noisy, set.joints, w.noisy);
-        FootContacts decided;
-        const int lookahead = method.requirements().lookahead;
-        est = body_pose(keep_contacts_streaming(m, noisy, set.feet, lookahead, &decided), set.joints);
-        row.stream_contacts.add(compare_contacts(decided, w.clean_contacts));
-        row.stream_lookahead = lookahead;
-      } else {
-        est = body_pose(keep_contacts(m, set.feet, w.noisy_contacts), set.joints);
-      }
-    }
-    seconds += std::chrono::duration<double>((options.keep_contacts ? std::chrono::steady_clock::now() : t1) - t0).count();
+
+  void add(const WindowSet& set, const EvalWindow& w, int index, const PoseMatrix& est, const std::vector<int>& legs) {
     Eigen::MatrixX3d est_positions;
     const WindowMetrics m =
         measure_window(w.clean_motion, set.joints, w.clean, est, &w.clean_positions_mm, set.spec.noise.space == NoiseSpace::Rotation, &est_positions);
@@ -131,7 +105,7 @@ MethodRow evaluate_method(const Method& method, const WindowSet& set, const Meth
     }
     if (m.mpjpe_mm > row.worst_window_mpjpe || row.worst_window < 0) {
       row.worst_window_mpjpe = m.mpjpe_mm;
-      row.worst_window = static_cast<int>(&w - set.windows.data());
+      row.worst_window = index;
       row.worst_window_clip = w.source;
       row.worst_window_start = w.start;
     }
@@ -142,21 +116,77 @@ MethodRow evaluate_method(const Method& method, const WindowSet& set, const Meth
     row.accel += m.accel;
     frames.insert(frames.end(), m.per_frame_mpjpe.begin(), m.per_frame_mpjpe.end());
   }
-  const double n = static_cast<double>(set.windows.size());
-  row.mse /= n;
-  row.grad /= n;
-  row.lap /= n;
-  row.mpjpe_mm /= n;
-  row.accel /= n;
-  row.ms_per_clip = 1000.0 * seconds / n;
-  row.accel_contact_edges = n_near ? edge_near / n_near : 0;
-  row.accel_away_from_edges = n_away ? edge_away / n_away : 0;
-  std::sort(frames.begin(), frames.end());
-  if (!frames.empty()) {
-    row.mpjpe_max = frames.back();
-    row.mpjpe_p95 = frames[std::min(frames.size() - 1, static_cast<size_t>(0.95 * (frames.size() - 1) + 0.5))];
+
+  MethodRow finish(size_t windows) {
+    const double n = static_cast<double>(windows);
+    row.mse /= n;
+    row.grad /= n;
+    row.lap /= n;
+    row.mpjpe_mm /= n;
+    row.accel /= n;
+    row.ms_per_clip = 1000.0 * seconds / n;
+    row.accel_contact_edges = n_near ? edge_near / n_near : 0;
+    row.accel_away_from_edges = n_away ? edge_away / n_away : 0;
+    std::sort(frames.begin(), frames.end());
+    if (!frames.empty()) {
+      row.mpjpe_max = frames.back();
+      row.mpjpe_p95 = frames[std::min(frames.size() - 1, static_cast<size_t>(0.95 * (frames.size() - 1) + 0.5))];
+    }
+    return row;
   }
-  return row;
+};
+
+}  // namespace
+
+std::vector<MethodRow> evaluate_method_rows(const Method& method, const WindowSet& set, const MethodRunOptions& options) {
+  if (options.streaming && !method.requirements().streams())
+    throw InputError("--streaming", method.name() + " does not stream: it needs the whole window at once");
+  const bool pins = options.keep_contacts && !set.feet.empty();
+  RowSums plain, pinned;
+  plain.row.method = method.name();
+  pinned.row.method = method.name() + kPinnedRowSuffix;
+  const std::vector<int> legs = leg_joints(set.feet);
+  TrackInfo info;
+  info.kind = TrackKind::BodyPose;
+  info.fps = set.fps;
+  info.joints = set.joints;
+  info.name = "evaluation window";
+  for (size_t i = 0; i < set.windows.size(); ++i) {
+    const EvalWindow& w = set.windows[i];
+    info.skeleton = w.clean_motion.shared_skeleton();
+    const auto t0 = std::chrono::steady_clock::now();
+    const PoseMatrix est = options.streaming ? run_as_stream(method, view_of(w.noisy), info) : method.denoise(w.noisy, info);
+    const auto t1 = std::chrono::steady_clock::now();
+    plain.seconds += std::chrono::duration<double>(t1 - t0).count();
+    if (options.keep_contacts) {
+      PoseMatrix held = est;
+      if (pins) {
+        Motion m = w.clean_motion;
+        set_body_pose(m, set.joints, est);
+        if (options.streaming) {
+          Motion noisy = w.clean_motion;
+          set_body_pose(noisy, set.joints, w.noisy);
+          FootContacts decided;
+          const int lookahead = method.requirements().lookahead;
+          held = body_pose(keep_contacts_streaming(m, noisy, set.feet, lookahead, &decided), set.joints);
+          pinned.row.stream_contacts.add(compare_contacts(decided, w.clean_contacts));
+          pinned.row.stream_lookahead = lookahead;
+        } else {
+          held = body_pose(keep_contacts(m, set.feet, w.noisy_contacts), set.joints);
+        }
+      }
+      pinned.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      pinned.add(set, w, static_cast<int>(i), held, legs);
+    }
+    plain.add(set, w, static_cast<int>(i), est, legs);
+  }
+  std::vector<MethodRow> rows{plain.finish(set.windows.size())};
+  if (options.keep_contacts) rows.push_back(pinned.finish(set.windows.size()));
+  return rows;
+}
+
+MethodRow evaluate_method(const Method& method, const WindowSet& set, const MethodRunOptions& options) {
+  return evaluate_method_rows(method, set, options).back();
 }
 
 }  // namespace mdn

@@ -8,8 +8,8 @@
 // averages the metrics; ms/clip is the mean wall time of one window's denoise call. Each window
 // reaches the method as the body-pose track of its skeleton (denoise/method.hpp), noise and all.
 // Foot metrics (feet/) use the contacts detected on each clean window; with `keep_contacts`
-// the method's output is pinned on the contacts detected on the noisy window (the input alone,
-// as a user's clip) before it is measured, and the row's name gets " +keep-contacts".
+// the same run's output is also pinned on the contacts detected on the noisy window (the input
+// alone, as a user's clip) and measured as a second row, whose name gets " +keep-contacts".
 #pragma once
 
 #include <string>
@@ -91,6 +91,10 @@ struct MethodRunOptions {
                                // the feet pinned as a stream pins them (feet/foot_pin_stream.hpp)
 };
 
+/// The method's row and, with `keep_contacts`, its " +keep-contacts" row after it, both from one
+/// run of the method per window (the pinned row's ms/clip counts the method and the pins).
+std::vector<MethodRow> evaluate_method_rows(const Method& method, const WindowSet& set, const MethodRunOptions& options = {});
+/// The last of those rows: the pinned one with `keep_contacts`.
 MethodRow evaluate_method(const Method& method, const WindowSet& set, const MethodRunOptions& options = {});
 
 }  // namespace mdn
