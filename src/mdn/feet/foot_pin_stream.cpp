@@ -89,9 +89,11 @@ void FootPinStream::decide(const Eigen::RowVectorXd& now_all, double unit, std::
       p.sum += now;
       p.pin = p.sum / ++p.n;
     }
-    bool ending = false;  // the contact ends within the frames already decided after this one
-    for (long j = at + 1; j < static_cast<long>(decided.size()); ++j) ending = ending || !decided[j];
-    if (!p.eased_on) ending = false;  // a later frame's tentative end does not hold a foot still easing on
+    // The contact ends within the frames already decided after this one; a foot still easing on
+    // rises through those tentative ends.
+    bool ending = false;
+    if (p.eased_on)
+      for (long j = at + 1; j < static_cast<long>(decided.size()); ++j) ending = ending || !decided[j];
     on_[k] = on;
     p.level = std::clamp(p.level + (on && !ending ? 1.0 : -1.0) / (blend_ + 1), 0.0, 1.0);
     p.eased_on = on && (p.eased_on || p.level >= 1);
