@@ -23,6 +23,10 @@ void add_train_contacts(CLI::App& app, Cli& cli) {
   cmd->add_option("--hidden", opt->o.hidden, "Channels of the network")->capture_default_str();
   cmd->add_option("--windows", opt->o.windows, "Windows of 60 frames drawn per folder and noise level each epoch")->capture_default_str();
   cmd->add_option("--sigmas", opt->o.sigmas, "Noise levels (the protocol's Gaussian sigma) of the training windows")->delimiter(',')->capture_default_str();
+  cmd->add_option("--correlated-sigmas", opt->o.correlated_sigmas,
+                  "Levels of the protocol's correlated noise (a drift, 0.1 s) also trained on")
+      ->delimiter(',')
+      ->capture_default_str();
   cmd->add_option("--keypoint-scales", opt->o.keypoint_scales,
                   "Also train on the clips as h36m-17 keypoints with the estimator noise at these scales (e.g. 0.5,1,1.5; default none)")
       ->delimiter(',');

@@ -2,7 +2,8 @@
 // numpy reads the foot points of a noisy shared clip, computes the ten channels of
 // feet/contact_features.hpp by their definitions and runs the dilated convolutions of
 // feet/contact_net.hpp on a detector file with random weights; detect_contacts with that detector
-// marks exactly the frames whose numpy logit is positive.
+// marks exactly the frames whose numpy logit is above the file's threshold, once runs and gaps
+// shorter than 0.1 s are cleaned.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -47,7 +48,7 @@ nlohmann::json random_detector(unsigned seed) {
   }
   return {{"format", "mdn-contact-net"}, {"version", 1}, {"channels", kContactFeatures}, {"hidden", H}, {"kernel", K}, {"dilations", {1, 2, 3}},
           {"fps", 30}, {"in_w", random_matrix(rng, H, kContactFeatures, 1.0)}, {"in_b", random_matrix(rng, 1, H, 0.3)[0]}, {"layers", layers},
-          {"out_w", random_matrix(rng, 1, H, 1.0)[0]}, {"out_b", 0.1}};
+          {"out_w", random_matrix(rng, 1, H, 1.0)[0]}, {"out_b", 0.1}, {"threshold", 0.2}};
 }
 
 }  // namespace
@@ -110,8 +111,22 @@ for k in range(P):
     for layer, dil in zip(n['layers'], n['dilations']):
         hh = hh + np.maximum(conv(hh, np.array(layer['w']), np.array(layer['b']), dil), 0)
     z = np.array(n['out_w']) @ hh + n['out_b']
+    on = list(z > n['threshold'])                   # then gaps and runs under 0.1 s (3 frames) cleaned
+    i = 0
+    while i < T:
+        j = i
+        while j < T and on[j] == on[i]: j += 1
+        if not on[i] and i > 0 and j < T and j - i < 3: on[i:j] = [True] * (j - i)
+        i = j
+    i = 0
+    while i < T:
+        j = i
+        while j < T and on[j] == on[i]: j += 1
+        if on[i] and j - i < 3: on[i:j] = [False] * (j - i)
+        i = j
     print(' '.join('%.9g' % t for t in F[k].ravel()))
     print(' '.join('%.9g' % t for t in z))
+    print(' '.join(str(int(t)) for t in on))
 )PY");
   const RunResult r = run_shell("/usr/bin/python3 " + d + "/net.py " + d);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -121,7 +136,7 @@ for k in range(P):
   o.net = &net;
   const FootContacts c = detect_contacts(x, noisy.fps(), up, o, legs);
   std::istringstream in(r.out);
-  long positive = 0;
+  long positive = 0, cleaned = 0;
   for (int k = 0; k < 6; ++k) {
     for (int i = 0; i < kContactFeatures; ++i)
       for (int f = 0; f < x.rows(); ++f) {
@@ -130,18 +145,25 @@ for k in range(P):
         ASSERT_NEAR(features[k](i, f), want, 1e-5 * std::max(1.0, std::abs(want))) << "point " << k << " channel " << i << " frame " << f;
       }
     const Eigen::VectorXf z = net.logits(features[k]);
+    bool near_threshold = false;
     for (int f = 0; f < x.rows(); ++f) {
       double want;
       in >> want;
       ASSERT_NEAR(z(f), want, 1e-3 * std::max(1.0, std::abs(want))) << "point " << k << " frame " << f;
-      if (std::abs(want) > 1e-3) {
-        EXPECT_EQ(c.on[k][f], want > 0) << "point " << k << " frame " << f;
-      }
-      positive += want > 0;
+      near_threshold |= std::abs(want - net.threshold) < 1e-3;
+    }
+    ASSERT_FALSE(near_threshold) << "point " << k << ": a logit at the threshold leaves the decision to rounding";
+    for (int f = 0; f < x.rows(); ++f) {
+      int want;
+      in >> want;
+      EXPECT_EQ(c.on[k][f], want) << "point " << k << " frame " << f;
+      positive += want;
+      cleaned += (z(f) > net.threshold) != (want == 1);
     }
   }
   EXPECT_GT(positive, 0);
   EXPECT_LT(positive, 6 * x.rows());
+  EXPECT_GT(cleaned, 0) << "no short run or gap to clean: the test does not reach the cleaning";
   // The thresholds decide where the detector is turned off, and on the clean clip.
   o.learned = false;
   const FootContacts rule = detect_contacts(x, noisy.fps(), up, o, legs);

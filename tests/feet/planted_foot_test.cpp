@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "mdn/core/forward_kinematics.hpp"
+#include "mdn/feet/contact_features.hpp"
 #include "mdn/feet/contacts.hpp"
 #include "mdn/feet/foot_metrics.hpp"
 #include "mdn/feet/keep_contacts.hpp"
@@ -62,6 +63,40 @@ TEST(FootContacts, FindAShortRunningStanceWithinOneFrame) {
     EXPECT_LE(std::abs(runs[0].first - 45), 1);
     EXPECT_LE(std::abs(runs[0].second - 53), 1);
   }
+}
+
+// A detector that says "in contact" everywhere (its logit is 5 on every frame) shows which clips
+// it decides: not a clean one, but a clean one whose points all drift by 4 cm at 2 Hz (the white
+// noise of a drift is that of a clean clip; no foot of it ever stands).
+TEST(FootContacts, ADriftingClipIsReadByTheDetector) {
+  const Motion m = walk();
+  const FootRig rig = find_foot_rig(m.skeleton());
+  std::vector<int> legs;
+  for (const FootPoint& p : rig.points) legs.push_back(p.leg);
+  ContactNet always;
+  always.channels = kContactFeatures;
+  always.hidden = 1;
+  always.kernel = 1;
+  always.in_w = Eigen::MatrixXf::Zero(1, kContactFeatures);
+  always.in_b = Eigen::VectorXf::Zero(1);
+  always.out_w = Eigen::RowVectorXf::Zero(1);
+  always.out_b = 5;
+  ContactOptions o;
+  o.net = &always;
+  const Eigen::MatrixXd clean = foot_point_positions_mm(m, rig);
+  const FootContacts c = detect_contacts(clean, m.fps(), find_up_axis(m, rig), o, legs);
+  const auto runs = contact_runs(c, 0);  // the thresholds' plant
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_LE(std::abs(runs[0].first - kPlantBegin), 1);
+  EXPECT_LE(std::abs(runs[0].second - kPlantEnd), 1);
+  Eigen::MatrixXd drifting = clean;
+  for (int f = 0; f < drifting.rows(); ++f)
+    for (int col = 0; col < drifting.cols(); ++col) drifting(f, col) += 40 * std::sin(2 * kPi * (2.0 * f / m.fps() + col / 3.0));
+  const FootContacts d = detect_contacts(drifting, m.fps(), find_up_axis(m, rig), o, legs);
+  for (int k = 0; k < d.points(); ++k) EXPECT_EQ(contact_runs(d, k), (std::vector<std::pair<int, int>>{{0, kFrames}})) << rig.points[k].name;
+  always.threshold = 6;  // the file's threshold decides
+  const FootContacts none = detect_contacts(drifting, m.fps(), find_up_axis(m, rig), o, legs);
+  for (int k = 0; k < none.points(); ++k) EXPECT_TRUE(contact_runs(none, k).empty()) << rig.points[k].name;
 }
 
 TEST(KeepContacts, HoldsThePlantedFootOfANoisyCopyWithinOneMillimetre) {

@@ -214,7 +214,7 @@ std::string markdown_table(const EvalTable& t) {
   if (edges)
     s += fmt::format(
         "\nFeet (docs/feet.md): the clean windows skate {:.2f} mm/frame (skating {:.1f}%), with {:.1f}% of foot point-frames in contact; the "
-        "contacts detected on the noisy windows agree with the clean ones on {:.1f}% of point-frames (recall {:.1f}%, precision {:.1f}%).\n",
+        "contacts detected on the noisy windows agree with the clean ones on {:.2f}% of point-frames (recall {:.2f}%, precision {:.2f}%).\n",
         t.clean_feet.skate_mm, 100 * t.clean_feet.skate_ratio, 100 * t.contacts.prevalence(), 100 * t.contacts.agreement(), 100 * t.contacts.recall(),
         100 * t.contacts.precision());
   std::map<int, ContactAgreement> streamed;  // by lookahead: what the streams decided (the same for every method of that lookahead)

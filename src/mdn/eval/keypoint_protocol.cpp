@@ -193,8 +193,8 @@ std::string keypoint_markdown(const KeypointTable& t) {
                      t.rows[0].metrics.clean_bone_std, u, u == "px" ? " (bones foreshorten as the body turns)" : "", t.rows[0].affected);
   if (t.has_feet)
     s += fmt::format("\nFeet (docs/feet.md; the layout's ankles, and toes where it has them): the clean windows skate {:.2f} mm/frame (skating {:.1f}%), with {:.1f}% of foot "
-                     "point-frames in contact; the contacts detected on the noisy windows agree with the clean ones on {:.1f}% of point-frames (recall "
-                     "{:.1f}%, precision {:.1f}%).\n",
+                     "point-frames in contact; the contacts detected on the noisy windows agree with the clean ones on {:.2f}% of point-frames (recall "
+                     "{:.2f}%, precision {:.2f}%).\n",
                      t.clean_feet.skate_mm, 100 * t.clean_feet.skate_ratio, 100 * t.contacts.prevalence(), 100 * t.contacts.agreement(),
                      100 * t.contacts.recall(), 100 * t.contacts.precision());
   for (const auto& [l, a] : t.stream_contacts)

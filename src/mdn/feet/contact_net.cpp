@@ -1,6 +1,7 @@
 #include "mdn/feet/contact_net.hpp"
 
 #include <cstdlib>
+#include <cmath>
 #include <fstream>
 #include <mutex>
 #include <filesystem>
@@ -82,6 +83,8 @@ ContactNet read_contact_net(const std::string& path) {
     }
     n.out_w = vector(j.at("out_w"), n.hidden, "out_w").transpose();
     n.out_b = j.at("out_b").get<float>();
+    n.threshold = j.value("threshold", 0.0f);
+    if (!std::isfinite(n.threshold)) throw std::invalid_argument("threshold is not a number");
     return n;
   } catch (const InputError&) {
     throw;

@@ -6,9 +6,10 @@
 // Contract. The file is JSON: {"format": "mdn-contact-net", "version": 1, "channels", "hidden",
 // "kernel" (odd), "dilations": [...], "fps", and the weights "in_w" (hidden x channels), "in_b",
 // per layer "w" (hidden x hidden x kernel, as torch::nn::Conv1d holds them) and "b", "out_w"
-// (hidden), "out_b"}. The network is x -> in (1x1) -> for each layer h += relu(conv_d(h)), with
-// zero padding (kernel - 1) / 2 * d on both sides -> out (1x1), a logit per frame; a frame is in
-// contact where it is positive. `read_contact_net` throws InputError naming the file on a
+// (hidden), "out_b", and optionally "threshold" (0 where absent)}. The network is x -> in (1x1) ->
+// for each layer h += relu(conv_d(h)), with zero padding (kernel - 1) / 2 * d on both sides -> out
+// (1x1), a logit per frame; a frame is in contact where its logit is above the threshold (which
+// `mdn train-contacts` chooses on its validation windows). `read_contact_net` throws InputError naming the file on a
 // missing, malformed or inconsistent file, or one whose channels are not kContactFeatures.
 #pragma once
 
@@ -29,6 +30,7 @@ struct ContactNet {
   std::vector<Eigen::VectorXf> layer_b;
   Eigen::RowVectorXf out_w;
   float out_b = 0;
+  float threshold = 0;  // a frame is in contact where its logit is above this
 
   /// One logit per frame of `features` (channels x frames).
   Eigen::VectorXf logits(const Eigen::MatrixXf& features) const;

@@ -20,29 +20,12 @@ bool FootContacts::any(int f) const {
 
 namespace {
 
-// Drops runs shorter than n frames after closing gaps shorter than n frames between runs.
-void clean_runs(std::vector<std::uint8_t>& v, int n) {
-  const int T = static_cast<int>(v.size());
-  for (int f = 0; f < T;) {
-    if (v[f]) {
-      ++f;
-      continue;
-    }
-    int e = f;
-    while (e < T && !v[e]) ++e;
-    if (f > 0 && e < T && e - f < n) std::fill(v.begin() + f, v.begin() + e, 1);
-    f = e;
-  }
-  for (const auto& [b, e] : runs_of(v))
-    if (e - b < n) std::fill(v.begin() + b, v.begin() + e, 0);
-}
-
-// Velocities (mm/s) by central differences, one-sided at the ends.
-Eigen::MatrixXd velocities(const Eigen::MatrixXd& x, double fps) {
+// Velocities (mm/s) by central differences over `span` frames each side, one-sided at the ends.
+Eigen::MatrixXd velocities(const Eigen::MatrixXd& x, double fps, Eigen::Index span = 1) {
   const Eigen::Index T = x.rows();
   Eigen::MatrixXd v = Eigen::MatrixXd::Zero(T, x.cols());
   for (Eigen::Index f = 0; f < T; ++f) {
-    const Eigen::Index a = std::max<Eigen::Index>(0, f - 1), b = std::min<Eigen::Index>(T - 1, f + 1);
+    const Eigen::Index a = std::max<Eigen::Index>(0, f - span), b = std::min<Eigen::Index>(T - 1, f + span);
     if (b > a) v.row(f) = (x.row(b) - x.row(a)) * fps / static_cast<double>(b - a);
   }
   return v;
@@ -60,6 +43,22 @@ double quantile(std::vector<double> v, double q) {
   return v[k];
 }
 
+// The lowest speed some point keeps on a tenth of the frames, by differences over a fifteenth of a
+// second (so that a clean clip's white noise reads the same at any rate).
+double stillest_speed_mm_s(const Eigen::MatrixXd& x, double fps) {
+  const Eigen::MatrixXd v = velocities(x, fps, std::max<Eigen::Index>(1, std::lround(fps / 30)));
+  double lowest = 0;
+  for (Eigen::Index k = 0; k < x.cols() / 3; ++k) {
+    std::vector<double> speed(x.rows());
+    for (Eigen::Index f = 0; f < x.rows(); ++f) speed[f] = v.block<1, 3>(f, 3 * k).norm();
+    const double q = quantile(speed, 0.1);
+    lowest = k == 0 ? q : std::min(lowest, q);
+  }
+  return lowest;
+}
+
+int min_run_frames(const ContactOptions& o, double fps) { return std::max(1, static_cast<int>(o.min_run_s * fps + 0.5)); }
+
 // Positions resampled linearly from `fps` to `to_fps` (the same matrix when the rates agree).
 Eigen::MatrixXd resampled(const Eigen::MatrixXd& x, double fps, double to_fps) {
   if (std::abs(fps - to_fps) < 1e-9 || x.rows() < 2) return x;
@@ -76,14 +75,15 @@ Eigen::MatrixXd resampled(const Eigen::MatrixXd& x, double fps, double to_fps) {
 
 // The learned detector's contacts of every point, read back at the clip's own frames.
 std::vector<std::vector<std::uint8_t>> learned_contacts(const ContactNet& net, const Eigen::MatrixXd& positions, double fps, UpAxis up,
-                                                        const std::vector<int>& point_leg) {
+                                                        const std::vector<int>& point_leg, int min_run) {
   const Eigen::MatrixXd x = resampled(positions, fps, net.fps);
   const auto features = contact_features(x, point_leg, up);
   const Eigen::Index T = positions.rows(), n = x.rows();
   std::vector<std::vector<std::uint8_t>> on(features.size(), std::vector<std::uint8_t>(T, 0));
   for (size_t k = 0; k < features.size(); ++k) {
     const Eigen::VectorXf z = net.logits(features[k]);
-    for (Eigen::Index f = 0; f < T; ++f) on[k][f] = z(std::min<Eigen::Index>(n - 1, std::lround(static_cast<double>(f) * net.fps / fps))) > 0;
+    for (Eigen::Index f = 0; f < T; ++f) on[k][f] = z(std::min<Eigen::Index>(n - 1, std::lround(static_cast<double>(f) * net.fps / fps))) > net.threshold;
+    drop_short_runs(on[k], min_run);
   }
   return on;
 }
@@ -97,7 +97,7 @@ FootContacts detect_contacts(const Eigen::MatrixXd& positions, double fps, UpAxi
   c.frames = static_cast<int>(positions.rows());
   const int P = static_cast<int>(positions.cols() / 3), T = c.frames;
   if (T == 0 || P == 0) return c;
-  const bool noisy = coordinate_jitter_mm(positions) > o.noisy_jitter_mm;
+  const bool noisy = coordinate_jitter_mm(positions) > o.noisy_jitter_mm || stillest_speed_mm_s(positions, fps) > o.still_speed_mm_s;
   const double sigma = (noisy ? o.smooth_s : o.clean_smooth_s) * fps;
   const ContactNet* net = o.learned && noisy && static_cast<int>(point_leg.size()) == P ? (o.net ? o.net : shipped_contact_net()) : nullptr;
   if (net && net->channels != kContactFeatures) throw std::invalid_argument("detect_contacts: the contact detector reads " + std::to_string(net->channels) + " channels, not " + std::to_string(kContactFeatures));
@@ -114,7 +114,7 @@ FootContacts detect_contacts(const Eigen::MatrixXd& positions, double fps, UpAxi
     c.floor_mm[k] = quantile(h, o.floor_quantile);
     if (net) continue;
     for (int f = 0; f < T; ++f) c.on[k][f] = still(sv, k, f, h[f] - c.floor_mm[k], o);
-    clean_runs(c.on[k], std::max(1, static_cast<int>(o.min_run_s * fps + 0.5)));
+    drop_short_runs(c.on[k], min_run_frames(o, fps));
     // Smoothing shrinks a run by about its width. On a clean clip each edge moves outwards, up to
     // 3 sigma, while the raw point is still and low; on a noisy one, where the raw point cannot
     // tell, by 2/3 sigma (the shrink measured on the validation splits, docs/feet.md).
@@ -126,7 +126,7 @@ FootContacts detect_contacts(const Eigen::MatrixXd& positions, double fps, UpAxi
       for (int f = b; f < std::min(T, b + reach) && !on[f] && grow(f); ++f) on[f] = 1;
     }
   }
-  if (net) c.on = learned_contacts(*net, positions, fps, up, point_leg);
+  if (net) c.on = learned_contacts(*net, positions, fps, up, point_leg, min_run_frames(o, fps));
   c.ground_mm = *std::min_element(c.floor_mm.begin(), c.floor_mm.end());
   return c;
 }

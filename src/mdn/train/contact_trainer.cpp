@@ -14,12 +14,14 @@
 #include "mdn/eval/keypoints_from_motion.hpp"
 #include "mdn/eval/protocol.hpp"
 #include "mdn/feet/contact_features.hpp"
+#include "mdn/feet/contacts.hpp"
 #include "mdn/noise/keypoint_noise.hpp"
 #include "mdn/io/atomic_file.hpp"
 #include "mdn/io/input_error.hpp"
 #include "mdn/nn/torch_threads.hpp"
 #include "mdn/train/checkpoint.hpp"
 #include "mdn/util/progress.hpp"
+#include "mdn/util/runs.hpp"
 
 namespace mdn {
 
@@ -95,10 +97,11 @@ struct Batch {
 };
 
 void add_windows(Batch& b, const Folder& folder, const std::vector<DatasetClip>& clips, int windows, double sigma, unsigned long long seed,
-                 bool with_clean) {
+                 bool with_clean, NoiseKind kind = NoiseKind::Gaussian) {
   WindowSetSpec spec;
   spec.windows = windows;
   spec.seed = seed;
+  spec.noise.kind = kind;
   spec.noise.sigma = sigma;
   spec.noise.space = folder.space;
   spec.noisy_contacts = false;  // the detector's own inputs are made here
@@ -141,13 +144,35 @@ void add_keypoint_windows(Batch& b, const std::vector<DatasetClip>& clips, int w
   }
 }
 
-double disagreement(ContactTcn& net, const Batch& b) {
+// The decision thresholds tried on the validation windows.
+std::vector<float> candidate_thresholds() {
+  std::vector<float> t;
+  for (int i = -8; i <= 8; ++i) t.push_back(0.125f * static_cast<float>(i));
+  return t;
+}
+
+// Per threshold, the share of validation point-frames where the detector, its decisions cleaned as
+// detect_contacts cleans them (runs and gaps under `min_run` frames), agrees with the labels.
+std::vector<double> agreements(ContactTcn& net, const Batch& b, const std::vector<float>& thresholds, int min_run) {
   torch::NoGradGuard ng;
   net->eval();
-  const auto pred = net->forward(b.inputs()) > 0;
-  const double d = (pred != (b.targets() > 0.5)).to(torch::kDouble).mean().item<double>();
+  const torch::Tensor z = net->forward(b.inputs()).contiguous();
   net->train();
-  return d;
+  const int T = b.frames();
+  std::vector<long> agree(thresholds.size(), 0);
+  std::vector<std::uint8_t> on(T);
+  for (long r = 0; r < b.rows; ++r) {
+    const float* logits = z.data_ptr<float>() + r * T;
+    const float* label = b.y.data() + r * T;
+    for (size_t i = 0; i < thresholds.size(); ++i) {
+      for (int f = 0; f < T; ++f) on[f] = logits[f] > thresholds[i];
+      drop_short_runs(on, min_run);
+      for (int f = 0; f < T; ++f) agree[i] += on[f] == (label[f] > 0.5f);
+    }
+  }
+  std::vector<double> a;
+  for (long n : agree) a.push_back(b.rows ? static_cast<double>(n) / static_cast<double>(b.rows * T) : 1.0);
+  return a;
 }
 
 }  // namespace
@@ -176,6 +201,11 @@ ContactTrainResult train_contact_detector(const ContactTrainOptions& o) {
     add_windows(validation[i], folders[i], folders[i].clips.validation, o.validation_windows, o.validation_sigma, o.seed * 7919 + 5, false);
     validation_names.push_back(folders[i].path);
   }
+  // Windows with correlated noise are reported, not part of the objective.
+  std::vector<Batch> drift_validation(o.correlated_sigmas.empty() ? 0 : folders.size());
+  for (size_t i = 0; i < drift_validation.size(); ++i)
+    add_windows(drift_validation[i], folders[i], folders[i].clips.validation, o.validation_windows, o.validation_sigma, o.seed * 7919 + 7, false,
+                NoiseKind::Correlated);
   if (!o.keypoint_scales.empty())
     for (size_t i = 0; i < folders.size(); ++i) {
       validation.emplace_back();
@@ -183,6 +213,8 @@ ContactTrainResult train_contact_detector(const ContactTrainOptions& o) {
       validation_names.push_back(folders[i].path + " keypoints");
     }
 
+  const std::vector<float> thresholds = candidate_thresholds();
+  const int min_run = std::max(1, static_cast<int>(ContactOptions{}.min_run_s * kContactNetFps + 0.5));
   ContactTcn net(o.hidden);
   torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(o.lr));
   const std::string ckpt = !o.checkpoints.empty() ? o.checkpoints : std::filesystem::path(o.out).replace_extension(".ckpt").string();
@@ -195,13 +227,17 @@ ContactTrainResult train_contact_detector(const ContactTrainOptions& o) {
     int64_t n = 0;
     for (auto& p : net->parameters()) n += p.numel();
     bar.log(fmt::format("train-contacts: {} parameters, {} folders, {} windows per folder and noise level ({} levels) per epoch, batch {}", n,
-                        folders.size(), o.windows, o.sigmas.size(), o.batch));
+                        folders.size(), o.windows, o.sigmas.size() + o.correlated_sigmas.size(), o.batch));
   }
   for (int epoch = run.start_epoch; epoch < o.epochs; ++epoch) {
     Batch train;
     for (size_t i = 0; i < folders.size(); ++i)
       for (size_t s = 0; s < o.sigmas.size(); ++s)
         add_windows(train, folders[i], folders[i].clips.train, o.windows, o.sigmas[s], (o.seed * 1000 + epoch) * 1000 + i * 31 + s, true);
+    for (size_t i = 0; i < folders.size(); ++i)
+      for (size_t s = 0; s < o.correlated_sigmas.size(); ++s)
+        add_windows(train, folders[i], folders[i].clips.train, o.windows, o.correlated_sigmas[s], (o.seed * 1000 + epoch) * 1000 + i * 31 + 200 + s, false,
+                    NoiseKind::Correlated);
     for (size_t i = 0; i < folders.size(); ++i)
       for (size_t s = 0; s < o.keypoint_scales.size(); ++s)
         add_keypoint_windows(train, folders[i].clips.train, o.windows, o.keypoint_scales[s], (o.seed * 1000 + epoch) * 1000 + i * 31 + 500 + s, true);
@@ -220,15 +256,29 @@ ContactTrainResult train_contact_detector(const ContactTrainOptions& o) {
       loss_sum += loss.item<double>();
       if (s % 50 == 0) bar.update(kTicks * epoch + kTicks * s / steps, fmt::format("epoch {} step {}/{} loss {:.4f}", epoch + 1, s + 1, steps, loss_sum / (s + 1)));
     }
-    double objective = 0;
+    // The threshold is the one of the best mean agreement over the folders (ties: nearest 0).
+    std::vector<std::vector<double>> per_threshold;
+    for (const Batch& v : validation) per_threshold.push_back(agreements(net, v, thresholds, min_run));
+    size_t best_t = 0;
+    double best_mean = -1;
+    for (size_t t = 0; t < thresholds.size(); ++t) {
+      double mean = 0;
+      for (const auto& a : per_threshold) mean += a[t] / static_cast<double>(per_threshold.size());
+      if (mean > best_mean + 1e-12 || (std::abs(mean - best_mean) <= 1e-12 && std::abs(thresholds[t]) < std::abs(thresholds[best_t]))) best_mean = mean, best_t = t;
+    }
+    const double objective = 1 - best_mean;
     nlohmann::json per_folder = nlohmann::json::array();
     std::string line;
     for (size_t i = 0; i < validation.size(); ++i) {
-      const double d = disagreement(net, validation[i]);
-      objective += d / static_cast<double>(validation.size());
-      per_folder.push_back({{"folder", validation_names[i]}, {"val_agreement", 1 - d}});
-      line += fmt::format("  {} {:.2f}%", std::filesystem::path(validation_names[i]).filename().string(), 100 * (1 - d));
+      per_folder.push_back({{"folder", validation_names[i]}, {"val_agreement", per_threshold[i][best_t]}});
+      line += fmt::format("  {} {:.2f}%", std::filesystem::path(validation_names[i]).filename().string(), 100 * per_threshold[i][best_t]);
     }
+    for (size_t i = 0; i < drift_validation.size(); ++i) {
+      const double a = agreements(net, drift_validation[i], {thresholds[best_t]}, min_run)[0];
+      per_folder.push_back({{"folder", validation_names[i] + " correlated"}, {"val_agreement", a}});
+      line += fmt::format("  {} correlated {:.2f}%", std::filesystem::path(validation_names[i]).filename().string(), 100 * a);
+    }
+    line += fmt::format("  (threshold {:g})", thresholds[best_t]);
     const bool improved = run.record(epoch, objective);
     const double seconds = run.seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     run.history.push_back({{"epoch", epoch + 1}, {"loss", loss_sum / steps}, {"val_objective", objective}, {"validation", per_folder}});
@@ -236,7 +286,9 @@ ContactTrainResult train_contact_detector(const ContactTrainOptions& o) {
     bar.log(fmt::format("epoch {:3d}  loss {:.4f}  | val agreement{}{}", epoch + 1, loss_sum / steps, line, improved ? " *" : ""));
     if (improved) {
       nlohmann::json j = net_json(net, o.hidden);
-      j["training"] = {{"command", o.command_line}, {"epochs", o.epochs}, {"best_epoch", run.best_epoch}, {"windows", o.windows}, {"sigmas", o.sigmas}, {"keypoint_scales", o.keypoint_scales},
+      j["threshold"] = thresholds[best_t];
+      j["training"] = {{"command", o.command_line}, {"epochs", o.epochs}, {"best_epoch", run.best_epoch}, {"windows", o.windows}, {"sigmas", o.sigmas}, {"correlated_sigmas", o.correlated_sigmas},
+                       {"keypoint_scales", o.keypoint_scales},
                        {"batch", o.batch}, {"lr", o.lr}, {"seed", o.seed}, {"data", o.data}, {"validation", per_folder},
                        {"validation_sigma", o.validation_sigma}, {"validation_windows", o.validation_windows}, {"training_seconds", seconds}};
       write_file_atomically(o.out, j.dump() + "\n");

@@ -4,12 +4,16 @@
 // split as `mdn eval` splits it (eval/evaluation.hpp: PROTOCOL.md for the shared data, a
 // validation fraction by file for a user's own). Each epoch draws, per folder and per noise level
 // of `sigmas`, `windows` windows of 60 frames from the training clips with the protocol's noise
-// (eval/protocol.hpp, seeds from `seed` and the epoch), and trains on the features of the noisy
+// (eval/protocol.hpp, seeds from `seed` and the epoch), and per level of `correlated_sigmas` as
+// many with the protocol's correlated noise (a drift), and trains on the features of the noisy
 // windows and of the clean ones against the contacts the thresholds detect on the clean windows
 // (feet/contacts.hpp), binary cross-entropy, Adam, a cosine schedule from `lr`, in batches of
 // `batch` foot points. Validation: `validation_windows` windows of each folder's validation
 // clips at `validation_sigma` (fixed seed); the objective is the mean over folders of the share
-// of point-frames where the detector and the clean detection disagree. With `keypoint_scales`,
+// of point-frames where the detector, its decisions cleaned as detect_contacts cleans them, and
+// the clean detection disagree, at the decision threshold (-1 to 1 by 1/8) that makes it least,
+// written into the file. Correlated-noise validation windows at `validation_sigma` are reported
+// beside it when `correlated_sigmas` is not empty. With `keypoint_scales`,
 // each epoch also draws, per folder and scale, `windows` windows of the training clips as h36m-17
 // keypoint tracks (eval/keypoints_from_motion.hpp) with the estimator noise at that scale
 // (noise/keypoint_noise.hpp; missing points filled as detect_contacts fills them), labelled by the
@@ -32,6 +36,7 @@ struct ContactTrainOptions {
   std::string checkpoints;
   int epochs = 12, hidden = 48, windows = 2000, batch = 256;
   std::vector<double> sigmas = {0.03, 0.06, 0.1, 0.15, 0.2};
+  std::vector<double> correlated_sigmas = {0.05, 0.1};  // correlated noise (the protocol's, 0.1 s) also trained on
   std::vector<double> keypoint_scales;  // estimator keypoint noise levels also trained on (none by default)
   double lr = 3e-3;
   int validation_windows = 500;
