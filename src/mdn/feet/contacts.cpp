@@ -97,9 +97,11 @@ FootContacts detect_contacts(const Eigen::MatrixXd& positions, double fps, UpAxi
   c.frames = static_cast<int>(positions.rows());
   const int P = static_cast<int>(positions.cols() / 3), T = c.frames;
   if (T == 0 || P == 0) return c;
-  const bool noisy = coordinate_jitter_mm(positions) > o.noisy_jitter_mm || stillest_speed_mm_s(positions, fps) > o.still_speed_mm_s;
-  const double sigma = (noisy ? o.smooth_s : o.clean_smooth_s) * fps;
-  const ContactNet* net = o.learned && noisy && static_cast<int>(point_leg.size()) == P ? (o.net ? o.net : shipped_contact_net()) : nullptr;
+  const bool noisy = coordinate_jitter_mm(positions) > o.noisy_jitter_mm;
+  const bool learned = o.learned && static_cast<int>(point_leg.size()) == P;
+  const bool drifting = learned && !noisy && stillest_speed_mm_s(positions, fps) > o.still_speed_mm_s;
+  const ContactNet* net = learned && (noisy || drifting) ? (o.net ? o.net : shipped_contact_net()) : nullptr;
+  const double sigma = (noisy || net ? o.smooth_s : o.clean_smooth_s) * fps;
   if (net && net->channels != kContactFeatures) throw std::invalid_argument("detect_contacts: the contact detector reads " + std::to_string(net->channels) + " channels, not " + std::to_string(kContactFeatures));
   const Eigen::MatrixXd s = sigma > 0.05 ? gaussian_filter(positions, sigma) : positions;  // the floors read it either way
   // Velocities are smoothed themselves (not differentiated after smoothing), so that the

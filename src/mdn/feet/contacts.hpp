@@ -1,26 +1,27 @@
 // Foot contacts: which foot points touch the ground, frame by frame, from their heights and speeds.
 //
-// Contract. `positions` is frames x (3 * points) in mm (feet/foot_rig.hpp). A clip is noisy when
-// the white-noise level of its coordinates (the median absolute third difference / (0.6745 sqrt
-// 20)) is above `noisy_jitter_mm`, or when it drifts: no point is slower than `still_speed_mm_s`
-// (by differences over 1/15 s) on a tenth of its frames, where a clean clip always has a foot that
-// stands. Each coordinate is first smoothed by a Gaussian (filters/gaussian_filter.hpp) of
-// `smooth_s` seconds on a noisy clip and of `clean_smooth_s` on a clean one: enough to read a noisy
-// clip, and little enough on a clean one that a running foot's short stance is not blurred into
-// the swing around it. A point's floor is the `floor_quantile` of its smoothed height over the
-// clip (its height when it stands on the ground: an ankle stands higher than a toe tip); the
-// ground is the lowest floor. A point is in contact on frame f when its smoothed height is within
-// `height_mm` of its floor and its speed (3D, central differences smoothed by the same Gaussian)
-// is below `speed_mm_s`. Runs shorter than `min_run_s` are dropped and gaps shorter than it
-// closed. Smoothing shrinks each run by about the kernel's width, so its edges are then moved
+// Contract. `positions` is frames x (3 * points) in mm (feet/foot_rig.hpp). Each coordinate is
+// first smoothed by a Gaussian (filters/gaussian_filter.hpp) of `smooth_s` seconds on a noisy
+// clip (the white-noise level of its coordinates, the median absolute third difference /
+// (0.6745 sqrt 20), above `noisy_jitter_mm`) and of `clean_smooth_s` on a clean one: enough to
+// read a noisy clip, and little enough on a clean one that a running foot's short stance is not
+// blurred into the swing around it. A point's floor is the `floor_quantile` of its smoothed height
+// over the clip (its height when it stands on the ground: an ankle stands higher than a toe tip);
+// the ground is the lowest floor. A point is in contact on frame f when its smoothed height is
+// within `height_mm` of its floor and its speed (3D, central differences smoothed by the same
+// Gaussian) is below `speed_mm_s`. Runs shorter than `min_run_s` are dropped and gaps shorter than
+// it closed. Smoothing shrinks each run by about the kernel's width, so its edges are then moved
 // back: on a clean clip outwards, up to 3 sigma, while the raw point is low and slow by the same
 // test, which puts an abrupt plant's edges on its frames; on a noisy clip by 2/3 sigma. Defaults
 // were chosen on the validation splits (docs/feet.md).
-// On a noisy clip, where the legs of the points are known and a learned detector is at hand
-// (`net`, else the shipped one: feet/contact_net.hpp), the detector decides each frame instead of
-// the thresholds, on the positions resampled linearly to its rate and read back at the nearest
-// of its frames, its runs and gaps shorter than `min_run_s` cleaned as the thresholds' are;
-// `learned = false` keeps the thresholds. The floors are the rule's either way.
+// Where the legs of the points are known and a learned detector is at hand (`net`, else the
+// shipped one: feet/contact_net.hpp), it decides each frame instead of the thresholds on a noisy
+// clip and on a drifting one (no point slower than `still_speed_mm_s`, by differences over
+// 1/15 s, on a tenth of its frames: a clean clip always has a foot that stands, and a drift's
+// white-noise level is that of a clean clip), on the positions resampled linearly to its rate and
+// read back at the nearest of its frames, its runs and gaps shorter than `min_run_s` cleaned as
+// the thresholds' are; `learned = false` keeps the thresholds. The floors are the rule's either
+// way, smoothed as on a noisy clip where the detector decides.
 #pragma once
 
 #include <cstdint>
@@ -41,7 +42,7 @@ struct ContactOptions {
   double min_run_s = 0.1;
   double floor_quantile = 0.05;
   double noisy_jitter_mm = 10;    // white-noise level above which a clip counts as noisy
-  double still_speed_mm_s = 150;  // or when no point is slower than this on a tenth of its frames (drift)
+  double still_speed_mm_s = 150;  // no point slower than this on a tenth of the frames: a drift, for the detector
   bool learned = true;
   const ContactNet* net = nullptr;  // nullptr: shipped_contact_net()
 };
