@@ -244,7 +244,7 @@ TEST(KeepContactsCli, TheStreamPinsTheFeetOf3DKeypointLines) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = nlohmann::json::parse(read_text(d + "/eval.json"))["rows"];
   ASSERT_EQ(rows.size(), 3u);
-  // Measured 7.88 -> 5.63 mm/frame (0.71x; the offline pins on this clip: 0.4x): the stream's
+  // Measured 7.88 -> 6.03 mm/frame (0.77x; 5.63 with the detector of 2026-12-22; the offline pins on this clip: 0.4x): the stream's
   // contacts, decided with two frames of future on drifting points, find fewer plants (docs/feet.md).
   EXPECT_LT(rows[2]["foot_skate_mm"].get<double>(), 0.85 * rows[1]["foot_skate_mm"].get<double>());
   const auto worst_frame = [&](const Keypoints& e) {

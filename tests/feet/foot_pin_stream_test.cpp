@@ -37,7 +37,7 @@ TEST(FootPinStream, HoldsThePlantedFootOfANoisyCopyOnceEasedOn) {
       if (x < kPlantEnd && y > kPlantBegin) a = x, b = y;
     ASSERT_GE(a, 0);
     // Decided with `lookahead` frames of future, the run starts later than the offline detection's
-    // (measured 7 and 3 frames late at lookahead 0 and 2) and ends a few frames late (5-6).
+    // (measured 5 and 3 frames late at lookahead 0 and 2) and ends a few frames late (5 and 3).
     EXPECT_GE(a, kPlantBegin - 3);
     EXPECT_LE(a, kPlantBegin + 10);
     EXPECT_GE(b, kPlantEnd - 3);

@@ -5,6 +5,7 @@
 // validates on them too; bad options and folders exit 2.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -41,6 +42,8 @@ TEST(ContactTraining, AStoppedRunResumesToTheUninterruptedCurveAndItsDetectorDet
   const nlohmann::json j = nlohmann::json::parse(read_text(out + "/stopped.json"));
   EXPECT_EQ(j.at("hidden"), 8);
   EXPECT_GE(j.at("training").at("best_epoch").get<int>(), 1);
+  EXPECT_LE(std::abs(j.at("threshold").get<double>()), 1.0);  // chosen on its validation windows
+  EXPECT_EQ(j.at("training").at("correlated_sigmas"), nlohmann::json::array({0.05, 0.1}));
   const ContactNet net = read_contact_net(out + "/stopped.json");
 
   // Its detection on a noisy clip of the test split is its own, not the thresholds'.
@@ -70,9 +73,11 @@ TEST(ContactTraining, KeypointWindowsAreTrainedAndValidatedOn) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json plain = nlohmann::json::parse(read_text(out + "/plain.json")), kp = nlohmann::json::parse(read_text(out + "/kp.json"));
   const auto& validation = kp.at("training").at("validation");
-  ASSERT_EQ(validation.size(), 2u);
+  ASSERT_EQ(validation.size(), 3u);  // the objective's two, then the correlated noise's, reported
   EXPECT_EQ(validation[1].at("folder").get<std::string>(), d + " keypoints");
   EXPECT_GT(validation[1].at("val_agreement").get<double>(), 0.5);
+  EXPECT_EQ(validation[2].at("folder").get<std::string>(), d + " correlated");
+  EXPECT_GT(validation[2].at("val_agreement").get<double>(), 0.5);
   EXPECT_EQ(kp.at("training").at("keypoint_scales"), nlohmann::json::array({1.0}));
   EXPECT_NE(kp.at("in_w"), plain.at("in_w"));  // the same seed: the keypoint windows changed what it learned
   args.back() = "0";
