@@ -84,6 +84,12 @@ TEST(ContactTraining, KeypointWindowsAreTrainedAndValidatedOn) {
   const RunResult bad = run_mdn(args);
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--keypoint-scales"), std::string::npos) << bad.err;
+  auto drift = contact_args(d, out + "/bad.json", 1);
+  drift.insert(drift.end(), {"--correlated-sigmas", "0.1,-1"});
+  const RunResult bad_drift = run_mdn(drift);
+  EXPECT_EQ(bad_drift.exit_code, 2);
+  EXPECT_NE(bad_drift.err.find("--correlated-sigmas"), std::string::npos) << bad_drift.err;
+  EXPECT_FALSE(std::filesystem::exists(out + "/bad.json"));
 }
 
 TEST(ContactTraining, BadOptionsExitWithCode2) {

@@ -184,6 +184,8 @@ ContactTrainResult train_contact_detector(const ContactTrainOptions& o) {
   if (o.epochs < 1 || o.windows < 1 || o.batch < 1 || o.hidden < 1) throw InputError("--epochs", "epochs, windows, batch and hidden must be positive");
   for (double k : o.keypoint_scales)
     if (!(k > 0)) throw InputError("--keypoint-scales", fmt::format("expected scales above 0, found {}", k));
+  for (double c : o.correlated_sigmas)
+    if (!(c > 0)) throw InputError("--correlated-sigmas", fmt::format("expected levels above 0, found {}", c));
   set_torch_threads(o.threads);
   torch::manual_seed(o.seed);
   std::vector<Folder> folders;
