@@ -57,8 +57,6 @@ double stillest_speed_mm_s(const Eigen::MatrixXd& x, double fps) {
   return lowest;
 }
 
-int min_run_frames(const ContactOptions& o, double fps) { return std::max(1, static_cast<int>(o.min_run_s * fps + 0.5)); }
-
 // Positions resampled linearly from `fps` to `to_fps` (the same matrix when the rates agree).
 Eigen::MatrixXd resampled(const Eigen::MatrixXd& x, double fps, double to_fps) {
   if (std::abs(fps - to_fps) < 1e-9 || x.rows() < 2) return x;
@@ -89,6 +87,8 @@ std::vector<std::vector<std::uint8_t>> learned_contacts(const ContactNet& net, c
 }
 
 }  // namespace
+
+int min_run_frames(const ContactOptions& o, double fps) { return std::max(1, static_cast<int>(o.min_run_s * fps + 0.5)); }
 
 FootContacts detect_contacts(const Eigen::MatrixXd& positions, double fps, UpAxis up, const ContactOptions& o, const std::vector<int>& point_leg) {
   if (positions.cols() % 3) throw std::invalid_argument("detect_contacts: positions must have 3 columns per point");

@@ -57,6 +57,9 @@ struct FootContacts {
   bool any(int f) const;                       // some point in contact on frame f
 };
 
+/// `min_run_s` in frames at `fps` (at least 1): the shortest run, and gap, that contacts keep.
+int min_run_frames(const ContactOptions& options, double fps);
+
 /// `point_leg`: the leg of each point (FootPoint::leg); empty, the thresholds decide.
 FootContacts detect_contacts(const Eigen::MatrixXd& positions, double fps, UpAxis up, const ContactOptions& options = {},
                              const std::vector<int>& point_leg = {});

@@ -216,7 +216,7 @@ ContactTrainResult train_contact_detector(const ContactTrainOptions& o) {
     }
 
   const std::vector<float> thresholds = candidate_thresholds();
-  const int min_run = std::max(1, static_cast<int>(ContactOptions{}.min_run_s * kContactNetFps + 0.5));
+  const int min_run = min_run_frames(ContactOptions{}, kContactNetFps);
   ContactTcn net(o.hidden);
   torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(o.lr));
   const std::string ckpt = !o.checkpoints.empty() ? o.checkpoints : std::filesystem::path(o.out).replace_extension(".ckpt").string();
