@@ -57,7 +57,7 @@ nlohmann::json summary_json(const Cli& cli, const BatchFlags& b, const std::vect
                               {"skate_before_mm", p->skate_before_mm},
                               {"skate_after_mm", p->skate_after_mm},
                               {"leg_frames_pinned", p->frames_pinned},
-                              {"held_out_of_reach", p->held_short},
+                              {"held_short", p->held_short},
                               {"max_shortfall_mm", p->max_shortfall_mm}};
     } else if (o.status == "skipped") {
       ++skipped;

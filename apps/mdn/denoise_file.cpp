@@ -38,7 +38,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 std::string pins_line(const KeepContactsReport& p) {
   return fmt::format("keep-contacts: {} foot points, in contact on {:.0f}% of their frames; foot skate there {:.2f} -> {:.2f} mm/frame{}",
                      p.points, p.point_frames ? 100.0 * p.contact_frames / p.point_frames : 0.0, p.skate_before_mm, p.skate_after_mm,
-                     p.held_short ? fmt::format("; on {} of {} pinned leg-frames a held foot could not reach its pin (short by up to {:.0f} mm)",
+                     p.held_short ? fmt::format("; on {} of {} pinned leg-frames a held foot stood off its pin (short by up to {:.0f} mm: the leg too short or nearly straight)",
                                                 p.held_short, p.frames_pinned, p.max_shortfall_mm)
                                   : "");
 }

@@ -36,9 +36,13 @@ PinTrack pin_track(const FootContacts& c, int k, const Eigen::MatrixXd& pos, dou
 }
 
 // Knee angle changes (frames x legs), smoothed over time: the least squares of
-// sum_f u_f (x_f - change_f)^2 + mu sum_f (x_{f-1} - 2 x_f + x_{f+1})^2, where u is 1e4 on frames
-// where a point of the leg is fully held (so that a held foot stays on its pin) and 1 elsewhere.
-Eigen::MatrixXd smooth_knee_changes(const Eigen::MatrixXd& change, const std::vector<std::vector<std::uint8_t>>& held, double mu) {
+// sum_f u_f (x_f - change_f)^2 + mu sum_f (x_{f-1} - 2 x_f + x_{f+1})^2, where u is 1 except on
+// frames where a point of the leg is fully held. There u_f (x_f - change_f)^2 is the held ankle's
+// miss in mm squared (u_f the square of `ankle_mm_per_radian`, at least 1), so that a held foot
+// stays on its pin while a nearly straight knee, which moves the ankle little per radian, is
+// smoothed like a free one.
+Eigen::MatrixXd smooth_knee_changes(const Eigen::MatrixXd& change, const std::vector<std::vector<std::uint8_t>>& held,
+                                    const Eigen::MatrixXd& ankle_mm_per_radian, double mu) {
   const int T = static_cast<int>(change.rows());
   Eigen::MatrixXd out = change;
   if (T < 3 || mu <= 0) return out;
@@ -53,7 +57,7 @@ Eigen::MatrixXd smooth_knee_changes(const Eigen::MatrixXd& change, const std::ve
       f[r - 1] += mu;
     }
     for (int t = 0; t < T; ++t) {
-      const double u = held[l][t] ? 1e4 : 1.0;
+      const double u = held[l][t] ? std::max(1.0, ankle_mm_per_radian(t, l) * ankle_mm_per_radian(t, l)) : 1.0;
       d[t] += u;
       rhs[t] = u * change(t, l);
     }
@@ -64,7 +68,8 @@ Eigen::MatrixXd smooth_knee_changes(const Eigen::MatrixXd& change, const std::ve
 }
 
 // The pins of either kind of clip: `pos` its foot points (mm), `unit` mm per unit of the clip,
-// `asked(f, weight, pin, now)` the knee changes frame f's targets ask for, `pin(out, f, weight,
+// `asked(f, weight, pin, now, ankle_per_radian)` the knee changes frame f's targets ask for (and
+// how far each ankle moves per radian, file units), `pin(out, f, weight,
 // pin, now, knee)` one frame pinned, `positions(out)` the result's foot points (mm).
 template <class Clip, class Asked, class PinFrame, class Positions>
 Clip pinned(const Clip& est, int T, double fps, const FootRig& rig, const FootContacts& c, const Eigen::MatrixXd& pos, double unit, double blend_s,
@@ -85,17 +90,18 @@ Clip pinned(const Clip& est, int T, double fps, const FootRig& rig, const FootCo
       if (p.weight[f] > 0) return true;
     return false;
   };
-  Eigen::MatrixXd change = Eigen::MatrixXd::Zero(T, L);
+  Eigen::MatrixXd change = Eigen::MatrixXd::Zero(T, L), ankle_mm_per_radian = Eigen::MatrixXd::Zero(T, L);
+  std::vector<double> per_radian;
   std::vector<std::vector<std::uint8_t>> held(L, std::vector<std::uint8_t>(T, 0));
   for (int f = 0; f < T; ++f) {
     if (!any_weight(f)) continue;
     pins_of(f);
-    const std::vector<double> a = asked(f, weight, pin, Eigen::RowVectorXd(pos.row(f) / unit));
-    for (int l = 0; l < L; ++l) change(f, l) = a[l];
+    const std::vector<double> a = asked(f, weight, pin, Eigen::RowVectorXd(pos.row(f) / unit), &per_radian);
+    for (int l = 0; l < L; ++l) change(f, l) = a[l], ankle_mm_per_radian(f, l) = per_radian[l] * unit;
   }
   for (int k = 0; k < c.points(); ++k)
     for (int f = 0; f < T; ++f) held[rig.points[k].leg][f] |= pins[k].weight[f] >= 1;
-  const Eigen::MatrixXd smooth = smooth_knee_changes(change, held, std::pow(knee_smooth_s * fps, 4));
+  const Eigen::MatrixXd smooth = smooth_knee_changes(change, held, ankle_mm_per_radian, std::pow(knee_smooth_s * fps, 4));
   Clip out = est;
   KeepContactsReport rep;
   std::vector<double> knee(L);
@@ -135,7 +141,9 @@ Motion keep_contacts(const Motion& est, const FootRig& rig, const FootContacts& 
   const double unit = est.skeleton().unit_mm() > 0 ? est.skeleton().unit_mm() : 1.0;
   return pinned(
       est, est.num_frames(), est.fps(), rig, c, foot_point_positions_mm(est, rig), unit, blend_s, report, knee_smooth_s,
-      [&](int f, const std::vector<double>& w, const std::vector<Vec3>& p, const Eigen::RowVectorXd& now) { return asked_knee_changes(est, f, rig, w, p, now); },
+      [&](int f, const std::vector<double>& w, const std::vector<Vec3>& p, const Eigen::RowVectorXd& now, std::vector<double>* per_radian) {
+        return asked_knee_changes(est, f, rig, w, p, now, per_radian);
+      },
       [&](Motion& out, int f, const std::vector<double>& w, const std::vector<Vec3>& p, const Eigen::RowVectorXd& now, const std::vector<double>* knee) {
         return pin_legs(out, f, rig, w, p, now, knee);
       },
@@ -150,7 +158,9 @@ Keypoints keep_contacts(const Keypoints& est, const FootRig& rig, const FootCont
   const std::vector<std::vector<int>> foot_of_leg = feet_of_legs(est.layout(), rig);
   return pinned(
       est, est.num_frames(), est.fps(), rig, c, foot_point_positions(est, rig) * unit_mm, unit_mm, blend_s, report, knee_smooth_s,
-      [&](int f, const std::vector<double>& w, const std::vector<Vec3>& p, const Eigen::RowVectorXd& now) { return asked_knee_changes(est, f, rig, w, p, now); },
+      [&](int f, const std::vector<double>& w, const std::vector<Vec3>& p, const Eigen::RowVectorXd& now, std::vector<double>* per_radian) {
+        return asked_knee_changes(est, f, rig, w, p, now, per_radian);
+      },
       [&](Keypoints& out, int f, const std::vector<double>& w, const std::vector<Vec3>& p, const Eigen::RowVectorXd& now, const std::vector<double>* knee) {
         return pin_keypoint_legs(out, f, rig, foot_of_leg, w, p, now, knee);
       },

@@ -9,9 +9,11 @@
 // and ankle rotations of the legs change: bone lengths, the root and every other joint are the
 // estimate's. The knee angle each frame's IK asks for changes fastest where the leg is nearly
 // straight (a heel strike), and would pop there: its change from the estimate's is smoothed over
-// time (a second-difference penalty of time scale `knee_smooth_s`, no smoothing at 0) except on
-// frames where a point of the leg is fully held, so that a held foot stays on its pin; frames
-// just outside a blend may then bend the knee slightly, aimed at the estimate's own ankle.
+// time (a second-difference penalty of time scale `knee_smooth_s`, no smoothing at 0). On frames
+// where a point of the leg is fully held, the asked change weighs as the ankle's miss in
+// millimetres that departing from it costs, so that a held foot stays on its pin where the knee
+// is bent and a nearly straight knee, which moves the ankle little, is smoothed; frames just
+// outside a blend may bend the knee slightly, aimed at the estimate's own ankle.
 // A stream pins by feet/foot_pin_stream.hpp instead, which needs no later frame. 3D keypoints are
 // pinned alike (the overload below). With `report`, it also says what the pins did.
 #pragma once
@@ -23,8 +25,9 @@ namespace mdn {
 struct KeepContactsReport {
   long frames_pinned = 0;   // leg-frames the IK changed
   long unreachable = 0;     // of them, where the target lay beyond the leg's reach
-  /// Leg-frames where a point of the leg was fully held and its target lay over 1 mm beyond the
-  /// leg's reach (the foot then stands off its pin by that much), and the most it did (mm).
+  /// Leg-frames where a point of the leg was fully held and its ankle stood over 1 mm off its
+  /// target (the target beyond the leg's reach, or a nearly straight knee smoothed), and the most
+  /// it did (mm).
   long held_short = 0;
   double max_shortfall_mm = 0;
   int points = 0;           // foot points

@@ -89,13 +89,16 @@ void pose(const Motion& m, int f, std::vector<Vec3>& wp, std::vector<Quat>& wr) 
 namespace {
 
 std::vector<double> asked_changes(const FootRig& rig, const std::vector<Vec3>& wp, const std::vector<double>& weight, const std::vector<Vec3>& pin,
-                                  const Eigen::Ref<const Eigen::RowVectorXd>& now) {
+                                  const Eigen::Ref<const Eigen::RowVectorXd>& now, std::vector<double>* ankle_per_radian) {
   std::vector<double> asked(rig.legs.size(), 0.0);
+  if (ankle_per_radian) ankle_per_radian->assign(rig.legs.size(), 0.0);
   for (int li = 0; li < static_cast<int>(rig.legs.size()); ++li) {
     if (weight_of(rig, li, weight) <= 0) continue;
     const LegAim g = aim_leg(rig, li, wp, weight, pin, now);
     if (!(g.d >= 1e-12)) continue;  // also where a point is missing (NaN)
-    asked[li] = knee_angle(g.l1, g.l2, std::clamp(g.d, g.lo, g.hi)) - knee_angle(g.l1, g.l2, g.d_now);
+    const double d = std::clamp(g.d, g.lo, g.hi), bend = knee_angle(g.l1, g.l2, d);
+    asked[li] = bend - knee_angle(g.l1, g.l2, g.d_now);
+    if (ankle_per_radian) (*ankle_per_radian)[li] = g.l1 * g.l2 * std::sin(bend) / d;  // |d reach / d angle|
   }
   return asked;
 }
@@ -103,11 +106,11 @@ std::vector<double> asked_changes(const FootRig& rig, const std::vector<Vec3>& w
 }  // namespace
 
 std::vector<double> asked_knee_changes(const Motion& m, int f, const FootRig& rig, const std::vector<double>& weight, const std::vector<Vec3>& pin,
-                                       const Eigen::Ref<const Eigen::RowVectorXd>& now) {
+                                       const Eigen::Ref<const Eigen::RowVectorXd>& now, std::vector<double>* ankle_per_radian) {
   std::vector<Vec3> wp;
   std::vector<Quat> wr;
   pose(m, f, wp, wr);
-  return asked_changes(rig, wp, weight, pin, now);
+  return asked_changes(rig, wp, weight, pin, now, ankle_per_radian);
 }
 
 namespace {
@@ -118,6 +121,7 @@ struct LegSolution {
   Vec3 K2, A2;
   Quat R1, R2, foot;
   bool aimed = false, clamped = false;
+  double standoff = 0;  // from the ankle's target to where the ankle goes
 };
 
 bool solve_leg(const LegAim& g, const std::vector<Vec3>& pin, const double* knee_change, const KneeEase* ease, LegSolution* out) {
@@ -149,6 +153,7 @@ bool solve_leg(const LegAim& g, const std::vector<Vec3>& pin, const double* knee
   const double cos_a = std::clamp((l1 * l1 + d * d - l2 * l2) / (2 * l1 * d), -1.0, 1.0);
   out->K2 = H + l1 * (cos_a * u + std::sqrt(1 - cos_a * cos_a) * v);
   out->A2 = H + d * u;
+  out->standoff = std::abs(g.d - d);
   out->R1 = between(K - H, out->K2 - H);
   out->R2 = between(out->R1 * (A - K), out->A2 - out->K2);
   out->foot = Quat::Identity();
@@ -176,7 +181,7 @@ LegsPinned pin_frame(const FootRig& rig, Positions positions, const std::vector<
     apply(li, g, sol);
     ++result.pinned;
     result.clamped += g.held && sol.clamped;
-    if (sol.clamped && (g.wa >= 1 || g.wd >= 1)) result.shortfall = std::max(result.shortfall, g.d - g.hi);
+    if (g.wa >= 1 || g.wd >= 1) result.shortfall = std::max(result.shortfall, sol.standoff);
   }
   return result;
 }
@@ -221,8 +226,8 @@ LegsPinned pin_keypoint_legs(Keypoints& k, int f, const FootRig& rig, const std:
 }
 
 std::vector<double> asked_knee_changes(const Keypoints& k, int f, const FootRig& rig, const std::vector<double>& weight, const std::vector<Vec3>& pin,
-                                       const Eigen::Ref<const Eigen::RowVectorXd>& now) {
-  return asked_changes(rig, points_of(k, f), weight, pin, now);
+                                       const Eigen::Ref<const Eigen::RowVectorXd>& now, std::vector<double>* ankle_per_radian) {
+  return asked_changes(rig, points_of(k, f), weight, pin, now, ankle_per_radian);
 }
 
 }  // namespace mdn

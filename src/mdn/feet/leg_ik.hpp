@@ -27,7 +27,9 @@ inline double smoothstep(double x) { return x <= 0 ? 0 : x >= 1 ? 1 : x * x * (3
 
 struct LegsPinned {
   int pinned = 0, clamped = 0;
-  double shortfall = 0;  // file units: the most a fully held leg's target lay beyond its reach
+  /// File units: the most a fully held leg's ankle stood off its target (the target beyond the
+  /// leg's reach, or a knee angle other than the one the target asks for).
+  double shortfall = 0;
 };
 
 /// How a stream eases the knee, with no later frame to smooth its angle by (keep_contacts does):
@@ -48,9 +50,13 @@ LegsPinned pin_legs(Motion& m, int f, const FootRig& rig, const std::vector<doub
                     const KneeEase* ease = nullptr);
 
 /// Per leg, the change of knee angle (radians) from frame f's that pin_legs' target would ask for
-/// with these weights and pins (0 where no point holds the leg); `m` is not changed.
+/// with these weights and pins (0 where no point holds the leg); `m` is not changed. With
+/// `ankle_per_radian`, per leg, how far (file units) the ankle moves along its aim per radian of
+/// knee angle at that asked angle (0 where no point holds the leg): l1 l2 sin(angle) / reach,
+/// which falls to 0 as the leg straightens.
 std::vector<double> asked_knee_changes(const Motion& m, int f, const FootRig& rig, const std::vector<double>& weight,
-                                       const std::vector<Vec3>& pin, const Eigen::Ref<const Eigen::RowVectorXd>& points_now);
+                                       const std::vector<Vec3>& pin, const Eigen::Ref<const Eigen::RowVectorXd>& points_now,
+                                       std::vector<double>* ankle_per_radian = nullptr);
 
 /// The same on 3D keypoints (a rig of feet/foot_rig.hpp's keypoint overload, in the track's
 /// units): the knee and ankle points move where the IK puts them, and the points of
@@ -61,6 +67,7 @@ LegsPinned pin_keypoint_legs(Keypoints& k, int f, const FootRig& rig, const std:
                              const std::vector<double>& weight, const std::vector<Vec3>& pin, const Eigen::Ref<const Eigen::RowVectorXd>& points_now,
                              const std::vector<double>* knee_change = nullptr, const KneeEase* ease = nullptr);
 std::vector<double> asked_knee_changes(const Keypoints& k, int f, const FootRig& rig, const std::vector<double>& weight,
-                                       const std::vector<Vec3>& pin, const Eigen::Ref<const Eigen::RowVectorXd>& points_now);
+                                       const std::vector<Vec3>& pin, const Eigen::Ref<const Eigen::RowVectorXd>& points_now,
+                                       std::vector<double>* ankle_per_radian = nullptr);
 
 }  // namespace mdn
