@@ -2,13 +2,18 @@
 // swing with noise: contact detection (feet/contacts.hpp) and `--keep-contacts`'s pinning (detection
 // included, feet/keep_contacts.hpp), in frames per second. With 2 degrees of noise per joint the
 // thresholds decide; with 6 (about the protocol's sigma 0.1) the clip is noisy and the learned
-// detector (feet/contact_net.hpp) does.
+// detector (feet/contact_net.hpp) does. BM_FootPinStream pins 10 s of the same motion as a stream does
+// (feet/foot_pin_stream.hpp, lookahead 0: one input frame pushed, one estimate pinned), at 30 and
+// 120 fps, and reports the p50 / p99 of a frame's push and pin (microseconds) as counters.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <algorithm>
+#include <chrono>
 #include <random>
 #include <sstream>
 
+#include "mdn/feet/foot_pin_stream.hpp"
 #include "mdn/feet/keep_contacts.hpp"
 #include "mdn/io/bvh.hpp"
 
@@ -16,7 +21,7 @@ using namespace mdn;
 
 namespace {
 
-Motion swinging_minute(double noise_degrees) {
+Motion swinging_minute(double noise_degrees, int fps = 30, int seconds = 60) {
   std::ostringstream s;
   s << "HIERARCHY\nROOT Hips\n{\nOFFSET 0 95 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n";
   for (const char* side : {"Left", "Right"})
@@ -24,13 +29,14 @@ Motion swinging_minute(double noise_degrees) {
       << "JOINT " << side << "Leg\n{\nOFFSET 0 -45 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n"
       << "JOINT " << side << "Foot\n{\nOFFSET 0 -45 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 -5 12\n}\n}\n}\n}\n";
   s << "JOINT Spine\n{\nOFFSET 0 10 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 50 0\n}\n}\n}\n";
-  const int frames = 1800;
-  s << "MOTION\nFrames: " << frames << "\nFrame Time: 0.0333333\n";
+  const int frames = seconds * fps;
+  s << "MOTION\nFrames: " << frames << "\nFrame Time: " << 1.0 / fps << "\n";
   std::mt19937 rng(2);
   std::normal_distribution<double> n(0, noise_degrees);
   for (int f = 0; f < frames; ++f) {
-    const double a = 35 * std::max(0.0, std::sin(M_PI * f / 15.0)), b = 35 * std::max(0.0, -std::sin(M_PI * f / 15.0));
-    s << "0 95 " << 0.02 * f << " 0 0 0  0 " << a + n(rng) << " 0  0 " << 20 + n(rng) << " 0  0 " << n(rng) << " 0  ";
+    const double phase = M_PI * f * 30.0 / (15.0 * fps);
+    const double a = 35 * std::max(0.0, std::sin(phase)), b = 35 * std::max(0.0, -std::sin(phase));
+    s << "0 95 " << 0.02 * f * 30.0 / fps << " 0 0 0  0 " << a + n(rng) << " 0  0 " << 20 + n(rng) << " 0  0 " << n(rng) << " 0  ";
     s << "0 " << b + n(rng) << " 0  0 " << 20 + n(rng) << " 0  0 " << n(rng) << " 0  0 0 0\n";
   }
   return parse_bvh(s.str(), "bench");
@@ -79,5 +85,28 @@ static void BM_DetectContactsLearned(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * m.num_frames());
 }
 BENCHMARK(BM_DetectContactsLearned)->Unit(benchmark::kMillisecond);
+
+// Args: noise in degrees (2: the thresholds decide; 6: the learned detector), frames per second.
+static void BM_FootPinStream(benchmark::State& state) {
+  const Motion m = swinging_minute(static_cast<double>(state.range(0)), static_cast<int>(state.range(1)), 10);
+  const FootRig rig = find_foot_rig(m.skeleton());
+  std::vector<Motion> frames;
+  for (int f = 0; f < m.num_frames(); ++f) frames.push_back(m.slice(f, f + 1));
+  std::vector<double> micros;
+  for (auto _ : state) {
+    FootPinStream stream(rig, m.fps());
+    for (const Motion& frame : frames) {
+      const auto t0 = std::chrono::steady_clock::now();
+      stream.push_input(frame);
+      benchmark::DoNotOptimize(stream.pin(frame).num_frames());
+      micros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    }
+  }
+  std::sort(micros.begin(), micros.end());
+  state.counters["p50_us"] = micros[micros.size() / 2];
+  state.counters["p99_us"] = micros[std::min(micros.size() - 1, micros.size() * 99 / 100)];
+  state.SetItemsProcessed(state.iterations() * m.num_frames());
+}
+BENCHMARK(BM_FootPinStream)->Args({2, 30})->Args({6, 30})->Args({2, 120})->Args({6, 120})->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK_MAIN();
