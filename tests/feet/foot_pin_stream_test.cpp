@@ -30,22 +30,30 @@ TEST(FootPinStream, HoldsThePlantedFootOfANoisyCopyOnceEasedOn) {
     SCOPED_TRACE("lookahead " + std::to_string(lookahead));
     FootContacts decided;
     const Motion held = keep_contacts_streaming(estimate, noisy, rig, lookahead, &decided);
-    const auto runs = contact_runs(decided, 0);
-    ASSERT_FALSE(runs.empty());
-    int a = -1, b = -1;  // the decided run that overlaps the plant
-    for (const auto& [x, y] : runs)
-      if (x < kPlantEnd && y > kPlantBegin) a = x, b = y;
-    ASSERT_GE(a, 0);
-    // Decided with `lookahead` frames of future, the run starts later than the offline detection's
-    // (measured 5 and 3 frames late at lookahead 0 and 2) and ends a few frames late (5 and 3).
-    EXPECT_GE(a, kPlantBegin - 3);
-    EXPECT_LE(a, kPlantBegin + 10);
-    EXPECT_GE(b, kPlantEnd - 3);
-    EXPECT_LE(b, kPlantEnd + 6);
-    const int blend = 5;  // 0.15 s at 30 fps: fully on the pin blend + 1 frames into the contact
-    const int from = std::max(a, kPlantBegin) + blend + 1, to = std::min(b, kPlantEnd);
-    ASSERT_GT(to - from, 10);
     const Eigen::MatrixXd before = foot_point_positions_mm(estimate, rig), after = foot_point_positions_mm(held, rig);
+    // The foot's points (the ankle and its tip) each on its own decided run; they may start a frame
+    // or two apart, and the foot is on its pins once both are (the ankle's weight also moves the
+    // tip, whose foot aims at it).
+    int from = kPlantBegin, to = kPlantEnd;
+    for (int k : {0, 1}) {
+      SCOPED_TRACE(rig.points[k].name);
+      const auto runs = contact_runs(decided, k);
+      ASSERT_FALSE(runs.empty());
+      int a = -1, b = -1;  // the decided run that overlaps the plant
+      for (const auto& [x, y] : runs)
+        if (x < kPlantEnd && y > kPlantBegin) a = x, b = y;
+      ASSERT_GE(a, 0);
+      // Decided with `lookahead` frames of future, the run starts later than the offline detection's
+      // (measured 5 and 3 frames late at lookahead 0 and 2) and ends a few frames late (5 and 3).
+      EXPECT_GE(a, kPlantBegin - 3);
+      EXPECT_LE(a, kPlantBegin + 10);
+      EXPECT_GE(b, kPlantEnd - 3);
+      EXPECT_LE(b, kPlantEnd + 6);
+      from = std::max(from, a), to = std::min(to, b);
+    }
+    const int blend = 5;  // 0.15 s at 30 fps: fully on the pin blend + 1 frames into the contact
+    from += blend + 1;
+    ASSERT_GT(to - from, 10);
     for (int k : {0, 1}) {
       SCOPED_TRACE(rig.points[k].name);
       double spread_before = 0, spread_after = 0;
