@@ -7,15 +7,15 @@
 // 120 fps, and reports the p50 / p99 of a frame's push and pin (microseconds) as counters.
 #include <benchmark/benchmark.h>
 
-#include <cmath>
-#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <random>
 #include <sstream>
 
 #include "mdn/feet/foot_pin_stream.hpp"
 #include "mdn/feet/keep_contacts.hpp"
 #include "mdn/io/bvh.hpp"
+#include "stream_latency.hpp"
 
 using namespace mdn;
 
@@ -102,9 +102,7 @@ static void BM_FootPinStream(benchmark::State& state) {
       micros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
     }
   }
-  std::sort(micros.begin(), micros.end());
-  state.counters["p50_us"] = micros[micros.size() / 2];
-  state.counters["p99_us"] = micros[std::min(micros.size() - 1, micros.size() * 99 / 100)];
+  report_push_percentiles(state, micros);
   state.SetItemsProcessed(state.iterations() * m.num_frames());
 }
 BENCHMARK(BM_FootPinStream)->Args({2, 30})->Args({6, 30})->Args({2, 120})->Args({6, 120})->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -182,10 +182,12 @@ ContactTrainResult train_contact_detector(const ContactTrainOptions& o) {
   if (o.data.empty()) throw InputError("--data", "give at least one folder of clips");
   if (o.out.empty()) throw InputError("--out", "give the file to write the detector to");
   if (o.epochs < 1 || o.windows < 1 || o.batch < 1 || o.hidden < 1) throw InputError("--epochs", "epochs, windows, batch and hidden must be positive");
-  for (double k : o.keypoint_scales)
-    if (!(k > 0)) throw InputError("--keypoint-scales", fmt::format("expected scales above 0, found {}", k));
-  for (double c : o.correlated_sigmas)
-    if (!(c > 0)) throw InputError("--correlated-sigmas", fmt::format("expected levels above 0, found {}", c));
+  const auto require_positive = [](const std::vector<double>& values, const char* flag, const char* what) {
+    for (double v : values)
+      if (!(v > 0)) throw InputError(flag, fmt::format("expected {} above 0, found {}", what, v));
+  };
+  require_positive(o.keypoint_scales, "--keypoint-scales", "scales");
+  require_positive(o.correlated_sigmas, "--correlated-sigmas", "levels");
   set_torch_threads(o.threads);
   torch::manual_seed(o.seed);
   std::vector<Folder> folders;
