@@ -14,6 +14,7 @@ void add_train_contacts(CLI::App& app, Cli& cli) {
   struct Options {
     ContactTrainOptions o;
     std::string device = "cpu";
+    std::vector<std::string> ensemble;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("--data", opt->o.data, "Folder(s) of clips, one skeleton with legs each (split by PROTOCOL.md's rule or the stated one)")->required();
@@ -34,11 +35,21 @@ void add_train_contacts(CLI::App& app, Cli& cli) {
   cmd->add_option("--lr", opt->o.lr, "Peak learning rate (cosine schedule)")->capture_default_str();
   cmd->add_option("--validation-windows", opt->o.validation_windows, "Validation windows per folder")->capture_default_str();
   cmd->add_option("--validation-sigma", opt->o.validation_sigma, "Noise level of the validation windows")->capture_default_str();
+  cmd->add_option("--ensemble", opt->ensemble,
+                  "Instead of training, join these trained detectors into one (the mean of their logits) and choose its threshold on "
+                  "--data's validation windows")
+      ->delimiter(',');
   add_training_run_flags(cmd, opt->o, opt->device);
   cmd->callback([opt, &cli] {
     check_training_device(opt->device);
     opt->o.quiet = cli.quiet;
     opt->o.command_line = cli.command_line;
+    if (!opt->ensemble.empty()) {
+      const auto e = ensemble_contact_detectors(opt->o, opt->ensemble);
+      if (!opt->o.quiet)
+        fmt::print(stderr, "train-contacts: {} detectors joined; validation agreement{} -> {}\n", opt->ensemble.size(), e.line, opt->o.out);
+      return;
+    }
     const auto r = train_contact_detector(opt->o);
     if (!opt->o.quiet)
       fmt::print(stderr, "train-contacts: {} epochs in {:.0f} s; best validation agreement {:.2f}% at epoch {} -> {}\n", r.epochs_run, r.seconds,

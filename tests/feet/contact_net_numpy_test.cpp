@@ -3,7 +3,7 @@
 // feet/contact_features.hpp by their definitions and runs the dilated convolutions of
 // feet/contact_net.hpp on a detector file with random weights; detect_contacts with that detector
 // marks exactly the frames whose numpy logit is above the file's threshold, once runs and gaps
-// shorter than 0.1 s are cleaned.
+// shorter than 0.1 s are cleaned; an ensemble file's logit is the mean of its members' numpy ones.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -51,12 +51,7 @@ nlohmann::json random_detector(unsigned seed) {
           {"out_w", random_matrix(rng, 1, H, 1.0)[0]}, {"out_b", 0.1}, {"threshold", 0.2}};
 }
 
-}  // namespace
-
-TEST(ContactNet, FeaturesAndNetworkAgreeWithNumpy) {
-  MDN_REQUIRE_DATA(data);
-  if (!python_has("numpy")) GTEST_SKIP() << "/usr/bin/python3 has no numpy";
-  const std::string d = temp_dir("contactnet");
+void expect_numpy_agrees(const std::string& data, const nlohmann::json& detector, const std::string& d) {
   const Motion clean = read_bvh(data + "/other/bandai_namco/dataset-1_walk_normal_001.bvh").slice(0, 120);
   std::vector<int> body;
   for (int j = 2; j < clean.num_joints(); ++j) body.push_back(j);
@@ -71,7 +66,7 @@ TEST(ContactNet, FeaturesAndNetworkAgreeWithNumpy) {
   for (const auto& p : rig.points) legs.push_back(p.leg);
   const UpAxis up = find_up_axis(noisy, rig);
   ASSERT_EQ(up.axis, 1);
-  write_text(d + "/net.json", random_detector(11).dump());
+  write_text(d + "/net.json", detector.dump());
   {
     std::ofstream out(d + "/points.txt");
     out << std::setprecision(17);
@@ -106,11 +101,13 @@ def conv(hh, w, b, dil):                            # w: out x in x kernel, zero
     K = w.shape[2]; pad = (K - 1) // 2 * dil
     z = np.pad(hh, ((0, 0), (pad, pad)))
     return b[:, None] + sum(w[:, :, j] @ z[:, j * dil: j * dil + hh.shape[1]] for j in range(K))
-for k in range(P):
-    hh = np.array(n['in_w']) @ F[k] + np.array(n['in_b'])[:, None]
-    for layer, dil in zip(n['layers'], n['dilations']):
+def logit(m, f):
+    hh = np.array(m['in_w']) @ f + np.array(m['in_b'])[:, None]
+    for layer, dil in zip(m['layers'], m['dilations']):
         hh = hh + np.maximum(conv(hh, np.array(layer['w']), np.array(layer['b']), dil), 0)
-    z = np.array(n['out_w']) @ hh + n['out_b']
+    return np.array(m['out_w']) @ hh + m['out_b']
+for k in range(P):
+    z = np.mean([logit(m, F[k]) for m in n.get('members', [n])], axis=0)
     on = list(z > n['threshold'])                   # then gaps and runs under 0.1 s (3 frames) cleaned
     i = 0
     while i < T:
@@ -171,6 +168,44 @@ for k in range(P):
   o.learned = true;
   EXPECT_EQ(detect_contacts(foot_point_positions_mm(clean, rig), clean.fps(), up, o, legs).on, clean_rule.on);
   EXPECT_NE(rule.on, c.on);
+}
+
+}  // namespace
+
+TEST(ContactNet, FeaturesAndNetworkAgreeWithNumpy) {
+  MDN_REQUIRE_DATA(data);
+  if (!python_has("numpy")) GTEST_SKIP() << "/usr/bin/python3 has no numpy";
+  expect_numpy_agrees(data, random_detector(11), temp_dir("contactnet"));
+}
+
+TEST(ContactNet, AnEnsemblesLogitIsTheMeanOfItsMembersAsNumpyComputesIt) {
+  MDN_REQUIRE_DATA(data);
+  if (!python_has("numpy")) GTEST_SKIP() << "/usr/bin/python3 has no numpy";
+  nlohmann::json members = nlohmann::json::array();
+  for (unsigned seed : {11u, 12u, 13u}) {
+    nlohmann::json m = random_detector(seed);
+    for (const char* k : {"format", "version", "channels", "fps", "threshold"}) m.erase(k);
+    members.push_back(m);
+  }
+  members[2]["dilations"] = {1, 4, 2};  // members may differ
+  const nlohmann::json ensemble = {{"format", "mdn-contact-net"}, {"version", 1}, {"channels", kContactFeatures}, {"fps", 30},
+                                   {"threshold", -30.37}, {"members", members}};  // the members' mean falls from -80 to -10
+  const std::string d = temp_dir("contactnet_ensemble");
+  ASSERT_NO_FATAL_FAILURE(expect_numpy_agrees(data, ensemble, d));
+  const ContactNet net = read_contact_net(d + "/net.json");
+  EXPECT_EQ(net.members.size(), 3u);
+  nlohmann::json bad = ensemble;
+  bad["members"][1]["layers"][0]["w"][1].erase(0);
+  write_text(d + "/bad.json", bad.dump());
+  try {
+    read_contact_net(d + "/bad.json");
+    FAIL() << "an ensemble with a short member was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("member 1: layer 0"), std::string::npos) << e.what();
+  }
+  bad["members"] = nlohmann::json::array();
+  write_text(d + "/empty.json", bad.dump());
+  EXPECT_THROW(read_contact_net(d + "/empty.json"), InputError);
 }
 
 TEST(ContactNet, AMalformedDetectorFileNamesItself) {

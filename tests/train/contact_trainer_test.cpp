@@ -2,7 +2,7 @@
 // the same curve; a run stopped after its first epoch and resumed continues exactly as the
 // uninterrupted one; the detector it writes
 // reads back and detects contacts on a noisy clip; with keypoint windows it trains on them and
-// validates on them too; bad options and folders exit 2.
+// validates on them too; --ensemble joins trained detectors; bad options and folders exit 2.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mdn/feet/contact_net.hpp"
 #include "mdn/feet/contacts.hpp"
 #include "mdn/io/bvh.hpp"
 #include "mdn/noise/noise_model.hpp"
@@ -104,4 +105,46 @@ TEST(ContactTraining, BadOptionsExitWithCode2) {
   EXPECT_NE(b.err.find("nowhere"), std::string::npos) << b.err;
   EXPECT_FALSE(std::filesystem::exists(out + "/a.json"));
   EXPECT_FALSE(std::filesystem::exists(out + "/b.json"));
+}
+
+TEST(ContactTraining, AnEnsembleJoinsTrainedDetectorsAndChoosesItsThreshold) {
+  MDN_REQUIRE_DATA(data);
+  const std::string d = small_cmu_data(data), out = temp_dir("contacts_ensemble");
+  auto second = contact_args(d, out + "/b.json", 1);
+  second[std::find(second.begin(), second.end(), "--seed") - second.begin() + 1] = "5";
+  ASSERT_EQ(run_mdn(contact_args(d, out + "/a.json", 1)).exit_code, 0);
+  ASSERT_EQ(run_mdn(second).exit_code, 0);
+  const std::vector<std::string> join = {"-q", "train-contacts", "--data", d, "--validation-windows", "20", "--out", out + "/ab.json", "--ensemble",
+                                         out + "/a.json," + out + "/b.json"};
+  const RunResult r = run_mdn(join);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json a = nlohmann::json::parse(read_text(out + "/a.json")), b = nlohmann::json::parse(read_text(out + "/b.json"));
+  const nlohmann::json ab = nlohmann::json::parse(read_text(out + "/ab.json"));
+  ASSERT_EQ(ab.at("members").size(), 2u);
+  EXPECT_EQ(ab["members"][0].at("in_w"), a.at("in_w"));
+  EXPECT_EQ(ab["members"][1].at("layers"), b.at("layers"));
+  EXPECT_LE(std::abs(ab.at("threshold").get<double>()), 1.0);
+  const auto& validation = ab.at("training").at("validation");
+  ASSERT_EQ(validation.size(), 2u);  // the objective's, then the correlated noise's
+  EXPECT_GT(validation[0].at("val_agreement").get<double>(), 0.5);
+  EXPECT_EQ(ab.at("training").at("members")[1].at("seed"), 5);
+  const ContactNet net = read_contact_net(out + "/ab.json");
+  EXPECT_EQ(net.members.size(), 2u);
+
+  // Fewer than two members, a member that is an ensemble, a missing one: exit 2, nothing written.
+  auto one = join;
+  one.back() = out + "/a.json";
+  one[std::find(one.begin(), one.end(), "--out") - one.begin() + 1] = out + "/x.json";
+  EXPECT_EQ(run_mdn(one).exit_code, 2);
+  auto nested = one;
+  nested.back() = out + "/ab.json," + out + "/a.json";
+  const RunResult n = run_mdn(nested);
+  EXPECT_EQ(n.exit_code, 2);
+  EXPECT_NE(n.err.find("ab.json"), std::string::npos) << n.err;
+  auto missing = one;
+  missing.back() = out + "/a.json," + out + "/nowhere.json";
+  const RunResult m = run_mdn(missing);
+  EXPECT_EQ(m.exit_code, 2);
+  EXPECT_NE(m.err.find("nowhere.json"), std::string::npos) << m.err;
+  EXPECT_FALSE(std::filesystem::exists(out + "/x.json"));
 }

@@ -15,7 +15,7 @@
 
 namespace mdn {
 
-Eigen::VectorXf ContactNet::logits(const Eigen::MatrixXf& x) const {
+Eigen::VectorXf ContactNetwork::logits(const Eigen::MatrixXf& x) const {
   const Eigen::Index T = x.cols();
   Eigen::MatrixXf h = (in_w * x).colwise() + in_b;
   const int half = (kernel - 1) / 2;
@@ -30,6 +30,12 @@ Eigen::VectorXf ContactNet::logits(const Eigen::MatrixXf& x) const {
     h += y.cwiseMax(0.0f);
   }
   return ((out_w * h).array() + out_b).matrix().transpose();
+}
+
+Eigen::VectorXf ContactNet::logits(const Eigen::MatrixXf& x) const {
+  Eigen::VectorXf z = Eigen::VectorXf::Zero(x.cols());
+  for (const ContactNetwork& m : members) z += m.logits(x);
+  return members.size() > 1 ? Eigen::VectorXf(z / static_cast<float>(members.size())) : z;
 }
 
 namespace {
@@ -48,6 +54,34 @@ Eigen::VectorXf vector(const nlohmann::json& j, int n, const std::string& what) 
   return matrix(nlohmann::json::array({j}), 1, n, what).row(0).transpose();
 }
 
+ContactNetwork network(const nlohmann::json& j, int channels, const std::string& where) {
+  ContactNetwork n;
+  n.hidden = j.at("hidden").get<int>();
+  n.kernel = j.at("kernel").get<int>();
+  n.dilations = j.at("dilations").get<std::vector<int>>();
+  if (n.hidden <= 0 || n.kernel <= 0 || n.kernel % 2 == 0) throw std::invalid_argument(where + "bad hidden or kernel");
+  n.in_w = matrix(j.at("in_w"), n.hidden, channels, where + "in_w");
+  n.in_b = vector(j.at("in_b"), n.hidden, where + "in_b");
+  const auto& layers = j.at("layers");
+  if (!layers.is_array() || layers.size() != n.dilations.size()) throw std::invalid_argument(where + "one layer per dilation expected");
+  for (size_t l = 0; l < layers.size(); ++l) {
+    const std::string name = where + "layer " + std::to_string(l);
+    const auto& w = layers[l].at("w");
+    if (!w.is_array() || static_cast<int>(w.size()) != n.hidden) throw std::invalid_argument(name + " w should have " + std::to_string(n.hidden) + " outputs");
+    std::vector<Eigen::MatrixXf> taps(n.kernel, Eigen::MatrixXf(n.hidden, n.hidden));
+    for (int o = 0; o < n.hidden; ++o) {
+      const Eigen::MatrixXf io = matrix(w[o], n.hidden, n.kernel, name + " w");
+      for (int t = 0; t < n.kernel; ++t) taps[t].row(o) = io.col(t).transpose();
+    }
+    if (n.dilations[l] <= 0) throw std::invalid_argument(name + ": dilation must be positive");
+    n.layer_w.push_back(std::move(taps));
+    n.layer_b.push_back(vector(layers[l].at("b"), n.hidden, name + " b"));
+  }
+  n.out_w = vector(j.at("out_w"), n.hidden, where + "out_w").transpose();
+  n.out_b = j.at("out_b").get<float>();
+  return n;
+}
+
 }  // namespace
 
 ContactNet read_contact_net(const std::string& path) {
@@ -58,31 +92,16 @@ ContactNet read_contact_net(const std::string& path) {
     if (j.value("format", "") != "mdn-contact-net" || j.value("version", 0) != 1) throw std::invalid_argument("not an mdn-contact-net file of version 1");
     ContactNet n;
     n.channels = j.at("channels").get<int>();
-    n.hidden = j.at("hidden").get<int>();
-    n.kernel = j.at("kernel").get<int>();
     n.fps = j.at("fps").get<double>();
-    n.dilations = j.at("dilations").get<std::vector<int>>();
     if (n.channels != kContactFeatures) throw std::invalid_argument("it reads " + std::to_string(n.channels) + " channels, this mdn makes " + std::to_string(kContactFeatures));
-    if (n.hidden <= 0 || n.kernel <= 0 || n.kernel % 2 == 0 || n.fps <= 0) throw std::invalid_argument("bad hidden, kernel or fps");
-    n.in_w = matrix(j.at("in_w"), n.hidden, n.channels, "in_w");
-    n.in_b = vector(j.at("in_b"), n.hidden, "in_b");
-    const auto& layers = j.at("layers");
-    if (!layers.is_array() || layers.size() != n.dilations.size()) throw std::invalid_argument("one layer per dilation expected");
-    for (size_t l = 0; l < layers.size(); ++l) {
-      const std::string name = "layer " + std::to_string(l);
-      const auto& w = layers[l].at("w");
-      if (!w.is_array() || static_cast<int>(w.size()) != n.hidden) throw std::invalid_argument(name + " w should have " + std::to_string(n.hidden) + " outputs");
-      std::vector<Eigen::MatrixXf> taps(n.kernel, Eigen::MatrixXf(n.hidden, n.hidden));
-      for (int o = 0; o < n.hidden; ++o) {
-        const Eigen::MatrixXf io = matrix(w[o], n.hidden, n.kernel, name + " w");
-        for (int t = 0; t < n.kernel; ++t) taps[t].row(o) = io.col(t).transpose();
-      }
-      if (n.dilations[l] <= 0) throw std::invalid_argument(name + ": dilation must be positive");
-      n.layer_w.push_back(std::move(taps));
-      n.layer_b.push_back(vector(layers[l].at("b"), n.hidden, name + " b"));
+    if (n.fps <= 0) throw std::invalid_argument("bad fps");
+    if (!j.contains("members")) {
+      n.members.push_back(network(j, n.channels, ""));
+    } else {
+      const auto& members = j.at("members");
+      if (!members.is_array() || members.empty()) throw std::invalid_argument("members should be a list of networks");
+      for (size_t m = 0; m < members.size(); ++m) n.members.push_back(network(members[m], n.channels, "member " + std::to_string(m) + ": "));
     }
-    n.out_w = vector(j.at("out_w"), n.hidden, "out_w").transpose();
-    n.out_b = j.at("out_b").get<float>();
     n.threshold = j.value("threshold", 0.0f);
     if (!std::isfinite(n.threshold)) throw std::invalid_argument("threshold is not a number");
     return n;

@@ -9,8 +9,11 @@
 // (hidden), "out_b", and optionally "threshold" (0 where absent)}. The network is x -> in (1x1) ->
 // for each layer h += relu(conv_d(h)), with zero padding (kernel - 1) / 2 * d on both sides -> out
 // (1x1), a logit per frame; a frame is in contact where its logit is above the threshold (which
-// `mdn train-contacts` chooses on its validation windows). `read_contact_net` throws InputError naming the file on a
-// missing, malformed or inconsistent file, or one whose channels are not kContactFeatures.
+// `mdn train-contacts` chooses on its validation windows). An ensemble file (`mdn train-contacts
+// --ensemble`) has "channels", "fps" and "threshold" at the top and its networks, each with the
+// keys above from "hidden" to "out_b", in "members"; its logit is the mean of theirs.
+// `read_contact_net` throws InputError naming the file on a missing, malformed or inconsistent
+// file, or one whose channels are not kContactFeatures.
 #pragma once
 
 #include <string>
@@ -20,9 +23,9 @@
 
 namespace mdn {
 
-struct ContactNet {
-  int channels = 0, hidden = 0, kernel = 0;
-  double fps = 30;
+// One network of a detector.
+struct ContactNetwork {
+  int hidden = 0, kernel = 0;
   std::vector<int> dilations;
   Eigen::MatrixXf in_w;
   Eigen::VectorXf in_b;
@@ -30,9 +33,18 @@ struct ContactNet {
   std::vector<Eigen::VectorXf> layer_b;
   Eigen::RowVectorXf out_w;
   float out_b = 0;
-  float threshold = 0;  // a frame is in contact where its logit is above this
 
   /// One logit per frame of `features` (channels x frames).
+  Eigen::VectorXf logits(const Eigen::MatrixXf& features) const;
+};
+
+struct ContactNet {
+  int channels = 0;
+  double fps = 30;
+  std::vector<ContactNetwork> members;  // one network, or an ensemble
+  float threshold = 0;  // a frame is in contact where its logit is above this
+
+  /// One logit per frame of `features` (channels x frames): the mean of the members'.
   Eigen::VectorXf logits(const Eigen::MatrixXf& features) const;
 };
 

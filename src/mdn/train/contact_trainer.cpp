@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <random>
 
 #include "mdn/core/missing_points.hpp"
@@ -14,6 +16,7 @@
 #include "mdn/eval/keypoints_from_motion.hpp"
 #include "mdn/eval/protocol.hpp"
 #include "mdn/feet/contact_features.hpp"
+#include "mdn/feet/contact_net.hpp"
 #include "mdn/feet/contacts.hpp"
 #include "mdn/noise/keypoint_noise.hpp"
 #include "mdn/io/atomic_file.hpp"
@@ -151,18 +154,15 @@ std::vector<float> candidate_thresholds() {
   return t;
 }
 
-// Per threshold, the share of validation point-frames where the detector, its decisions cleaned as
-// detect_contacts cleans them (runs and gaps under `min_run` frames), agrees with the labels.
-std::vector<double> agreements(ContactTcn& net, const Batch& b, const std::vector<float>& thresholds, int min_run) {
-  torch::NoGradGuard ng;
-  net->eval();
-  const torch::Tensor z = net->forward(b.inputs()).contiguous();
-  net->train();
+// Per threshold, the share of validation point-frames where the detector's logits `z` (rows x
+// frames), its decisions cleaned as detect_contacts cleans them (runs and gaps under `min_run`
+// frames), agree with the labels.
+std::vector<double> agreements(const float* z, const Batch& b, const std::vector<float>& thresholds, int min_run) {
   const int T = b.frames();
   std::vector<long> agree(thresholds.size(), 0);
   std::vector<std::uint8_t> on(T);
   for (long r = 0; r < b.rows; ++r) {
-    const float* logits = z.data_ptr<float>() + r * T;
+    const float* logits = z + r * T;
     const float* label = b.y.data() + r * T;
     for (size_t i = 0; i < thresholds.size(); ++i) {
       for (int f = 0; f < T; ++f) on[f] = logits[f] > thresholds[i];
@@ -173,6 +173,106 @@ std::vector<double> agreements(ContactTcn& net, const Batch& b, const std::vecto
   std::vector<double> a;
   for (long n : agree) a.push_back(b.rows ? static_cast<double>(n) / static_cast<double>(b.rows * T) : 1.0);
   return a;
+}
+
+// The logits (rows x frames) of a batch.
+using BatchLogits = std::function<std::vector<float>(const Batch&)>;
+
+BatchLogits torch_logits(ContactTcn& net) {
+  return [&net](const Batch& b) {
+    torch::NoGradGuard ng;
+    net->eval();
+    const torch::Tensor z = net->forward(b.inputs()).contiguous();
+    net->train();
+    return std::vector<float>(z.data_ptr<float>(), z.data_ptr<float>() + z.numel());
+  };
+}
+
+BatchLogits detector_logits(const ContactNet& net) {
+  return [&net](const Batch& b) {
+    const int T = b.frames();
+    std::vector<float> z(static_cast<size_t>(b.rows) * T);
+    for (long r = 0; r < b.rows; ++r) {
+      const Eigen::Map<const Eigen::MatrixXf> x(b.x.data() + r * T * kContactFeatures, kContactFeatures, T);
+      Eigen::Map<Eigen::VectorXf>(z.data() + r * T, T) = net.logits(x);
+    }
+    return z;
+  };
+}
+
+// The validation windows of every folder (and of their keypoints where trained on keypoints).
+struct ValidationSets {
+  std::vector<Batch> sets, drift;  // drift: correlated noise, reported beside the objective
+  std::vector<std::string> names;
+};
+
+ValidationSets validation_sets(const std::vector<Folder>& folders, const ContactTrainOptions& o) {
+  ValidationSets v;
+  v.sets.resize(folders.size());
+  for (size_t i = 0; i < folders.size(); ++i) {
+    add_windows(v.sets[i], folders[i], folders[i].clips.validation, o.validation_windows, o.validation_sigma, o.seed * 7919 + 5, false);
+    v.names.push_back(folders[i].path);
+  }
+  v.drift.resize(o.correlated_sigmas.empty() ? 0 : folders.size());
+  for (size_t i = 0; i < v.drift.size(); ++i)
+    add_windows(v.drift[i], folders[i], folders[i].clips.validation, o.validation_windows, o.validation_sigma, o.seed * 7919 + 7, false,
+                NoiseKind::Correlated);
+  if (!o.keypoint_scales.empty())
+    for (size_t i = 0; i < folders.size(); ++i) {
+      v.sets.emplace_back();
+      add_keypoint_windows(v.sets.back(), folders[i].clips.validation, o.validation_windows, 1.0, o.seed * 7919 + 11, false);
+      v.names.push_back(folders[i].path + " keypoints");
+    }
+  return v;
+}
+
+// A detector's validation: the threshold of the best mean agreement over the sets (ties: nearest
+// 0), each set's agreement at it (JSON and a progress line).
+struct ValidationScore {
+  float threshold = 0;
+  double objective = 1;  // 1 - the best mean agreement
+  nlohmann::json per_folder = nlohmann::json::array();
+  std::string line;
+};
+
+ValidationScore score(const BatchLogits& logits, const ValidationSets& v, int min_run) {
+  const std::vector<float> thresholds = candidate_thresholds();
+  std::vector<std::vector<double>> per_threshold;
+  for (const Batch& b : v.sets) per_threshold.push_back(agreements(logits(b).data(), b, thresholds, min_run));
+  size_t best_t = 0;
+  double best_mean = -1;
+  for (size_t t = 0; t < thresholds.size(); ++t) {
+    double mean = 0;
+    for (const auto& a : per_threshold) mean += a[t] / static_cast<double>(per_threshold.size());
+    if (mean > best_mean + 1e-12 || (std::abs(mean - best_mean) <= 1e-12 && std::abs(thresholds[t]) < std::abs(thresholds[best_t]))) best_mean = mean, best_t = t;
+  }
+  ValidationScore s;
+  s.threshold = thresholds[best_t];
+  s.objective = 1 - best_mean;
+  for (size_t i = 0; i < v.sets.size(); ++i) {
+    s.per_folder.push_back({{"folder", v.names[i]}, {"val_agreement", per_threshold[i][best_t]}});
+    s.line += fmt::format("  {} {:.2f}%", std::filesystem::path(v.names[i]).filename().string(), 100 * per_threshold[i][best_t]);
+  }
+  for (size_t i = 0; i < v.drift.size(); ++i) {
+    const double a = agreements(logits(v.drift[i]).data(), v.drift[i], {s.threshold}, min_run)[0];
+    s.per_folder.push_back({{"folder", v.names[i] + " correlated"}, {"val_agreement", a}});
+    s.line += fmt::format("  {} correlated {:.2f}%", std::filesystem::path(v.names[i]).filename().string(), 100 * a);
+  }
+  s.line += fmt::format("  (threshold {:g})", s.threshold);
+  return s;
+}
+
+std::vector<Folder> read_folders(const ContactTrainOptions& o) {
+  std::vector<Folder> folders;
+  for (const auto& d : o.data) {
+    Folder f;
+    f.path = d;
+    f.clips = load_split_clips(d, true, o.quiet);
+    if (f.clips.train.empty() || f.clips.validation.empty()) throw InputError(d, "needs training and validation clips");
+    f.space = evaluation_noise_space(f.clips, "auto");
+    folders.push_back(std::move(f));
+  }
+  return folders;
 }
 
 }  // namespace
@@ -190,34 +290,8 @@ ContactTrainResult train_contact_detector(const ContactTrainOptions& o) {
   require_positive(o.correlated_sigmas, "--correlated-sigmas", "levels");
   set_torch_threads(o.threads);
   torch::manual_seed(o.seed);
-  std::vector<Folder> folders;
-  for (const auto& d : o.data) {
-    Folder f;
-    f.path = d;
-    f.clips = load_split_clips(d, true, o.quiet);
-    if (f.clips.train.empty() || f.clips.validation.empty()) throw InputError(d, "needs training and validation clips");
-    f.space = evaluation_noise_space(f.clips, "auto");
-    folders.push_back(std::move(f));
-  }
-  std::vector<Batch> validation(folders.size());
-  std::vector<std::string> validation_names;
-  for (size_t i = 0; i < folders.size(); ++i) {
-    add_windows(validation[i], folders[i], folders[i].clips.validation, o.validation_windows, o.validation_sigma, o.seed * 7919 + 5, false);
-    validation_names.push_back(folders[i].path);
-  }
-  // Windows with correlated noise are reported, not part of the objective.
-  std::vector<Batch> drift_validation(o.correlated_sigmas.empty() ? 0 : folders.size());
-  for (size_t i = 0; i < drift_validation.size(); ++i)
-    add_windows(drift_validation[i], folders[i], folders[i].clips.validation, o.validation_windows, o.validation_sigma, o.seed * 7919 + 7, false,
-                NoiseKind::Correlated);
-  if (!o.keypoint_scales.empty())
-    for (size_t i = 0; i < folders.size(); ++i) {
-      validation.emplace_back();
-      add_keypoint_windows(validation.back(), folders[i].clips.validation, o.validation_windows, 1.0, o.seed * 7919 + 11, false);
-      validation_names.push_back(folders[i].path + " keypoints");
-    }
-
-  const std::vector<float> thresholds = candidate_thresholds();
+  const std::vector<Folder> folders = read_folders(o);
+  const ValidationSets validation = validation_sets(folders, o);
   const int min_run = min_run_frames(ContactOptions{}, kContactNetFps);
   ContactTcn net(o.hidden);
   torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(o.lr));
@@ -260,40 +334,19 @@ ContactTrainResult train_contact_detector(const ContactTrainOptions& o) {
       loss_sum += loss.item<double>();
       if (s % 50 == 0) bar.update(kTicks * epoch + kTicks * s / steps, fmt::format("epoch {} step {}/{} loss {:.4f}", epoch + 1, s + 1, steps, loss_sum / (s + 1)));
     }
-    // The threshold is the one of the best mean agreement over the folders (ties: nearest 0).
-    std::vector<std::vector<double>> per_threshold;
-    for (const Batch& v : validation) per_threshold.push_back(agreements(net, v, thresholds, min_run));
-    size_t best_t = 0;
-    double best_mean = -1;
-    for (size_t t = 0; t < thresholds.size(); ++t) {
-      double mean = 0;
-      for (const auto& a : per_threshold) mean += a[t] / static_cast<double>(per_threshold.size());
-      if (mean > best_mean + 1e-12 || (std::abs(mean - best_mean) <= 1e-12 && std::abs(thresholds[t]) < std::abs(thresholds[best_t]))) best_mean = mean, best_t = t;
-    }
-    const double objective = 1 - best_mean;
-    nlohmann::json per_folder = nlohmann::json::array();
-    std::string line;
-    for (size_t i = 0; i < validation.size(); ++i) {
-      per_folder.push_back({{"folder", validation_names[i]}, {"val_agreement", per_threshold[i][best_t]}});
-      line += fmt::format("  {} {:.2f}%", std::filesystem::path(validation_names[i]).filename().string(), 100 * per_threshold[i][best_t]);
-    }
-    for (size_t i = 0; i < drift_validation.size(); ++i) {
-      const double a = agreements(net, drift_validation[i], {thresholds[best_t]}, min_run)[0];
-      per_folder.push_back({{"folder", validation_names[i] + " correlated"}, {"val_agreement", a}});
-      line += fmt::format("  {} correlated {:.2f}%", std::filesystem::path(validation_names[i]).filename().string(), 100 * a);
-    }
-    line += fmt::format("  (threshold {:g})", thresholds[best_t]);
+    const ValidationScore v = score(torch_logits(net), validation, min_run);
+    const double objective = v.objective;
     const bool improved = run.record(epoch, objective);
     const double seconds = run.seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    run.history.push_back({{"epoch", epoch + 1}, {"loss", loss_sum / steps}, {"val_objective", objective}, {"validation", per_folder}});
+    run.history.push_back({{"epoch", epoch + 1}, {"loss", loss_sum / steps}, {"val_objective", objective}, {"validation", v.per_folder}});
     bar.update(kTicks * (epoch + 1));
-    bar.log(fmt::format("epoch {:3d}  loss {:.4f}  | val agreement{}{}", epoch + 1, loss_sum / steps, line, improved ? " *" : ""));
+    bar.log(fmt::format("epoch {:3d}  loss {:.4f}  | val agreement{}{}", epoch + 1, loss_sum / steps, v.line, improved ? " *" : ""));
     if (improved) {
       nlohmann::json j = net_json(net, o.hidden);
-      j["threshold"] = thresholds[best_t];
+      j["threshold"] = v.threshold;
       j["training"] = {{"command", o.command_line}, {"epochs", o.epochs}, {"best_epoch", run.best_epoch}, {"windows", o.windows}, {"sigmas", o.sigmas}, {"correlated_sigmas", o.correlated_sigmas},
                        {"keypoint_scales", o.keypoint_scales},
-                       {"batch", o.batch}, {"lr", o.lr}, {"seed", o.seed}, {"data", o.data}, {"validation", per_folder},
+                       {"batch", o.batch}, {"lr", o.lr}, {"seed", o.seed}, {"data", o.data}, {"validation", v.per_folder},
                        {"validation_sigma", o.validation_sigma}, {"validation_windows", o.validation_windows}, {"training_seconds", seconds}};
       write_file_atomically(o.out, j.dump() + "\n");
     }
@@ -308,6 +361,44 @@ ContactTrainResult train_contact_detector(const ContactTrainOptions& o) {
   r.best_epoch = run.best_epoch;
   r.best_agreement = 1 - run.best;
   r.history = run.history;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+ContactEnsembleResult ensemble_contact_detectors(const ContactTrainOptions& o, const std::vector<std::string>& members) {
+  if (members.size() < 2) throw InputError("--ensemble", "give at least two detector files to join");
+  if (o.data.empty()) throw InputError("--data", "give at least one folder of clips (the validation windows that choose the threshold)");
+  if (o.out.empty()) throw InputError("--out", "give the file to write the detector to");
+  for (const auto& m : members)
+    if (std::filesystem::exists(o.out) && std::filesystem::equivalent(m, o.out)) throw InputError(o.out, "is one of the members; write the ensemble elsewhere");
+  ContactNet joined;
+  nlohmann::json networks = nlohmann::json::array(), trainings = nlohmann::json::array();
+  for (const auto& m : members) {
+    const ContactNet one = read_contact_net(m);
+    if (one.members.size() != 1) throw InputError(m, "is an ensemble already; join its members' own files");
+    if (!joined.members.empty() && one.fps != joined.fps) throw InputError(m, fmt::format("runs at {:g} fps, the first member at {:g}", one.fps, joined.fps));
+    joined.channels = one.channels;
+    joined.fps = one.fps;
+    joined.members.push_back(one.members[0]);
+    std::ifstream in(m);
+    nlohmann::json j = nlohmann::json::parse(in);
+    trainings.push_back(j.value("training", nlohmann::json::object()));
+    for (const char* k : {"format", "version", "channels", "fps", "threshold", "training"}) j.erase(k);
+    networks.push_back(std::move(j));
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const ValidationSets validation = validation_sets(read_folders(o), o);
+  const ValidationScore v = score(detector_logits(joined), validation, min_run_frames(ContactOptions{}, kContactNetFps));
+  nlohmann::json j = {{"format", "mdn-contact-net"}, {"version", 1}, {"channels", joined.channels}, {"fps", joined.fps}, {"threshold", v.threshold},
+                      {"members", networks}};
+  j["training"] = {{"command", o.command_line}, {"ensemble", members}, {"members", trainings}, {"data", o.data}, {"validation", v.per_folder},
+                   {"validation_sigma", o.validation_sigma}, {"validation_windows", o.validation_windows}, {"seed", o.seed},
+                   {"keypoint_scales", o.keypoint_scales}, {"correlated_sigmas", o.correlated_sigmas}};
+  write_file_atomically(o.out, j.dump() + "\n");
+  ContactEnsembleResult r;
+  r.agreement = 1 - v.objective;
+  r.threshold = v.threshold;
+  r.line = v.line;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

@@ -21,6 +21,13 @@
 // keypoint windows at scale 1. The best epoch's network
 // is written to `out` (JSON, atomically); checkpoints go to `checkpoints` (default: out with
 // .ckpt), `resume` continues from the newest good one (train/checkpoint.hpp).
+//
+// `ensemble_contact_detectors` joins trained detector files into one whose logit is the mean of
+// theirs (`mdn train-contacts --ensemble`) and chooses its threshold as training does, on the
+// validation windows that training with the same options draws (those of `data`, `seed`,
+// `validation_*`, keypoint windows where `keypoint_scales` is not empty); the other options are
+// not read. InputError on fewer than two members, a member that cannot be read or is an
+// ensemble itself, or members of different frame rates.
 #pragma once
 
 #include <string>
@@ -54,5 +61,13 @@ struct ContactTrainResult {
 };
 
 ContactTrainResult train_contact_detector(const ContactTrainOptions& options);
+
+struct ContactEnsembleResult {
+  double agreement = 0, seconds = 0;  // the objective's mean agreement at `threshold`
+  float threshold = 0;
+  std::string line;  // each validation set's agreement, as training prints it
+};
+
+ContactEnsembleResult ensemble_contact_detectors(const ContactTrainOptions& options, const std::vector<std::string>& members);
 
 }  // namespace mdn
