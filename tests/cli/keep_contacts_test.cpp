@@ -104,7 +104,7 @@ TEST(KeepContactsCli, PinsTheFeetOfANoisyWalkAndTouchesOnlyTheLegs) {
   // $MDN_CONTACT_DETECTOR replaces the shipped detector: one that never sees a contact pins
   // nothing; a file that is not a detector is refused in one line naming it, nothing written.
   auto never = nlohmann::json::parse(read_text(std::string(MDN_SOURCE_DIR) + "/models/contact-detector.json"));
-  never["out_b"] = -1e6;
+  never["threshold"] = 1e6;  // above every logit
   write_text(d + "/never.json", never.dump());
   const auto denoise = mdn_command({"denoise", d + "/noisy.bvh", d + "/never.bvh", "--method", "gaussian:sigma=2", "--keep-contacts"});
   r = run_shell("MDN_CONTACT_DETECTOR='" + d + "/never.json' " + denoise);
