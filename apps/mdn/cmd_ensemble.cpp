@@ -25,6 +25,9 @@ void add_ensemble(CLI::App& app, Cli& cli) {
   cmd->add_option("--out", opt->out, "The ensemble model to write (NAME.pt; its sidecar NAME.json is written beside it)")->required();
   cmd->add_flag("--force", opt->force, "Allow OUT to be one of the members");
   cmd->callback([opt, &cli] {
+    for (const auto& m : opt->models)
+      if (std::filesystem::path(m).extension() == ".json")
+        throw InputError(m, "not a denoiser model (NAME.pt); contact detectors are joined by mdn train-contacts --ensemble A.json,B.json --data DIR");
     if (std::filesystem::path(opt->out).extension() != ".pt") throw InputError(opt->out, "a model file must end in .pt");
     std::vector<std::string> inputs;
     for (const auto& m : opt->models) {

@@ -93,6 +93,12 @@ TEST(DenoiserEnsemble, CommandWritesTheModelOrNothing) {
   EXPECT_NE(r.err.find("refusing to overwrite"), std::string::npos) << r.err;
   EXPECT_EQ(read_text(dir + "/a.pt"), a_before);
 
+  // Contact detectors are JSON files: the error says which command joins them.
+  r = run_mdn({"-q", "ensemble", "--model", dir + "/c.json", "--model", dir + "/d.json", "--out", dir + "/cd.json"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("c.json: not a denoiser model"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("train-contacts --ensemble"), std::string::npos) << r.err;
+
   r = run_mdn({"-q", "ensemble", "--model", dir + "/a.pt", "--model", dir + "/b.pt", "--out", dir + "/e.pt"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const DenoiserModel e = DenoiserModel::load(dir + "/e.pt");
