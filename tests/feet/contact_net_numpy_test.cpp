@@ -51,6 +51,16 @@ nlohmann::json random_detector(unsigned seed) {
           {"out_w", random_matrix(rng, 1, H, 1.0)[0]}, {"out_b", 0.1}, {"threshold", 0.2}};
 }
 
+// The one-line error read_contact_net gives on `path` (empty where it reads the file).
+std::string read_error(const std::string& path) {
+  try {
+    read_contact_net(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 void expect_numpy_agrees(const std::string& data, const nlohmann::json& detector, const std::string& d) {
   const Motion clean = read_bvh(data + "/other/bandai_namco/dataset-1_walk_normal_001.bvh").slice(0, 120);
   std::vector<int> body;
@@ -197,12 +207,8 @@ TEST(ContactNet, AnEnsemblesLogitIsTheMeanOfItsMembersAsNumpyComputesIt) {
   nlohmann::json bad = ensemble;
   bad["members"][1]["layers"][0]["w"][1].erase(0);
   write_text(d + "/bad.json", bad.dump());
-  try {
-    read_contact_net(d + "/bad.json");
-    FAIL() << "an ensemble with a short member was read";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("member 1: layer 0"), std::string::npos) << e.what();
-  }
+  const std::string short_member = read_error(d + "/bad.json");
+  EXPECT_NE(short_member.find("member 1: layer 0"), std::string::npos) << "an ensemble with a short member: " << short_member;
   bad["members"] = nlohmann::json::array();
   write_text(d + "/empty.json", bad.dump());
   EXPECT_THROW(read_contact_net(d + "/empty.json"), InputError);
@@ -213,13 +219,9 @@ TEST(ContactNet, AMalformedDetectorFileNamesItself) {
   nlohmann::json j = random_detector(3);
   j["layers"][1]["w"][2].erase(0);
   write_text(d + "/bad.json", j.dump());
-  try {
-    read_contact_net(d + "/bad.json");
-    FAIL() << "a detector with a missing row was read";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("layer 1"), std::string::npos) << e.what();
-  }
+  const std::string missing_row = read_error(d + "/bad.json");
+  EXPECT_NE(missing_row.find("bad.json"), std::string::npos) << "a detector with a missing row: " << missing_row;
+  EXPECT_NE(missing_row.find("layer 1"), std::string::npos) << missing_row;
   write_text(d + "/trunc.json", j.dump().substr(0, 100));
   EXPECT_THROW(read_contact_net(d + "/trunc.json"), InputError);
   EXPECT_THROW(read_contact_net(d + "/missing.json"), InputError);
