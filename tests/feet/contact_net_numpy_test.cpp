@@ -226,6 +226,10 @@ TEST(ContactNet, AMalformedDetectorFileNamesItself) {
   EXPECT_THROW(read_contact_net(d + "/trunc.json"), InputError);
   EXPECT_THROW(read_contact_net(d + "/missing.json"), InputError);
   j = random_detector(3);
+  j["kernel"] = 999999999;  // refused by its arrays' sizes, before anything that size is allocated
+  write_text(d + "/huge.json", j.dump());
+  EXPECT_NE(read_error(d + "/huge.json").find("layer 0 w should have 999999999 columns"), std::string::npos) << read_error(d + "/huge.json");
+  j = random_detector(3);
   j["channels"] = kContactFeatures + 1;
   write_text(d + "/wide.json", j.dump());
   EXPECT_THROW(read_contact_net(d + "/wide.json"), InputError);

@@ -42,11 +42,11 @@ namespace {
 
 Eigen::MatrixXf matrix(const nlohmann::json& j, int rows, int cols, const std::string& what) {
   if (!j.is_array() || static_cast<int>(j.size()) != rows) throw std::invalid_argument(what + " should have " + std::to_string(rows) + " rows");
-  Eigen::MatrixXf m(rows, cols);
-  for (int r = 0; r < rows; ++r) {
+  for (int r = 0; r < rows; ++r)  // before allocating: a file's sizes are only as good as its arrays
     if (!j[r].is_array() || static_cast<int>(j[r].size()) != cols) throw std::invalid_argument(what + " should have " + std::to_string(cols) + " columns");
+  Eigen::MatrixXf m(rows, cols);
+  for (int r = 0; r < rows; ++r)
     for (int c = 0; c < cols; ++c) m(r, c) = j[r][c].get<float>();
-  }
   return m;
 }
 
@@ -68,9 +68,10 @@ ContactNetwork network(const nlohmann::json& j, int channels, const std::string&
     const std::string name = where + "layer " + std::to_string(l);
     const auto& w = layers[l].at("w");
     if (!w.is_array() || static_cast<int>(w.size()) != n.hidden) throw std::invalid_argument(name + " w should have " + std::to_string(n.hidden) + " outputs");
-    std::vector<Eigen::MatrixXf> taps(n.kernel, Eigen::MatrixXf(n.hidden, n.hidden));
+    std::vector<Eigen::MatrixXf> taps;
     for (int o = 0; o < n.hidden; ++o) {
       const Eigen::MatrixXf io = matrix(w[o], n.hidden, n.kernel, name + " w");
+      if (taps.empty()) taps.assign(n.kernel, Eigen::MatrixXf(n.hidden, n.hidden));
       for (int t = 0; t < n.kernel; ++t) taps[t].row(o) = io.col(t).transpose();
     }
     if (n.dilations[l] <= 0) throw std::invalid_argument(name + ": dilation must be positive");
