@@ -23,7 +23,7 @@ Eigen::VectorXf ContactNetwork::logits(const Eigen::MatrixXf& x) const {
     const int d = dilations[l];
     Eigen::MatrixXf y = layer_b[l].replicate(1, T);
     for (int j = 0; j < kernel; ++j) {
-      const int shift = (j - half) * d;  // y[t] += w_j h[t + shift]
+      const Eigen::Index shift = static_cast<Eigen::Index>(j - half) * d;  // y[t] += w_j h[t + shift]
       const Eigen::Index from = std::max<Eigen::Index>(0, -shift), to = std::min<Eigen::Index>(T, T - shift);
       if (to > from) y.middleCols(from, to - from).noalias() += layer_w[l][j] * h.middleCols(from + shift, to - from);
     }
