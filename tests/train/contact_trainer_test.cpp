@@ -131,20 +131,25 @@ TEST(ContactTraining, AnEnsembleJoinsTrainedDetectorsAndChoosesItsThreshold) {
   const ContactNet net = read_contact_net(out + "/ab.json");
   EXPECT_EQ(net.members.size(), 2u);
 
-  // Fewer than two members, a member that is an ensemble, a missing one: exit 2, nothing written.
-  auto one = join;
-  one.back() = out + "/a.json";
-  one[std::find(one.begin(), one.end(), "--out") - one.begin() + 1] = out + "/x.json";
-  EXPECT_EQ(run_mdn(one).exit_code, 2);
-  auto nested = one;
-  nested.back() = out + "/ab.json," + out + "/a.json";
-  const RunResult n = run_mdn(nested);
+  // Fewer than two members, a member that is an ensemble, a missing one, the ensemble written over
+  // a member: exit 2, nothing written.
+  const auto join_into = [&](const std::string& file, const std::string& members) {
+    auto args = join;
+    args[std::find(args.begin(), args.end(), "--out") - args.begin() + 1] = out + "/" + file;
+    args.back() = members;
+    return run_mdn(args);
+  };
+  EXPECT_EQ(join_into("x.json", out + "/a.json").exit_code, 2);
+  const RunResult n = join_into("x.json", out + "/ab.json," + out + "/a.json");
   EXPECT_EQ(n.exit_code, 2);
   EXPECT_NE(n.err.find("ab.json"), std::string::npos) << n.err;
-  auto missing = one;
-  missing.back() = out + "/a.json," + out + "/nowhere.json";
-  const RunResult m = run_mdn(missing);
+  const RunResult m = join_into("b.json", out + "/a.json," + out + "/nowhere.json");  // over an existing file
   EXPECT_EQ(m.exit_code, 2);
   EXPECT_NE(m.err.find("nowhere.json"), std::string::npos) << m.err;
+  EXPECT_EQ(nlohmann::json::parse(read_text(out + "/b.json")), b);
   EXPECT_FALSE(std::filesystem::exists(out + "/x.json"));
+  const RunResult o = join_into("a.json", out + "/a.json," + out + "/b.json");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("is one of the members"), std::string::npos) << o.err;
+  EXPECT_EQ(nlohmann::json::parse(read_text(out + "/a.json")), a);
 }

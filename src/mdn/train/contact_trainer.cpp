@@ -369,8 +369,9 @@ ContactEnsembleResult ensemble_contact_detectors(const ContactTrainOptions& o, c
   if (members.size() < 2) throw InputError("--ensemble", "give at least two detector files to join");
   if (o.data.empty()) throw InputError("--data", "give at least one folder of clips (the validation windows that choose the threshold)");
   if (o.out.empty()) throw InputError("--out", "give the file to write the detector to");
+  std::error_code ec;  // a member that does not exist is named by read_contact_net below
   for (const auto& m : members)
-    if (std::filesystem::exists(o.out) && std::filesystem::equivalent(m, o.out)) throw InputError(o.out, "is one of the members; write the ensemble elsewhere");
+    if (std::filesystem::exists(o.out, ec) && std::filesystem::equivalent(m, o.out, ec)) throw InputError(o.out, "is one of the members; write the ensemble elsewhere");
   ContactNet joined;
   nlohmann::json networks = nlohmann::json::array(), trainings = nlohmann::json::array();
   for (const auto& m : members) {
