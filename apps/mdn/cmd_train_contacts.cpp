@@ -47,7 +47,8 @@ void add_train_contacts(CLI::App& app, Cli& cli) {
     if (!opt->ensemble.empty()) {
       const auto e = ensemble_contact_detectors(opt->o, opt->ensemble);
       if (!opt->o.quiet)
-        fmt::print(stderr, "train-contacts: {} detectors joined; validation agreement{} -> {}\n", opt->ensemble.size(), e.line, opt->o.out);
+        fmt::print(stderr, "train-contacts: {} detectors joined in {:.0f} s; validation agreement{} -> {}\n", opt->ensemble.size(), e.seconds, e.line,
+                   opt->o.out);
       return;
     }
     const auto r = train_contact_detector(opt->o);

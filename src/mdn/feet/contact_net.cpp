@@ -33,9 +33,10 @@ Eigen::VectorXf ContactNetwork::logits(const Eigen::MatrixXf& x) const {
 }
 
 Eigen::VectorXf ContactNet::logits(const Eigen::MatrixXf& x) const {
+  if (members.size() == 1) return members[0].logits(x);
   Eigen::VectorXf z = Eigen::VectorXf::Zero(x.cols());
   for (const ContactNetwork& m : members) z += m.logits(x);
-  return members.size() > 1 ? Eigen::VectorXf(z / static_cast<float>(members.size())) : z;
+  return members.empty() ? z : Eigen::VectorXf(z / static_cast<float>(members.size()));
 }
 
 namespace {
@@ -85,7 +86,7 @@ ContactNetwork network(const nlohmann::json& j, int channels, const std::string&
 
 }  // namespace
 
-ContactNet read_contact_net(const std::string& path) {
+ContactNet read_contact_net(const std::string& path, nlohmann::json* file) {
   std::ifstream in(path);
   if (!in) throw InputError(path, "cannot open the contact detector");
   try {
@@ -105,6 +106,7 @@ ContactNet read_contact_net(const std::string& path) {
     }
     n.threshold = j.value("threshold", 0.0f);
     if (!std::isfinite(n.threshold)) throw std::invalid_argument("threshold is not a number");
+    if (file) *file = j;
     return n;
   } catch (const InputError&) {
     throw;

@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <random>
 
@@ -375,14 +374,13 @@ ContactEnsembleResult ensemble_contact_detectors(const ContactTrainOptions& o, c
   ContactNet joined;
   nlohmann::json networks = nlohmann::json::array(), trainings = nlohmann::json::array();
   for (const auto& m : members) {
-    const ContactNet one = read_contact_net(m);
+    nlohmann::json j;
+    const ContactNet one = read_contact_net(m, &j);
     if (one.members.size() != 1) throw InputError(m, "is an ensemble already; join its members' own files");
     if (!joined.members.empty() && one.fps != joined.fps) throw InputError(m, fmt::format("runs at {:g} fps, the first member at {:g}", one.fps, joined.fps));
     joined.channels = one.channels;
     joined.fps = one.fps;
     joined.members.push_back(one.members[0]);
-    std::ifstream in(m);
-    nlohmann::json j = nlohmann::json::parse(in);
     trainings.push_back(j.value("training", nlohmann::json::object()));
     for (const char* k : {"format", "version", "channels", "fps", "threshold", "training"}) j.erase(k);
     networks.push_back(std::move(j));
