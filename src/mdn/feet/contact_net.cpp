@@ -1,4 +1,5 @@
 #include "mdn/feet/contact_net.hpp"
+#include "mdn/feet/contact_net_json.hpp"
 
 #include <cstdlib>
 #include <cmath>
@@ -86,11 +87,8 @@ ContactNetwork network(const nlohmann::json& j, int channels, const std::string&
 
 }  // namespace
 
-ContactNet read_contact_net(const std::string& path, nlohmann::json* file) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "cannot open the contact detector");
+ContactNet contact_net_from_json(const nlohmann::json& j, const std::string& path) {
   try {
-    const nlohmann::json j = nlohmann::json::parse(in);
     if (j.value("format", "") != "mdn-contact-net" || j.value("version", 0) != 1) throw std::invalid_argument("not an mdn-contact-net file of version 1");
     ContactNet n;
     n.channels = j.at("channels").get<int>();
@@ -106,14 +104,23 @@ ContactNet read_contact_net(const std::string& path, nlohmann::json* file) {
     }
     n.threshold = j.value("threshold", 0.0f);
     if (!std::isfinite(n.threshold)) throw std::invalid_argument("threshold is not a number");
-    if (file) *file = j;
     return n;
-  } catch (const InputError&) {
-    throw;
   } catch (const std::exception& e) {
     throw InputError(path, std::string("not a contact detector: ") + e.what());
   }
 }
+
+nlohmann::json read_contact_net_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "cannot open the contact detector");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw InputError(path, std::string("not a contact detector: ") + e.what());
+  }
+}
+
+ContactNet read_contact_net(const std::string& path) { return contact_net_from_json(read_contact_net_json(path), path); }
 
 const ContactNet* shipped_contact_net() {
   static std::once_flag once;

@@ -20,7 +20,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <nlohmann/json_fwd.hpp>
 
 namespace mdn {
 
@@ -49,9 +48,7 @@ struct ContactNet {
   Eigen::VectorXf logits(const Eigen::MatrixXf& features) const;
 };
 
-/// `file`, where given, receives the file's JSON as read (`mdn train-contacts --ensemble` keeps its
-/// members' records without reading them twice).
-ContactNet read_contact_net(const std::string& path, nlohmann::json* file = nullptr);
+ContactNet read_contact_net(const std::string& path);
 
 /// The detector in use, read once: $MDN_CONTACT_DETECTOR where set (a detector of your own from
 /// `mdn train-contacts`; InputError when it cannot be read), else the shipped one

@@ -15,7 +15,7 @@
 #include "mdn/eval/keypoints_from_motion.hpp"
 #include "mdn/eval/protocol.hpp"
 #include "mdn/feet/contact_features.hpp"
-#include "mdn/feet/contact_net.hpp"
+#include "mdn/feet/contact_net_json.hpp"
 #include "mdn/feet/contacts.hpp"
 #include "mdn/noise/keypoint_noise.hpp"
 #include "mdn/io/atomic_file.hpp"
@@ -374,8 +374,8 @@ ContactEnsembleResult ensemble_contact_detectors(const ContactTrainOptions& o, c
   ContactNet joined;
   nlohmann::json networks = nlohmann::json::array(), trainings = nlohmann::json::array();
   for (const auto& m : members) {
-    nlohmann::json j;
-    const ContactNet one = read_contact_net(m, &j);
+    nlohmann::json j = read_contact_net_json(m);
+    const ContactNet one = contact_net_from_json(j, m);
     if (one.members.size() != 1) throw InputError(m, "is an ensemble already; join its members' own files");
     if (!joined.members.empty() && one.fps != joined.fps) throw InputError(m, fmt::format("runs at {:g} fps, the first member at {:g}", one.fps, joined.fps));
     joined.channels = one.channels;
